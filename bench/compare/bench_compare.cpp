@@ -116,13 +116,6 @@ std::string cell(double mean, double stdev, const char* f) {
   return buf;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -194,36 +187,23 @@ int main(int argc, char** argv) {
     std::printf("paper | (Table I, one pair)     | 0.36±0.02   0.44±0.03   0.46±0.03   | "
                 "20.90±0.10    21.50±0.10    22.50±0.50    |\n");
 
-    // --- the targets -----------------------------------------------------------------
-    std::vector<std::size_t> sfgmpMisses, dominanceMisses;
-    for (std::size_t k = 0; k < c.pairs.size(); ++k) {
-      const auto& s = c.pairs[k].stats;
-      const auto& sf = s.at("sfgmp");
-      const auto& rrt = s.at("rrtstar");
-      const auto& prm = s.at("prmstar");
-      if (sf.successRate < 1.0) sfgmpMisses.push_back(ids[k]);
-      // A baseline without any complete path cannot beat SFGMP; SFGMP needs a value itself.
-      const bool occOk = std::isfinite(sf.maxOccupancyMean) &&
-                         (!std::isfinite(rrt.maxOccupancyMean) ||
-                          sf.maxOccupancyMean <= rrt.maxOccupancyMean) &&
-                         (!std::isfinite(prm.maxOccupancyMean) ||
-                          sf.maxOccupancyMean <= prm.maxOccupancyMean);
-      const bool lenOk = std::isfinite(sf.lengthMean) &&
-                         (!std::isfinite(rrt.lengthMean) || sf.lengthMean <= 1.02 * rrt.lengthMean);
-      if (!(occOk && lenOk)) dominanceMisses.push_back(ids[k]);
-    }
-    std::vector<double> sfgmpTimes;
-    for (const auto& pr : c.pairs)
-      for (const auto& run : pr.runs.at("sfgmp")) sfgmpTimes.push_back(run.seconds);
-    const double medianTime = median(sfgmpTimes);
-    const double dominated =
-        1.0 - static_cast<double>(dominanceMisses.size()) / static_cast<double>(c.pairs.size());
-    const bool t1 = sfgmpMisses.empty();
-    const bool t2 = dominated >= 0.9;
-    const bool t3 = medianTime <= 0.1 * args.budget;
-    const auto list = [](const std::vector<std::size_t>& v) {
+    // --- the targets (ompl::sfgmpVersusBaselines, also in table.md) ------------------
+    const ompl::SfgmpVersusBaselines v = *ompl::sfgmpVersusBaselines<2>(c);
+    const auto toIds = [&](const std::vector<std::size_t>& ks) {
+      std::vector<std::size_t> out;
+      for (std::size_t k : ks) out.push_back(ids[k]);
+      return out;
+    };
+    const std::vector<std::size_t> sfgmpMisses = toIds(v.sfgmpMissingPairs);
+    const std::vector<std::size_t> dominanceMisses = toIds(v.dominanceMissingPairs);
+    const double dominated = v.dominatedFraction;
+    const double medianTime = v.sfgmpMedianSeconds;
+    const bool t1 = v.everyPair();
+    const bool t2 = v.dominates();
+    const bool t3 = v.fast();
+    const auto list = [](const std::vector<std::size_t>& l) {
       std::string s;
-      for (std::size_t i : v) s += (s.empty() ? "" : ",") + std::to_string(i);
+      for (std::size_t i : l) s += (s.empty() ? "" : ",") + std::to_string(i);
       return s.empty() ? std::string("none") : s;
     };
     std::printf("\ntargets:\n");
@@ -235,16 +215,7 @@ int main(int argc, char** argv) {
                 t2 ? "PASS" : "FAIL", 100 * dominated, list(dominanceMisses).c_str());
     std::printf("  [%s] SFGMP median time incl. coarse path <= %.3f s (budget / 10): %.4f s "
                 "(mean coarse part %.4f s)\n",
-                t3 ? "PASS" : "FAIL", 0.1 * args.budget, medianTime, [&] {
-                  double s = 0;
-                  long n = 0;
-                  for (const auto& pr : c.pairs)
-                    for (const auto& run : pr.runs.at("sfgmp")) {
-                      s += run.coarseSeconds;
-                      ++n;
-                    }
-                  return n ? s / n : 0.0;
-                }());
+                t3 ? "PASS" : "FAIL", 0.1 * args.budget, medianTime, v.sfgmpMeanCoarseSeconds);
 
     nlohmann::json j = nlohmann::json::parse(ompl::comparisonJson<2>(c));
     j["targets"] = {{"sfgmp_all_pairs", t1},

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <utility>
 
 namespace sfgmp {
 
@@ -129,6 +130,13 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
   if (o.goalHeading) boundary.push_back({1.0, *o.goalHeading, o.headingNoise, true});
   path.condition(boundary);
 
+  // Weight of the smoothness step (SfgmpOptions::normalizeLambda): lambda / L0^2.
+  double lambda = o.lambda;
+  if (o.normalizeLambda) {
+    const double l0 = path.length(std::max(201, o.convergenceSamples));
+    if (l0 > 0) lambda /= l0 * l0;
+  }
+
   const Eigen::Matrix<double, D, D> aInv = o.preconditioner.inverse();
   std::mt19937_64 rng(o.seed);
   const int bodies = static_cast<int>(o.bodyPoints.size());
@@ -148,13 +156,31 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
   std::vector<Vec<D>> singlePrior(1);
   if (o.recordTrace) result.trace.reserve(static_cast<std::size_t>(o.maxIterations));
 
-  // Algorithm 1 outputs xi_min: the iterate with the lowest maximum occupancy on the grid (ties:
-  // the lower objective), the initial path included, so a collision-free initial path (e.g. a
-  // coarse sampling-based one) is never returned worse than it came in.
+  // Objective estimate on the grid (Eqs. (4)-(6)): trapezoid rule of c and lambda ||xi'||^2 / 2.
+  const auto gridObjective = [&](double* length) {
+    double uobs = 0, udyn = 0, len = 0;
+    for (int i = 0; i < q; ++i) {
+      const double w = (i == 0 || i == q - 1) ? 0.5 : 1.0;
+      uobs += w * gridOcc[i];
+      udyn += w * gridD1.row(i).squaredNorm();
+      if (i > 0) len += (gridValue.row(i) - gridValue.row(i - 1)).norm();
+    }
+    if (length) *length = len;
+    const double h = 1.0 / (q - 1);
+    return uobs * h + lambda * 0.5 * udyn * h;
+  };
+
+  // Algorithm 1 outputs xi_min: of the iterates, the initial path included, the one with the
+  // lowest objective among those whose grid is below the success threshold (when none is, the
+  // lowest maximum occupancy), so a collision-free initial path (e.g. a coarse sampling-based
+  // one) is never returned in collision, and a late stochastic step that worsens the path is
+  // not returned either. Ranking key: (invalid, objective if valid else max occupancy).
+  const auto key = [&](double maxOcc, double objective) {
+    return maxOcc < threshold ? std::make_pair(0, objective) : std::make_pair(1, maxOcc);
+  };
   field_.occupancyBatch(gridValue, gridOcc);
   std::optional<GPPath<D>> best;
-  double bestMaxOcc = gridOcc.maxCoeff();
-  double bestObjective = std::numeric_limits<double>::infinity();
+  auto bestKey = key(gridOcc.maxCoeff(), gridObjective(nullptr));
   if (o.keepBest) best = path;
 
   detail::StopRule stop(o.tolerance, o.toleranceIterations, o.timeBudget);
@@ -190,7 +216,7 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
       // grad U_obs = J^T grad c (Eq. (16)); grad U_dyn = -xi'' (Eq. (17)). Descent therefore
       // adds +eta lambda xi''. Eq. (18) prints "+lambda xi''" inside the bracket: that sign
       // would ascend U_dyn, so it is not used.
-      Vec<D> step = eta * (aInv * (grad - o.lambda * d2));
+      Vec<D> step = eta * (aInv * (grad - lambda * d2));
       const double len = step.norm();
       if (maxStep > 0 && len > maxStep) step *= maxStep / len;
       ++rec.accepted;
@@ -231,16 +257,7 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
       field_.occupancyBatch(gridValue, gridOcc);
       queryTime += seconds(q0, Clock::now());
       rec.maxOccupancy = gridOcc.maxCoeff();
-      double uobs = 0, udyn = 0, len = 0;
-      for (int i = 0; i < q; ++i) {
-        const double w = (i == 0 || i == q - 1) ? 0.5 : 1.0;
-        uobs += w * gridOcc[i];
-        udyn += w * gridD1.row(i).squaredNorm();
-        if (i > 0) len += (gridValue.row(i) - gridValue.row(i - 1)).norm();
-      }
-      const double h = 1.0 / (q - 1);
-      rec.objective = uobs * h + o.lambda * 0.5 * udyn * h;  // Eqs. (4)-(6)
-      rec.length = len;
+      rec.objective = gridObjective(&rec.length);
     }
     const double updateTime = seconds(i0, Clock::now()) - queryTime;
     rec.querySeconds = queryTime;
@@ -250,12 +267,12 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
     rec.elapsedSeconds = seconds(t0, Clock::now());
     if (o.recordTrace) result.trace.push_back(rec);
     if (callback_) callback_(rec, path);
-    if (o.keepBest && o.recordTrace &&
-        (rec.maxOccupancy < bestMaxOcc ||
-         (rec.maxOccupancy == bestMaxOcc && rec.objective < bestObjective))) {
-      bestMaxOcc = rec.maxOccupancy;
-      bestObjective = rec.objective;
-      best = path;
+    if (o.keepBest && o.recordTrace) {
+      const auto k = key(rec.maxOccupancy, rec.objective);
+      if (k < bestKey) {
+        bestKey = k;
+        best = path;
+      }
     }
 
     if (stop.update(rec.change, rec.elapsedSeconds)) {
@@ -273,12 +290,18 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
   result.metrics = evaluatePath<D>(field_, result.path, start, goal, o.metrics);
   if (best) {
     // The final iterate against xi_min, both measured densely: success first, then the lower
-    // maximum occupancy.
+    // objective (both succeed) or the lower maximum occupancy (both fail).
     PointSet<D> bestPath = best->polyline(n);
     const PathMetrics bestMetrics = evaluatePath<D>(field_, bestPath, start, goal, o.metrics);
-    const bool better = (bestMetrics.success && !result.metrics.success) ||
-                        (bestMetrics.success == result.metrics.success &&
-                         bestMetrics.maxOccupancy < result.metrics.maxOccupancy);
+    const double lastObjective =
+        result.trace.empty() ? bestKey.second : result.trace.back().objective;
+    bool better;
+    if (bestMetrics.success != result.metrics.success)
+      better = bestMetrics.success;
+    else if (bestMetrics.success)
+      better = bestKey.first == 0 && bestKey.second < lastObjective;
+    else
+      better = bestMetrics.maxOccupancy < result.metrics.maxOccupancy;
     if (better) {
       result.path = std::move(bestPath);
       result.metrics = bestMetrics;

@@ -32,6 +32,10 @@ Objective U(xi) = U_obs(xi) + lambda U_dyn(xi) (Eq. (4)), c(x) the field's occup
              "eta_n = eta_0 / (1 + n / step_decay)^power; 0: constant")
       .field("step_decay_power", &Options::stepDecayPower, "exponent of the step-size decay")
       .field("lambda_", &Options::lambda, "weight of U_dyn (Eq. (4)); the update uses +lambda xi''")
+      .field("normalize_lambda", &Options::normalizeLambda,
+             "True: lambda weights U_dyn of the path rescaled to unit length (the update uses "
+             "+(lambda / L0^2) xi'', L0 the initial path's length), so one lambda fits paths of "
+             "any length; False: the paper's raw lambda")
       .field("max_step", &Options::maxStep,
              "largest move of one sample per iteration (m); longer steps are shortened to it "
              "(gradient clipping, not in the paper); 0: no clipping")

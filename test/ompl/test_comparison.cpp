@@ -271,6 +271,55 @@ TEST_F(ComparisonTest, MarkdownTableHasTableIRows) {
   for (std::size_t pos = 0; (pos = t.find("\n| 1 | (2, 8.5)", pos)) != std::string::npos; ++pos)
     ++rows;
   EXPECT_EQ(rows, 5u);
+  // The fixture ran SFGMP, RRT* and PRM*: the pair-by-pair criteria are listed.
+  EXPECT_NE(t.find("SFGMP against RRT* and PRM*, pair by pair"), std::string::npos) << t;
+  EXPECT_NE(t.find("SFGMP succeeds in every run on every pair"), std::string::npos) << t;
+}
+
+TEST(SfgmpVersusBaselines, PairByPairCriteriaOnAHandMadeComparison) {
+  // Three pairs: SFGMP dominates on 0; on 1 it is 3 % longer than RRT*; on 2 one run failed
+  // and its occupancy is above PRM*'s.
+  Comparison<2> c;
+  c.planners = {"sfgmp", "rrtstar", "prmstar"};
+  c.budget = 1.0;
+  const auto stats = [](double success, double occ, double len) {
+    PlannerStats s;
+    s.successRate = success;
+    s.maxOccupancyMean = occ;
+    s.lengthMean = len;
+    return s;
+  };
+  const double sfOcc[3] = {0.1, 0.1, 0.3}, sfLen[3] = {10, 10.3, 10}, sfOk[3] = {1, 1, 0.5};
+  for (int k = 0; k < 3; ++k) {
+    PairResult<2> pr;
+    pr.stats["sfgmp"] = stats(sfOk[k], sfOcc[k], sfLen[k]);
+    pr.stats["rrtstar"] = stats(1, 0.4, 10);
+    pr.stats["prmstar"] = stats(1, 0.2, 11);
+    for (double t : {0.01 * (k + 1), 0.05 * (k + 1)}) {
+      RunRecord<2> run;
+      run.seconds = t;
+      run.coarseSeconds = t / 2;
+      pr.runs["sfgmp"].push_back(run);
+    }
+    c.pairs.push_back(pr);
+  }
+  const auto v = sfgmpVersusBaselines<2>(c);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_EQ(v->sfgmpMissingPairs, std::vector<std::size_t>{2});
+  EXPECT_EQ(v->dominanceMissingPairs, (std::vector<std::size_t>{1, 2}));
+  EXPECT_NEAR(v->dominatedFraction, 1.0 / 3, 1e-12);
+  // Times 0.01, 0.05, 0.02, 0.10, 0.03, 0.15: median (0.03 + 0.05) / 2.
+  EXPECT_NEAR(v->sfgmpMedianSeconds, 0.04, 1e-12);
+  EXPECT_NEAR(v->sfgmpMeanCoarseSeconds, 0.18 / 6, 1e-12);
+  EXPECT_FALSE(v->everyPair());
+  EXPECT_FALSE(v->dominates());
+  EXPECT_TRUE(v->fast());
+  // A 4 % allowance lets pair 1 through.
+  EXPECT_EQ(sfgmpVersusBaselines<2>(c, 1.04)->dominanceMissingPairs,
+            std::vector<std::size_t>{2});
+  // Without PRM* there is nothing to judge.
+  c.planners = {"sfgmp", "rrtstar"};
+  EXPECT_FALSE(sfgmpVersusBaselines<2>(c).has_value());
 }
 
 TEST_F(ComparisonTest, FiguresAreDecodablePngsWithTheOverlays) {

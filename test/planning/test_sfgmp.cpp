@@ -113,6 +113,107 @@ TEST(Sfgmp, PureSmoothnessRunLowersDynamicsCost) {
   EXPECT_GE(udyn.back(), 0.5 * 100.0 - 1e-6);  // the straight line's 1/2 |goal - start|^2
 }
 
+/// The field p_k(x) = p(x / k): the same world k times larger.
+class ScaledField final : public OccupancyField<2> {
+ public:
+  ScaledField(const OccupancyField<2>& base, double k) : base_(base), k_(k) {}
+  double occupancy(const Vec<2>& x) const override { return base_.occupancy(x / k_); }
+  double occupancy(const Vec<2>& x, Vec<2>& g) const override {
+    const double p = base_.occupancy(x / k_, g);
+    g /= k_;
+    return p;
+  }
+  Box<2> bounds() const override {
+    const Box<2> b = base_.bounds();
+    return {k_ * b.lo, k_ * b.hi};
+  }
+  double resolution() const override { return k_ * base_.resolution(); }
+
+ private:
+  const OccupancyField<2>& base_;
+  double k_;
+};
+
+TEST(Sfgmp, NormalizedLambdaKeepsTheBalanceOfTheTwoTermsOnAnyScale) {
+  // In a world k times larger, with the lengths in the options scaled to match (eta_0 in m^2,
+  // noises and kernel variance in m^2, the step cap and tolerance in m), the normalised
+  // objective gives exactly the k times larger path: both gradient terms shrink by 1 / k.
+  // With the raw lambda the smoothness term grows by k relative to the obstacle term.
+  const World<2> w = fixtureWorld();
+  const HilbertMap<2>& map = fixtureMap();
+  const double k = 3.0;
+  const ScaledField big(map, k);
+  const auto scaled = [k](SfgmpOptions<2> o) {
+    o.stepSize *= k * k;
+    o.maxStep *= k;
+    o.tolerance *= k;
+    o.observationNoise *= k * k;
+    o.boundaryNoise *= k * k;
+    o.path.kernel.variance *= k * k;
+    return o;
+  };
+  for (bool normalize : {true, false}) {
+    SfgmpOptions<2> o;
+    o.seed = 3;
+    o.normalizeLambda = normalize;
+    if (!normalize) o.lambda = 0.25 / (w.goal - w.start).squaredNorm();  // same at scale 1
+    SfgmpPlanner<2> small(map, o), large(big, scaled(o));
+    const SfgmpResult<2> a = small.solve(w.start, w.goal);
+    const SfgmpResult<2> b = large.solve(k * w.start, k * w.goal);
+    ASSERT_EQ(a.status, PlannerStatus::ExactSolution);
+    double gap = 0;
+    for (double t = 0; t <= 1.0; t += 0.01) gap = std::max(gap, (b.gp(t) / k - a.gp(t)).norm());
+    if (normalize) {
+      EXPECT_EQ(a.iterations, b.iterations);
+      EXPECT_LT(gap, 1e-6);
+      // (the output polyline and the dense check sample at most 2 cm apart on both scales, so
+      // not at exactly the same t)
+      EXPECT_NEAR(b.metrics.length, k * a.metrics.length, 1e-4 * k * a.metrics.length);
+      EXPECT_NEAR(b.metrics.maxOccupancy, a.metrics.maxOccupancy, 1e-3);
+    } else {
+      EXPECT_GT(gap, 0.05);  // the raw lambda pulls the large path tighter
+    }
+  }
+}
+
+TEST(Sfgmp, ReturnsTheBestIterateAndNeverWorsensAValidInitialPath) {
+  const World<2> w = fixtureWorld();
+  const HilbertMap<2>& map = fixtureMap();
+  SfgmpOptions<2> o;
+  o.seed = 4;
+  const SfgmpResult<2> first = SfgmpPlanner<2>(map, o).solve(w.start, w.goal);
+  ASSERT_TRUE(first.metrics.success);
+  // Far too much smoothing: the iterates are pulled through the obstacles.
+  o.lambda = 200;
+  o.maxIterations = 60;
+  SfgmpPlanner<2> planner(map, o);
+  std::vector<GPPath<2>> iterates;
+  planner.setCallback([&](const IterationRecord&, const GPPath<2>& p) { iterates.push_back(p); });
+  const SfgmpResult<2> r = planner.solve(w.start, w.goal, first.path);
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_GT(r.trace.back().maxOccupancy, 0.5);  // the last iterate collides ...
+  EXPECT_TRUE(r.metrics.success);                // ... the returned path does not
+  // It is the initial path or the valid iterate of the lowest objective.
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(r.trace.size()); ++i)
+    if (r.trace[static_cast<std::size_t>(i)].maxOccupancy < 0.5 &&
+        (best < 0 || r.trace[static_cast<std::size_t>(i)].objective <
+                         r.trace[static_cast<std::size_t>(best)].objective))
+      best = i;
+  const GPPath<2> initial = GPPath<2>::fromPolyline(first.path, o.path);
+  double toInitial = 0, toBest = best >= 0 ? 0.0 : 1e9;
+  for (double t = 0.05; t < 1.0; t += 0.05) {
+    toInitial = std::max(toInitial, (r.gp(t) - initial(t)).norm());
+    if (best >= 0)
+      toBest = std::max(toBest, (r.gp(t) - iterates[static_cast<std::size_t>(best)](t)).norm());
+  }
+  EXPECT_TRUE(toInitial < 1e-3 || toBest < 1e-12) << toInitial << " " << toBest;
+  // keepBest = false: the last iterate, in collision.
+  o.keepBest = false;
+  const SfgmpResult<2> last = SfgmpPlanner<2>(map, o).solve(w.start, w.goal, first.path);
+  EXPECT_FALSE(last.metrics.success);
+}
+
 TEST(Sfgmp, SameSeedSamePathDifferentSeedDifferentPath) {
   const World<2> w = fixtureWorld();
   SfgmpOptions<2> o;
@@ -136,6 +237,7 @@ TEST(Sfgmp, EvaluationCostStaysBounded) {
   o.tolerance = 0;
   o.recordTrace = true;
   o.convergenceSamples = 11;
+  o.keepBest = false;  // r.gp is then the last of the 1500 iterates
   SfgmpPlanner<2> planner(fixtureMap(), o);
   const SfgmpResult<2> r = planner.solve(w.start, w.goal);
   ASSERT_EQ(r.trace.size(), 1500u);

@@ -19,18 +19,23 @@ namespace sfgmp {
 /// expose the same fields under the same names).
 ///
 /// Objective: U(xi) = U_obs(xi) + lambda U_dyn(xi) (Eq. (4)) with c(x) = the field's occupancy
-/// (§III-C-1) and U_dyn = 1/2 int ||xi'||^2 dt (Eq. (6)).
+/// (§III-C-1) and U_dyn = 1/2 int ||xi'||^2 dt (Eq. (6)); with normalizeLambda (the default)
+/// U_dyn is that of the path rescaled to unit length, U_dyn / L0^2.
 ///
-/// The defaults were tuned (test/planning, bench/planning) on the Intel-Lab map (sparse
-/// features, gamma 60) and on the simulated worlds of simulation.hpp: 20 samples per
-/// iteration conditioned one by one (Algorithm 1), eta_0 = 0.05 halving by iteration 50,
-/// lambda = 0.005, steps clipped to 0.1 m, P_safe = 0.6, converged when the path moves less
-/// than 1 cm for 10 iterations (typically 60-150 iterations). Larger lambda pulls the path onto
-/// the straight line and into thin walls; P_safe close to 1 lets samples inside obstacles
-/// follow the gradient into their unobserved (p ~ 0.5) interiors; a constant step keeps the
-/// path jittering at sharp walls. Known limitation (shared with the RKHS baseline): when the
-/// initial path crosses an obstacle nearly through its centre, the boundary gradients push along
-/// the path rather than sideways and the run can end in collision (ApproximateSolution).
+/// The defaults were tuned (bench/compare, bench/planning) on the Intel-Lab map (sparse
+/// features, gamma 60; 24 start-goal pairs of 5-35 m) and on the simulated worlds of
+/// simulation.hpp: 20 samples per iteration conditioned one by one (Algorithm 1), eta_0 = 0.05
+/// halving by iteration 50, lambda = 0.25 per unit length, steps clipped to 0.1 m, P_safe = 0.6,
+/// converged when the path moves less than 5 mm for 10 iterations, at most 300 iterations.
+/// On Intel, lambda 0.15 leaves paths 2-3 % longer than RRT*'s, 0.5 pulls some through door
+/// frames; the raw lambda (normalizeLambda false) that works on a 6 m path pulls a 20-30 m one
+/// through walls. P_safe close to 1 lets samples inside obstacles follow the gradient into their
+/// unobserved (p ~ 0.5) interiors; a constant step keeps the path jittering at sharp walls.
+/// Known limitation (shared with the RKHS baseline and any local optimiser): when the initial
+/// path crosses an obstacle nearly through its centre, or a block of rooms whose inside is
+/// above P_safe, the boundary gradients push along the path rather than sideways and the run
+/// can end in collision (ApproximateSolution); give it a coarse initial path (§III-C-2; the OMPL
+/// plugin's coarsePath, `sfgmp plan --init coarse`).
 template <int D>
 struct SfgmpOptions {
   int batchSize = 20;               ///< (t*, u*) samples per iteration (mini-batch)
@@ -40,7 +45,13 @@ struct SfgmpOptions {
   double stepSize = 0.05;           ///< eta_0 of Eq. (14) (m^2 per unit of occupancy gradient)
   double stepDecay = 50;            ///< eta_n = eta_0 / (1 + n / stepDecay)^power; 0: constant
   double stepDecayPower = 1.0;      ///< exponent of the step-size decay
-  double lambda = 0.005;            ///< weight of U_dyn (Eq. (4)); the update uses +lambda xi''
+  double lambda = 0.25;             ///< weight of U_dyn (Eq. (4)); the update uses +lambda xi''
+  /// true: lambda weights the U_dyn of the path rescaled to unit length, i.e. the update uses
+  /// +(lambda / L0^2) xi'' with L0 the length of the initial path (after the boundary
+  /// conditions). xi'' of a path traversed at constant speed over t in [0, 1] is L^2 times its
+  /// curvature, so with the raw lambda (false, the paper's Eq. (4)) the smoothness pull on a
+  /// 30 m path is 25 times that on a 6 m one; normalised, one lambda fits paths of any length.
+  bool normalizeLambda = true;
   /// Largest move of one sample at the initial step size (m), scaled by eta_n / eta_0 as the
   /// step decays; longer steps are shortened to it (gradient clipping, not in the paper:
   /// occupancy gradients at sharp walls are large). 0: no clipping.
@@ -49,7 +60,7 @@ struct SfgmpOptions {
   Eigen::Matrix<double, D, D> preconditioner = Eigen::Matrix<double, D, D>::Identity();
   double safeThreshold = 0.6;       ///< P_safe: only samples with P_occ <= P_safe update
   int maxIterations = 300;          ///< upper bound on iterations
-  double tolerance = 0.01;          ///< converged when the path moves less than this (m) ...
+  double tolerance = 0.005;         ///< converged when the path moves less than this (m) ...
   int toleranceIterations = 10;     ///< ... over the convergence grid for this many iterations
   double timeBudget = 0;            ///< wall-time budget (s); 0: none
   std::uint64_t seed = 0;           ///< seeds the mini-batch sampler (same seed, same path)
@@ -63,9 +74,11 @@ struct SfgmpOptions {
   double headingNoise = 1e-6;       ///< noise variance of the heading observations
   GPPathOptions<D> path;            ///< kernel K = k B and the compaction scheme
   int convergenceSamples = 101;     ///< uniform t grid for the convergence test and the trace
-  /// Return xi_min (Algorithm 1's output): the iterate, initial path included, with the lowest
-  /// maximum occupancy on the convergence grid, when it beats the final iterate under the dense
-  /// path metrics (success first, then max occupancy). Needs recordTrace; false: the last iterate.
+  /// Return xi_min (Algorithm 1's output): of the iterates, the initial path included, the one
+  /// with the lowest objective estimate among those whose convergence grid stays below
+  /// metrics.successThreshold (if none does: the lowest maximum occupancy on the grid), when it
+  /// beats the final iterate under the dense path metrics (success first, then the objective).
+  /// Needs recordTrace; false: the last iterate.
   bool keepBest = true;
   bool recordTrace = true;          ///< fill the per-iteration trace (max occupancy costs queries)
   PathMetricsOptions metrics;       ///< the success check of the final path

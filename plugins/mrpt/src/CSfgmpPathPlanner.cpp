@@ -45,6 +45,7 @@ void CSfgmpPathPlanner::TOptions::loadFromConfigFile(const mrpt::config::CConfig
   stepDecay = readDouble(s, sec, "stepDecay", stepDecay);
   stepDecayPower = readDouble(s, sec, "stepDecayPower", stepDecayPower);
   lambda = readDouble(s, sec, "lambda", lambda);
+  normalizeLambda = readBool(s, sec, "normalizeLambda", normalizeLambda);
   safeThreshold = readDouble(s, sec, "safeThreshold", safeThreshold);
   maxIterations = readInt(s, sec, "maxIterations", maxIterations);
   tolerance = readDouble(s, sec, "tolerance", tolerance);
@@ -77,6 +78,7 @@ void CSfgmpPathPlanner::TOptions::saveToConfigFile(mrpt::config::CConfigFileBase
   t.write(sec, "stepDecay", stepDecay, -1, -1, "step-size decay horizon, 0 = constant");
   t.write(sec, "stepDecayPower", stepDecayPower, -1, -1, "step-size decay exponent");
   t.write(sec, "lambda", lambda, -1, -1, "weight of the smoothness term");
+  t.write(sec, "normalizeLambda", normalizeLambda, -1, -1, "lambda / (initial path length)^2");
   t.write(sec, "safeThreshold", safeThreshold, -1, -1, "P_safe");
   t.write(sec, "maxIterations", maxIterations, -1, -1, "iteration cap");
   t.write(sec, "tolerance", tolerance, -1, -1, "convergence tolerance (m)");
@@ -109,6 +111,8 @@ void CSfgmpPathPlanner::TOptions::dumpToTextStream(std::ostream& out) const {
       << "stepDecay                               = " << stepDecay << "\n"
       << "stepDecayPower                          = " << stepDecayPower << "\n"
       << "lambda                                  = " << lambda << "\n"
+      << "normalizeLambda                         = " << (normalizeLambda ? "true" : "false")
+      << "\n"
       << "safeThreshold                           = " << safeThreshold << "\n"
       << "maxIterations                           = " << maxIterations << "\n"
       << "tolerance                               = " << tolerance << "\n"
@@ -167,6 +171,7 @@ SfgmpOptions<2> CSfgmpPathPlanner::sfgmpOptions(const mrpt::poses::CPose2D& orig
   s.stepDecay = options.stepDecay;
   s.stepDecayPower = options.stepDecayPower;
   s.lambda = options.lambda;
+  s.normalizeLambda = options.normalizeLambda;
   s.safeThreshold = options.safeThreshold;
   s.maxIterations = options.maxIterations;
   s.tolerance = options.tolerance;

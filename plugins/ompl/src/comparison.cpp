@@ -417,6 +417,47 @@ std::string comparisonJson(const Comparison<D>& comparison) {
 }
 
 template <int D>
+std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& comparison,
+                                                         double lengthFactor) {
+  const auto& ps = comparison.planners;
+  for (const char* n : {"sfgmp", "rrtstar", "prmstar"})
+    if (std::find(ps.begin(), ps.end(), n) == ps.end()) return std::nullopt;
+  SfgmpVersusBaselines v;
+  v.lengthFactor = lengthFactor;
+  v.budget = comparison.budget;
+  std::vector<double> times;
+  double coarse = 0;
+  for (std::size_t k = 0; k < comparison.pairs.size(); ++k) {
+    const auto& pr = comparison.pairs[k];
+    const PlannerStats& sf = pr.stats.at("sfgmp");
+    const PlannerStats& rrt = pr.stats.at("rrtstar");
+    const PlannerStats& prm = pr.stats.at("prmstar");
+    if (sf.successRate < 1.0) v.sfgmpMissingPairs.push_back(k);
+    const auto atMost = [](double a, double b) { return !std::isfinite(b) || a <= b; };
+    const bool occupancy = std::isfinite(sf.maxOccupancyMean) &&
+                           atMost(sf.maxOccupancyMean, rrt.maxOccupancyMean) &&
+                           atMost(sf.maxOccupancyMean, prm.maxOccupancyMean);
+    const bool length =
+        std::isfinite(sf.lengthMean) && atMost(sf.lengthMean, lengthFactor * rrt.lengthMean);
+    if (!(occupancy && length)) v.dominanceMissingPairs.push_back(k);
+    for (const auto& run : pr.runs.at("sfgmp")) {
+      times.push_back(run.seconds);
+      coarse += run.coarseSeconds;
+    }
+  }
+  if (!comparison.pairs.empty())
+    v.dominatedFraction = 1.0 - static_cast<double>(v.dominanceMissingPairs.size()) /
+                                    static_cast<double>(comparison.pairs.size());
+  if (!times.empty()) {
+    v.sfgmpMeanCoarseSeconds = coarse / static_cast<double>(times.size());
+    std::sort(times.begin(), times.end());
+    const std::size_t n = times.size();
+    v.sfgmpMedianSeconds = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+  }
+  return v;
+}
+
+template <int D>
 std::string comparisonTable(const Comparison<D>& comparison) {
   std::ostringstream os;
   os << "Performance comparison (the paper's Table I): " << comparison.pairs.size()
@@ -443,6 +484,30 @@ std::string comparisonTable(const Comparison<D>& comparison) {
   row("Planning time, mean [s]", [](const PlannerStats& s) { return fmt("%.3f", s.timeMean); });
   row("Planning time, median [s]",
       [](const PlannerStats& s) { return fmt("%.3f", s.timeMedian); });
+  os << "\nThe paper's Table I (one pair of about 21 m on its Intel-Lab map), for scale: SFGMP "
+        "0.36 ± 0.02 / 20.90 ± 0.10 m, RRT* 0.44 ± 0.03 / 21.50 ± 0.10 m, PRM* 0.46 ± 0.03 / "
+        "22.50 ± 0.50 m (maximum occupancy / length).\n";
+
+  if (const auto v = sfgmpVersusBaselines(comparison)) {
+    const auto list = [](const std::vector<std::size_t>& ids) {
+      std::string out;
+      for (std::size_t i : ids) out += (out.empty() ? "" : ", ") + std::to_string(i);
+      return out.empty() ? std::string("none") : out;
+    };
+    const std::size_t n = comparison.pairs.size();
+    os << "\nSFGMP against RRT* and PRM*, pair by pair:\n\n"
+       << "- " << (v->everyPair() ? "PASS" : "FAIL") << " SFGMP succeeds in every run on every "
+       << "pair: " << n - v->sfgmpMissingPairs.size() << "/" << n << " pairs (missing: "
+       << list(v->sfgmpMissingPairs) << ")\n"
+       << "- " << (v->dominates() ? "PASS" : "FAIL") << " on >= 90 % of pairs SFGMP's mean max "
+       << "occupancy <= RRT*'s and PRM*'s and its mean length <= " << fmt("%.2f", v->lengthFactor)
+       << " x RRT*'s: " << fmt("%.0f %%", 100 * v->dominatedFraction) << " (missing: "
+       << list(v->dominanceMissingPairs) << ")\n"
+       << "- " << (v->fast() ? "PASS" : "FAIL") << " SFGMP's median time, coarse initial path "
+       << "included, <= budget / 10 = " << fmt("%.3f", 0.1 * v->budget)
+       << " s: " << fmt("%.4f", v->sfgmpMedianSeconds) << " s (coarse path "
+       << fmt("%.4f", v->sfgmpMeanCoarseSeconds) << " s on average)\n";
+  }
 
   os << "\n| pair | start | goal | planner | success | max occupancy | length [m] | time [s] |\n"
      << "| ---: | --- | --- | --- | ---: | ---: | ---: | ---: |\n";
@@ -587,7 +652,9 @@ template struct ComparisonOptions<3>;
                                           const std::vector<StartGoal<D>>&,                    \
                                           const ComparisonOptions<D>&, const ComparisonProgress&); \
   template std::string comparisonJson<D>(const Comparison<D>&);                                \
-  template std::string comparisonTable<D>(const Comparison<D>&);
+  template std::string comparisonTable<D>(const Comparison<D>&);                              \
+  template std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines<D>(const Comparison<D>&,   \
+                                                                       double);
 SFGMP_INSTANTIATE(2)
 SFGMP_INSTANTIATE(3)
 #undef SFGMP_INSTANTIATE

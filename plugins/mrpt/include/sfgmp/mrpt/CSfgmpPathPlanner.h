@@ -61,6 +61,8 @@ class CSfgmpPathPlanner {
     double stepDecay = SfgmpOptions<2>{}.stepDecay;     ///< decay horizon (iterations); 0: constant
     double stepDecayPower = SfgmpOptions<2>{}.stepDecayPower;  ///< exponent of the decay
     double lambda = SfgmpOptions<2>{}.lambda;           ///< weight of U_dyn (Eq. (4))
+    /// lambda per unit path length (SfgmpOptions::normalizeLambda)
+    bool normalizeLambda = SfgmpOptions<2>{}.normalizeLambda;
     double maxStep = SfgmpOptions<2>{}.maxStep;         ///< largest move of one sample (m); 0: any
     double safeThreshold = SfgmpOptions<2>{}.safeThreshold;  ///< P_safe
     int maxIterations = SfgmpOptions<2>{}.maxIterations;     ///< iteration cap

@@ -88,10 +88,12 @@ struct OmplOptions {
 template <int D>
 struct CoarsePathOptions {
   /// Independent RRT-Connect runs (each to its first path, then simplified); the shortest is
-  /// kept. On the Intel map one run ends in a detour round the building (> 1.25 x the shortest
-  /// length) for about a quarter of the queries, up to 70 % for some pairs; with 8 runs none of
-  /// 72 test queries did (each run costs a few ms there).
-  int attempts = 8;
+  /// kept. SFGMP keeps the homotopy class of its initial path, so this choice decides its
+  /// length: on the Intel map one run ends in a detour round a block of rooms (> 1.25 x the
+  /// shortest length) for about a quarter of the queries, up to 70 % for some pairs. With 8
+  /// runs, 3 of the 24 pairs x 10 seeds of datasets/intel_pairs.csv still got one (SFGMP 1.03-
+  /// 1.12 x RRT*'s mean length there); with 16, none did, at about 1.5 ms per run.
+  int attempts = 16;
   /// Stop the attempts early once a collision-free path is at most this times the straight-line
   /// distance (it cannot be much improved); 0: always run every attempt.
   double goodEnough = 1.1;

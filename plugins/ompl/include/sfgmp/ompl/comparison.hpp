@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -154,9 +155,36 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
 template <int D>
 std::string comparisonJson(const Comparison<D>& comparison);
 
+/// \brief SFGMP against RRT* and PRM*, pair by pair: the criteria of the Intel benchmark
+/// (bench/compare). Pair indices refer to Comparison::pairs.
+struct SfgmpVersusBaselines {
+  double lengthFactor = 1.02;   ///< SFGMP's mean length may be this times RRT*'s
+  /// Pairs on which some SFGMP run did not succeed.
+  std::vector<std::size_t> sfgmpMissingPairs;
+  /// Pairs on which SFGMP's mean max occupancy is above RRT*'s or PRM*'s, or its mean length
+  /// above lengthFactor x RRT*'s (a baseline without a complete path cannot beat SFGMP; SFGMP
+  /// needs a complete path itself).
+  std::vector<std::size_t> dominanceMissingPairs;
+  double dominatedFraction = 0;  ///< 1 - |dominanceMissingPairs| / pairs
+  double sfgmpMedianSeconds = 0;  ///< median SFGMP wall time per run, coarse path included (s)
+  double sfgmpMeanCoarseSeconds = 0;  ///< mean time of the coarse initial path per run (s)
+  double budget = 0;             ///< the OMPL planners' budget (s)
+
+  bool everyPair() const { return sfgmpMissingPairs.empty(); }  ///< SFGMP succeeds everywhere
+  bool dominates(double fraction = 0.9) const { return dominatedFraction >= fraction; }
+  bool fast(double share = 0.1) const { return sfgmpMedianSeconds <= share * budget; }
+};
+
+/// \brief SfgmpVersusBaselines of a comparison that ran "sfgmp", "rrtstar" and "prmstar";
+/// std::nullopt when one of them did not run.
+template <int D>
+std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& comparison,
+                                                         double lengthFactor = 1.02);
+
 /// \brief A markdown report: the summary in the form of the paper's Table I (rows maximum
-/// occupancy, path length, success rate, planning time; one column per planner), then one row
-/// per pair and planner.
+/// occupancy, path length, success rate, planning time; one column per planner) beside the
+/// paper's figures, the SfgmpVersusBaselines criteria when SFGMP, RRT* and PRM* ran, then one
+/// row per pair and planner.
 template <int D>
 std::string comparisonTable(const Comparison<D>& comparison);
 
