@@ -4,3 +4,8 @@ add_executable(bench_planning bench_planning.cpp)
 target_link_libraries(bench_planning PRIVATE sfgmp_core sfgmp_io nlohmann_json::nlohmann_json
   sfgmp_warnings)
 target_compile_definitions(bench_planning PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# With the OMPL plugin: SFGMP from a coarse RRT-Connect path too (§III-C-2, `--init coarse`).
+if(TARGET sfgmp_ompl)
+  target_link_libraries(bench_planning PRIVATE sfgmp_ompl)
+  target_compile_definitions(bench_planning PRIVATE SFGMP_BENCH_WITH_OMPL=1)
+endif()

@@ -5,7 +5,10 @@
 ///     10 random worlds (robustness beyond the study's world);
 ///  2. the Intel-Lab map: start-goal pairs 15-25 m apart along corridors, SFGMP success, median
 ///     plan time (target <= 50 ms), time per iteration and its breakdown (map queries vs GP
-///     update); baselines: the straight line and RKHS (N = 50) on the same pairs.
+///     update); baselines: the straight line and RKHS (N = 50) on the same pairs. SFGMP starts
+///     from the straight line (Algorithm 1 without an initial path); when the OMPL plugin is
+///     built it also runs from a coarse RRT-Connect path (§III-C-2, `sfgmp plan --init coarse`),
+///     timed with the coarse path included.
 ///
 ///   bench_planning [--data-dir DIR] [--map intel.hmap] [--reps N] [--worlds N] [--json FILE]
 ///
@@ -25,6 +28,9 @@
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
 #include "sfgmp/simulation.hpp"
+#if SFGMP_BENCH_WITH_OMPL
+#include "sfgmp/ompl/baselines.hpp"
+#endif
 
 #include <nlohmann/json.hpp>
 
@@ -249,6 +255,8 @@ int main(int argc, char** argv) try {
   std::fprintf(stderr, "intel: %zu pairs x %d reps...\n", pairs.size(), reps);
   std::vector<double> planMs, iterMs, queryUs, updateUs, rkhsMs;
   int ok = 0, runs = 0, lineOk = 0, rkhsOk = 0;
+  int coarseOk = 0, coarseRuns = 0;  // SFGMP from a coarse path (OMPL plugin)
+  std::vector<double> coarseMs;
   std::vector<int> iterations;
   std::string rows;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
@@ -263,7 +271,7 @@ int main(int argc, char** argv) try {
     const RkhsResult<2> rr = rkhs.solve(pr.start, pr.goal);
     rkhsOk += rr.metrics.success ? 1 : 0;
     rkhsMs.push_back(rr.planSeconds * 1e3);
-    int pairOk = 0;
+    int pairOk = 0, pairCoarseOk = 0;
     std::vector<double> pairMs, pairOcc;
     for (int s = 0; s < reps; ++s) {
       SfgmpOptions<2> o;
@@ -282,6 +290,21 @@ int main(int argc, char** argv) try {
         queryUs.push_back(r.meanQuerySeconds * 1e6);
         updateUs.push_back(r.meanUpdateSeconds * 1e6);
       }
+#if SFGMP_BENCH_WITH_OMPL
+      {
+        ompl::CoarsePathOptions<2> co;
+        co.seed = ompl::omplSeed(1000 * p + static_cast<std::uint64_t>(s));
+        const PlannerResult<2> coarse = ompl::coarsePath<2>(*map, pr.start, pr.goal, co);
+        SfgmpPlanner<2> fromCoarse(*map, o);
+        const SfgmpResult<2> rc = hasPath(coarse.status)
+                                      ? fromCoarse.solve(pr.start, pr.goal, coarse.path)
+                                      : fromCoarse.solve(pr.start, pr.goal);
+        ++coarseRuns;
+        coarseOk += rc.metrics.success ? 1 : 0;
+        pairCoarseOk += rc.metrics.success ? 1 : 0;
+        coarseMs.push_back((coarse.planSeconds + rc.planSeconds) * 1e3);
+      }
+#endif
       j["intel"]["runs"].push_back({{"pair", p},
                                     {"seed", s},
                                     {"success", r.metrics.success},
@@ -296,11 +319,14 @@ int main(int argc, char** argv) try {
     char row[512];
     std::snprintf(row, sizeof row,
                   "| %zu | (%.1f, %.1f) -> (%.1f, %.1f) | %.1f | %.3f (%s) | %s %.3f %.0f ms | "
-                  "%d/%d | %.3f | %.1f |\n",
+                  "%d/%d | %.3f | %.1f | %s |\n",
                   p, pr.start[0], pr.start[1], pr.goal[0], pr.goal[1],
                   (pr.goal - pr.start).norm(), lm.maxOccupancy, lm.success ? "ok" : "blocked",
                   rr.metrics.success ? "ok" : "fail", rr.metrics.maxOccupancy,
-                  rr.planSeconds * 1e3, pairOk, reps, median(pairOcc), median(pairMs));
+                  rr.planSeconds * 1e3, pairOk, reps, median(pairOcc), median(pairMs),
+                  coarseRuns > 0
+                      ? (std::to_string(pairCoarseOk) + "/" + std::to_string(reps)).c_str()
+                      : "-");
     rows += row;
     j["intel"]["pairs"].push_back({{"start", {pr.start[0], pr.start[1]}},
                                    {"goal", {pr.goal[0], pr.goal[1]}},
@@ -309,7 +335,8 @@ int main(int argc, char** argv) try {
                                    {"rkhs50_success", rr.metrics.success},
                                    {"rkhs50_max_occupancy", rr.metrics.maxOccupancy},
                                    {"rkhs50_ms", rr.planSeconds * 1e3},
-                                   {"sfgmp_successes", pairOk}});
+                                   {"sfgmp_successes", pairOk},
+                                   {"sfgmp_coarse_successes", pairCoarseOk}});
   }
   const double medianPlan = median(planMs);
   std::vector<double> its(iterations.begin(), iterations.end());
@@ -325,7 +352,10 @@ int main(int argc, char** argv) try {
                            {"straight_line_successes", lineOk},
                            {"rkhs50_successes", rkhsOk},
                            {"rkhs50_median_ms", median(rkhsMs)},
-                           {"target_median_le_50ms", medianPlan <= 50.0}};
+                           {"target_median_le_50ms", medianPlan <= 50.0},
+                           {"sfgmp_coarse_runs", coarseRuns},
+                           {"sfgmp_coarse_successes", coarseOk},
+                           {"sfgmp_coarse_median_ms", coarseRuns > 0 ? median(coarseMs) : 0.0}};
 
   // --- Report -------------------------------------------------------------------------------
   std::printf("# Planning benchmark (issue 3)\n\n## Simulation study (§IV-A), world seed %llu\n\n",
@@ -349,13 +379,18 @@ int main(int argc, char** argv) try {
   std::printf("\n## Intel-Lab, %zu start-goal pairs along corridors x %d seeds\n\n", pairs.size(),
               reps);
   std::printf("| pair | start -> goal | dist (m) | straight line max p | RKHS N=50 | SFGMP ok | "
-              "SFGMP median max p | SFGMP median ms |\n|---|---|---:|---|---|---:|---:|---:|\n%s",
+              "SFGMP median max p | SFGMP median ms | SFGMP from a coarse path ok |\n"
+              "|---|---|---:|---|---|---:|---:|---:|---:|\n%s",
               rows.c_str());
   std::printf("\n| figure | SFGMP | baseline |\n|---|---|---|\n");
   std::printf("| success | %d/%d | straight line %d/%zu; RKHS N=50 %d/%zu |\n", ok, runs, lineOk,
               pairs.size(), rkhsOk, pairs.size());
   std::printf("| median plan time (target <= 50 ms) | %.1f ms %s | RKHS N=50 %.1f ms |\n",
               medianPlan, medianPlan <= 50.0 ? "PASS" : "FAIL", median(rkhsMs));
+  if (coarseRuns > 0)
+    std::printf("| SFGMP from a coarse RRT-Connect path (§III-C-2): success, median time incl. "
+                "the coarse path | %d/%d, %.1f ms | — |\n",
+                coarseOk, coarseRuns, median(coarseMs));
   std::printf("| median iterations | %.0f | — |\n", median(its));
   std::printf("| time per iteration (plan time / iterations, incl. set-up and the final "
               "dense check) | %.3f ms | — |\n",
