@@ -33,11 +33,24 @@ def main(results):
             "![Intel-Lab map](intel/map.png)",
             "",
         ]
-    for name, title in (("simulation", "Simulation study (§IV-A)"),
-                        ("compare", "SFGMP vs RRT* vs PRM* on Intel-Lab (Table I)")):
-        table = os.path.join(results, name, "table.md")
-        if os.path.exists(table):
-            out += [f"## {title}", "", open(table).read().strip(), ""]
+    sections = (
+        ("simulation", "simulation.md", "Simulation study (§IV-A)",
+         ["fig3_rkhs_hilbert_map.png", "fig4a_sfgmp_paths.png", "fig4b_convergence.png"]),
+        ("compare", "table.md", "SFGMP vs RRT* vs PRM* on Intel-Lab (Table I, Fig. 6)",
+         ["pair_00_sfgmp.png", "pair_00_rrtstar.png", "pair_00_prmstar.png",
+          "pair_00_convergence.png"]),
+    )
+    for name, table_file, title, figures in sections:
+        table = os.path.join(results, name, table_file)
+        if not os.path.exists(table):
+            continue
+        text = open(table).read().strip()
+        if text.startswith("# "):  # the report's own title: this section's heading replaces it
+            text = text.split("\n", 1)[1].strip() if "\n" in text else ""
+        out += [f"## {title}", "", text, ""]
+        for fig in figures:
+            if os.path.exists(os.path.join(results, name, fig)):
+                out += [f"![{fig}]({name}/{fig})", ""]
     print("\n".join(out))
 
 
