@@ -237,7 +237,17 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
               << result.planSeconds * 1e3 << " ms" << (m.success ? "" : " (NOT collision-free)")
               << "\n";
   }
-  if (!m.success) throw Exit{kPlanFailed};
+  if (!m.success) {
+    if (!o.common.quiet && o.planner == "sfgmp" && o.init == "straight")
+      std::cerr << "plan: the path is not collision-free; when the straight line crosses a wall "
+                   "end or a block of rooms the optimiser cannot leave it (a local minimum); "
+#ifdef SFGMP_HAVE_OMPL
+                   "try --init coarse\n";
+#else
+                   "give an initial path with --init FILE\n";
+#endif
+    throw Exit{kPlanFailed};
+  }
 }
 
 void run(const PlanOptions& o) {
