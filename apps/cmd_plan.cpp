@@ -150,13 +150,12 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
         ompl::CoarsePathOptions<D> co;
         co.seed = ompl::omplSeed(o.seed);
         co.bodyPoints = so.bodyPoints;
-        const PlannerResult<D> coarse = ompl::coarsePath<D>(map, start, goal, co);
-        coarseComplete = coarse.path.rows() >= 2 && coarse.metrics.startError <= 1e-3 &&
-                         coarse.metrics.goalError <= 1e-3;
-        r = coarseComplete ? planner.solve(start, goal, coarse.path) : planner.solve(start, goal);
-        coarseSeconds = coarse.planSeconds;
+        ompl::SfgmpFromCoarse<D> fc = ompl::solveFromCoarsePath<D>(planner, start, goal, co);
+        r = std::move(fc.result);
+        coarseComplete = fc.coarseUsed;
+        coarseSeconds = fc.coarse.planSeconds;
         r.planSeconds += coarseSeconds;
-        coarseStatus = toString(coarse.status);
+        coarseStatus = toString(fc.coarse.status);
 #else
         throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
 #endif

@@ -294,15 +294,14 @@ int main(int argc, char** argv) try {
       {
         ompl::CoarsePathOptions<2> co;
         co.seed = ompl::omplSeed(1000 * p + static_cast<std::uint64_t>(s));
-        const PlannerResult<2> coarse = ompl::coarsePath<2>(*map, pr.start, pr.goal, co);
         SfgmpPlanner<2> fromCoarse(*map, o);
-        const SfgmpResult<2> rc = hasPath(coarse.status)
-                                      ? fromCoarse.solve(pr.start, pr.goal, coarse.path)
-                                      : fromCoarse.solve(pr.start, pr.goal);
+        const ompl::SfgmpFromCoarse<2> fc =
+            ompl::solveFromCoarsePath<2>(fromCoarse, pr.start, pr.goal, co);
+        const bool success = fc.result.metrics.success;
         ++coarseRuns;
-        coarseOk += rc.metrics.success ? 1 : 0;
-        pairCoarseOk += rc.metrics.success ? 1 : 0;
-        coarseMs.push_back((coarse.planSeconds + rc.planSeconds) * 1e3);
+        coarseOk += success ? 1 : 0;
+        pairCoarseOk += success ? 1 : 0;
+        coarseMs.push_back((fc.coarse.planSeconds + fc.result.planSeconds) * 1e3);
       }
 #endif
       j["intel"]["runs"].push_back({{"pair", p},

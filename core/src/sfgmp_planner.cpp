@@ -3,7 +3,6 @@
 
 #include "sfgmp/sfgmp_planner.hpp"
 
-#include <limits>
 #include <optional>
 
 #include "planner_common.hpp"
@@ -181,6 +180,7 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
   field_.occupancyBatch(gridValue, gridOcc);
   std::optional<GPPath<D>> best;
   auto bestKey = key(gridOcc.maxCoeff(), gridObjective(nullptr));
+  bool bestIsLast = false;  // xi_min is the latest iterate: nothing to compare at the end
   if (o.keepBest) best = path;
 
   detail::StopRule stop(o.tolerance, o.toleranceIterations, o.timeBudget);
@@ -269,7 +269,8 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
     if (callback_) callback_(rec, path);
     if (o.keepBest && o.recordTrace) {
       const auto k = key(rec.maxOccupancy, rec.objective);
-      if (k < bestKey) {
+      bestIsLast = k < bestKey;
+      if (bestIsLast) {
         bestKey = k;
         best = path;
       }
@@ -288,7 +289,7 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
   const int n = detail::outputRows<D>(field_, o.outputSamples, gridValue);
   result.path = path.polyline(n);
   result.metrics = evaluatePath<D>(field_, result.path, start, goal, o.metrics);
-  if (best) {
+  if (best && !bestIsLast) {
     // The final iterate against xi_min, both measured densely: success first, then the lower
     // objective (both succeed) or the lower maximum occupancy (both fail).
     PointSet<D> bestPath = best->polyline(n);

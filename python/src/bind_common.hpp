@@ -224,6 +224,32 @@ class PyCallback {
   std::shared_ptr<py::object> fn_;
 };
 
+/// \brief For one solve(): installs a Python per-iteration callback (record, path) on an
+/// iterative planner (SfgmpPlanner: path a GPPath; RkhsPlanner: a PointSet), or none when
+/// `callback` is None, and removes it again on destruction, exceptions included. The record and
+/// the path are copied for the callee, who may keep them.
+template <typename Planner, typename Path>
+class ScopedPlannerCallback {
+ public:
+  ScopedPlannerCallback(Planner& planner, py::handle callback, const char* what)
+      : planner_(planner) {
+    if (callback.is_none()) {
+      planner.setCallback({});
+      return;
+    }
+    PyCallback fn(callback, what);
+    planner.setCallback([fn](const auto& record, const Path& path) {
+      fn(std::decay_t<decltype(record)>(record), Path(path));
+    });
+  }
+  ~ScopedPlannerCallback() { planner_.setCallback({}); }
+  ScopedPlannerCallback(const ScopedPlannerCallback&) = delete;
+  ScopedPlannerCallback& operator=(const ScopedPlannerCallback&) = delete;
+
+ private:
+  Planner& planner_;
+};
+
 /// \brief Creates sfgmp.FormatError in module `m` (call once, first).
 void registerFormatError(py::module_& m);
 

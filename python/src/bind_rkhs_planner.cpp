@@ -80,18 +80,8 @@ options : RkhsOptionsND, optional
       [](Planner& planner, ArrayLike start, ArrayLike goal, Callback callback) {
         const Vec<D> s = toPoint<D>(start, "start");
         const Vec<D> g = toPoint<D>(goal, "goal");
-        if (!callback.is_none()) {
-          PyCallback fn(callback, "callback (record, path) -> None");
-          planner.setCallback([fn](const IterationRecord& record, const PointSet<D>& path) {
-            fn(IterationRecord(record), PointSet<D>(path));  // copies: the callee may keep them
-          });
-        } else {
-          planner.setCallback({});
-        }
-        struct ResetCallback {
-          Planner& p;
-          ~ResetCallback() { p.setCallback({}); }
-        } reset{planner};
+        const ScopedPlannerCallback<Planner, PointSet<D>> scoped(
+            planner, callback, "callback (record, path) -> None");
         py::gil_scoped_release release;
         return planner.solve(s, g);
       },

@@ -117,18 +117,8 @@ Examples
          Callback callback) {
         const Vec<D> s = toPoint<D>(start, "start");
         const Vec<D> g = toPoint<D>(goal, "goal");
-        if (!callback.is_none()) {
-          PyCallback fn(callback, "callback (record, gp) -> None");
-          planner.setCallback([fn](const IterationRecord& record, const GPPath<D>& gp) {
-            fn(IterationRecord(record), GPPath<D>(gp));  // copies: the callee may keep them
-          });
-        } else {
-          planner.setCallback({});
-        }
-        struct ResetCallback {
-          Planner& p;
-          ~ResetCallback() { p.setCallback({}); }
-        } reset{planner};
+        const ScopedPlannerCallback<Planner, GPPath<D>> scoped(planner, callback,
+                                                               "callback (record, gp) -> None");
         if (initial.is_none()) {
           py::gil_scoped_release release;
           return planner.solve(s, g);

@@ -22,6 +22,17 @@ inline World<2> fixtureWorld() {
   return w;
 }
 
+/// A 6 m x 4 m x 4 m world with one ball slightly off the start-goal line, and its
+/// the 3D planners are tested on its distance-based cost field (Eq. (19)).
+inline World<3> fixtureWorld3() {
+  World<3> w;
+  w.bounds = {Vec<3>(0, 0, 0), Vec<3>(6, 4, 4)};
+  w.discs.push_back({Vec<3>(3.0, 2.2, 2.1), 0.7});
+  w.start = Vec<3>(0.7, 2, 2);
+  w.goal = Vec<3>(5.3, 2, 2);
+  return w;
+}
+
 /// The fixture world's Hilbert map (sparse features, as in the simulation study).
 inline const HilbertMap<2>& fixtureMap() {
   static const HilbertMap<2> map = [] {

@@ -318,11 +318,7 @@ TEST(Sfgmp, DiscFootprintRobotKeepsItsRadius) {
 }
 
 TEST(Sfgmp, PlansIn3DOnACostField) {
-  World<3> w;
-  w.bounds = {Vec<3>(0, 0, 0), Vec<3>(6, 4, 4)};
-  w.discs.push_back({Vec<3>(3.0, 2.2, 2.1), 0.7});
-  w.start = Vec<3>(0.7, 2, 2);
-  w.goal = Vec<3>(5.3, 2, 2);
+  const World<3> w = testing::fixtureWorld3();
   const DistanceCostField<3> field(w, {0.5, 0.0});
   SfgmpOptions<3> o;
   o.metrics.successThreshold = 0.25;  // c = epsilon / 2 on the boundary (Eq. (19))

@@ -394,6 +394,20 @@ PlannerResult<D> coarsePath(const OccupancyField<D>& field, const Vec<D>& start,
   return runQuery<D>(field, PlannerKind::RrtConnect, options.bodyPoints, q, start, goal);
 }
 
+template <int D>
+SfgmpFromCoarse<D> solveFromCoarsePath(SfgmpPlanner<D>& planner, const Vec<D>& start,
+                                       const Vec<D>& goal, const CoarsePathOptions<D>& coarse,
+                                       double endpointTolerance) {
+  SfgmpFromCoarse<D> out;
+  out.coarse = coarsePath<D>(planner.field(), start, goal, coarse);
+  out.coarseUsed = out.coarse.path.rows() >= 2 &&
+                   out.coarse.metrics.startError <= endpointTolerance &&
+                   out.coarse.metrics.goalError <= endpointTolerance;
+  out.result = out.coarseUsed ? planner.solve(start, goal, out.coarse.path)
+                              : planner.solve(start, goal);
+  return out;
+}
+
 template struct OmplOptions<2>;
 template struct OmplOptions<3>;
 template struct CoarsePathOptions<2>;
@@ -404,5 +418,12 @@ template PlannerResult<2> coarsePath<2>(const OccupancyField<2>&, const Vec<2>&,
                                         const CoarsePathOptions<2>&);
 template PlannerResult<3> coarsePath<3>(const OccupancyField<3>&, const Vec<3>&, const Vec<3>&,
                                         const CoarsePathOptions<3>&);
+
+template SfgmpFromCoarse<2> solveFromCoarsePath<2>(SfgmpPlanner<2>&, const Vec<2>&,
+                                                   const Vec<2>&, const CoarsePathOptions<2>&,
+                                                   double);
+template SfgmpFromCoarse<3> solveFromCoarsePath<3>(SfgmpPlanner<3>&, const Vec<3>&,
+                                                   const Vec<3>&, const CoarsePathOptions<3>&,
+                                                   double);
 
 }  // namespace sfgmp::ompl

@@ -341,24 +341,18 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
           SfgmpOptions<D> so = options.sfgmp;
           so.seed = seed;
           SfgmpPlanner<D> planner(field, so);
-          std::optional<PointSet<D>> initial;
+          SfgmpResult<D> result;
           if (options.sfgmpInit == SfgmpInit::Coarse) {
             CoarsePathOptions<D> co = options.coarse;
             co.seed = omplSeed(seed);
-            const PlannerResult<D> coarse = coarsePath<D>(field, q.start, q.goal, co);
-            run.coarseSeconds = coarse.planSeconds;
-            const bool complete =
-                coarse.path.rows() >= 2 &&
-                coarse.metrics.startError <= options.metrics.endpointTolerance &&
-                coarse.metrics.goalError <= options.metrics.endpointTolerance;
-            if (complete) {
-              initial = coarse.path;
-            } else {
-              run.coarseFailed = true;
-            }
+            SfgmpFromCoarse<D> fc = solveFromCoarsePath<D>(planner, q.start, q.goal, co,
+                                                           options.metrics.endpointTolerance);
+            run.coarseSeconds = fc.coarse.planSeconds;
+            run.coarseFailed = !fc.coarseUsed;
+            result = std::move(fc.result);
+          } else {
+            result = planner.solve(q.start, q.goal);
           }
-          const SfgmpResult<D> result =
-              initial ? planner.solve(q.start, q.goal, *initial) : planner.solve(q.start, q.goal);
           recordPath<D>(run, result, field, q, options.metrics);
           run.seconds = run.coarseSeconds + result.planSeconds;
         } else if (name == "rkhs") {

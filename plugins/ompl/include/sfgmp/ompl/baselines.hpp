@@ -33,6 +33,7 @@
 
 #include "sfgmp/occupancy_field.hpp"
 #include "sfgmp/planner_status.hpp"
+#include "sfgmp/sfgmp_planner.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -168,6 +169,24 @@ template <int D>
 PlannerResult<D> coarsePath(const OccupancyField<D>& field, const Vec<D>& start,
                             const Vec<D>& goal, const CoarsePathOptions<D>& options = {});
 
+/// \brief SFGMP started from coarsePath() (§III-C-2; `sfgmp plan --init coarse`).
+template <int D>
+struct SfgmpFromCoarse {
+  PlannerResult<D> coarse;  ///< the coarse planner's outcome
+  /// The coarse path was complete (both ends within the tolerance of start and goal) and is the
+  /// prior mean; false: SFGMP started from the straight line.
+  bool coarseUsed = false;
+  SfgmpResult<D> result;    ///< SFGMP's result; its planSeconds exclude the coarse path's
+};
+
+/// \brief Runs coarsePath(planner.field(), start, goal, coarse), then `planner` from that path
+/// when it is complete (ends within `endpointTolerance` m of start and goal), else from the
+/// straight line.
+template <int D>
+SfgmpFromCoarse<D> solveFromCoarsePath(SfgmpPlanner<D>& planner, const Vec<D>& start,
+                                       const Vec<D>& goal, const CoarsePathOptions<D>& coarse,
+                                       double endpointTolerance = 1e-3);
+
 extern template struct OmplOptions<2>;
 extern template struct OmplOptions<3>;
 extern template struct CoarsePathOptions<2>;
@@ -178,5 +197,11 @@ extern template PlannerResult<2> coarsePath<2>(const OccupancyField<2>&, const V
                                                const Vec<2>&, const CoarsePathOptions<2>&);
 extern template PlannerResult<3> coarsePath<3>(const OccupancyField<3>&, const Vec<3>&,
                                                const Vec<3>&, const CoarsePathOptions<3>&);
+extern template SfgmpFromCoarse<2> solveFromCoarsePath<2>(SfgmpPlanner<2>&, const Vec<2>&,
+                                                          const Vec<2>&,
+                                                          const CoarsePathOptions<2>&, double);
+extern template SfgmpFromCoarse<3> solveFromCoarsePath<3>(SfgmpPlanner<3>&, const Vec<3>&,
+                                                          const Vec<3>&,
+                                                          const CoarsePathOptions<3>&, double);
 
 }  // namespace sfgmp::ompl
