@@ -3,7 +3,12 @@
 
 #include "sfgmp/hilbert_map.hpp"
 
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -55,6 +60,9 @@ void HilbertMapOptions::validate() const {
                           num(learningRate * l2) + ")");
   if (epochs < 0)
     throw InvalidArgument("Hilbert map option epochs must be >= 0, got " + std::to_string(epochs));
+  if (threads < 0)
+    throw InvalidArgument("Hilbert map option threads must be >= 0, got " +
+                          std::to_string(threads));
 }
 
 HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind) {
@@ -67,16 +75,38 @@ HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind) {
   return o;
 }
 
+namespace {
+
+// A phase with fewer steps than this runs on one thread (the result is the same either way).
+constexpr std::size_t kMinParallelPhase = 256;
+
+int trainingThreads(int requested) {
+#ifdef _OPENMP
+  return requested > 0 ? requested : omp_get_max_threads();
+#else
+  (void)requested;
+  return 1;
+#endif
+}
+
+int threadIndex() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+}  // namespace
+
 template <int D>
 HilbertMap<D>::HilbertMap(std::unique_ptr<FeatureMap<D>> features,
                           const HilbertMapOptions& options, const Box<D>& bounds)
     : features_(std::move(features)), options_(options), bounds_(bounds) {
   if (!features_) throw InvalidArgument("HilbertMap: no feature map");
   options_.validate();
-  const int m = features_->size();
-  weights_ = Eigen::VectorXd::Zero(m);
-  lastLogShrink_.assign(static_cast<size_t>(m), 0.0);
-  l1Received_.assign(static_cast<size_t>(m), 0.0);
+  weights_ = Eigen::VectorXd::Zero(features_->size());
+  if (options_.l1 > 0) l1Received_.assign(static_cast<std::size_t>(weights_.size()), 0.0);
   refreshQueryWeights();
 }
 
@@ -88,9 +118,8 @@ HilbertMap<D>::HilbertMap(const HilbertMap& o)
       weights_(o.weights_),
       queryWeights_(o.queryWeights_),
       steps_(o.steps_),
-      logShrink_(o.logShrink_),
+      logScale_(o.logScale_),
       l1Total_(o.l1Total_),
-      lastLogShrink_(o.lastLogShrink_),
       l1Received_(o.l1Received_) {}
 
 template <int D>
@@ -99,6 +128,13 @@ HilbertMap<D>& HilbertMap<D>::operator=(const HilbertMap& o) {
   return *this;
 }
 
+namespace {
+
+// Bytes a map keeps per feature: its weight, and the L1 penalty it has received.
+double bytesPerFeature(const HilbertMapOptions& o) { return o.l1 > 0 ? 16.0 : 8.0; }
+
+}  // namespace
+
 template <int D>
 std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& points,
                                                            const HilbertMapOptions& options) {
@@ -106,11 +142,13 @@ std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& po
   if (points.rows() == 0) throw InvalidArgument("HilbertMap: no training points");
   switch (options.features) {
     case FeatureKind::Sparse: {
-      Box<D> b;
-      b.lo = points.colwise().minCoeff().transpose().array() - options.margin;
-      b.hi = points.colwise().maxCoeff().transpose().array() + options.margin;
-      return std::make_unique<SparseFeatures<D>>(b, options.spacing, options.gamma,
-                                                 options.cutoff);
+      const Vec<D> origin = points.colwise().minCoeff().transpose().array() - options.margin;
+      auto f = std::make_unique<SparseFeatures<D>>(origin, options.spacing, options.gamma,
+                                                   options.cutoff);
+      f->allocate(points, bytesPerFeature(options),
+                  "sparse features (spacing " + num(options.spacing) + " m) for " +
+                      formatCount(static_cast<double>(points.rows())) + " points");
+      return f;
     }
     case FeatureKind::Fourier:
       return std::make_unique<RandomFourierFeatures<D>>(options.components, options.gamma,
@@ -138,69 +176,143 @@ HilbertMap<D> HilbertMap<D>::fit(const LabelledPoints<D>& data, const HilbertMap
 }
 
 template <int D>
-void HilbertMap<D>::sgdStep(const Point& x, int label) {
-  const double t = static_cast<double>(steps_);
-  const double eta =
-      options_.learningRate / std::pow(1.0 + t / options_.decaySteps, options_.decayPower);
-  features_->evaluate(x, scratch_, false);
-  const int n = scratch_.size;
-  const bool useL2 = options_.l2 > 0, useL1 = options_.l1 > 0;
-  const double stepShrink = useL2 ? std::log1p(-eta * options_.l2) : 0.0;
-  const double logShrinkAfter = logShrink_ + stepShrink;
-  // Bring the touched coordinates up to date with the L2 shrinkage of the steps they missed.
-  double z = 0;
-  for (int k = 0; k < n; ++k) {
-    const int j = scratch_.index[static_cast<size_t>(k)];
-    double& w = weights_[j];
-    if (useL2) w *= std::exp(logShrink_ - lastLogShrink_[static_cast<size_t>(j)]);
-    z += w * scratch_.value[static_cast<size_t>(k)];
-  }
-  // d/dz [log(1 + e^z) - y z] = sigma(z) - y.
-  const double g = eta * (sigmoid(z) - label);
-  const double shrinkNow = useL2 ? std::exp(stepShrink) : 1.0;
-  if (useL1) l1Total_ += eta * options_.l1;
-  for (int k = 0; k < n; ++k) {
-    const int j = scratch_.index[static_cast<size_t>(k)];
-    double& w = weights_[j];
-    w = (w - g * scratch_.value[static_cast<size_t>(k)]) * shrinkNow;
-    lastLogShrink_[static_cast<size_t>(j)] = logShrinkAfter;
-    if (useL1) {  // cumulative L1 penalty (Tsuruoka, Tsujii & Ananiadou 2009)
-      double& q = l1Received_[static_cast<size_t>(j)];
+void HilbertMap<D>::growWeights() {
+  const Eigen::Index old = weights_.size(), m = features_->size();
+  if (m <= old) return;
+  weights_.conservativeResize(m);
+  weights_.tail(m - old).setZero();
+  if (options_.l1 > 0) l1Received_.resize(static_cast<std::size_t>(m), 0.0);
+}
+
+template <int D>
+void HilbertMap<D>::foldScale() {
+  if (logScale_ == 0) return;
+  const double s = std::exp(logScale_);
+  weights_ *= s;
+  for (double& q : l1Received_) q *= s;
+  l1Total_ *= s;
+  logScale_ = 0;
+}
+
+template <int D>
+void HilbertMap<D>::flushRegularisation() {
+  // The L1 penalty that coordinates not touched since have not received yet (Tsuruoka et al.).
+  if (options_.l1 > 0) {
+    const Eigen::Index m = weights_.size();
+    for (Eigen::Index j = 0; j < m; ++j) {
+      double& w = weights_[j];
+      double& q = l1Received_[static_cast<std::size_t>(j)];
       const double before = w;
       if (w > 0) w = std::max(0.0, w - (l1Total_ + q));
       else if (w < 0) w = std::min(0.0, w + (l1Total_ - q));
       q += w - before;
     }
   }
-  logShrink_ = logShrinkAfter;
-  ++steps_;
-}
-
-template <int D>
-void HilbertMap<D>::flushRegularisation() {
-  const Eigen::Index m = weights_.size();
-  for (Eigen::Index j = 0; j < m; ++j) {
-    const auto u = static_cast<size_t>(j);
-    double& w = weights_[j];
-    if (options_.l2 > 0) w *= std::exp(logShrink_ - lastLogShrink_[u]);
-    lastLogShrink_[u] = logShrink_;
-    if (options_.l1 > 0) {
-      const double before = w;
-      if (w > 0) w = std::max(0.0, w - (l1Total_ + l1Received_[u]));
-      else if (w < 0) w = std::min(0.0, w + (l1Total_ - l1Received_[u]));
-      l1Received_[u] += w - before;
-    }
-  }
+  foldScale();
 }
 
 template <int D>
 void HilbertMap<D>::refreshQueryWeights() {
-  features_->queryWeights(weights_, queryWeights_);
+  if (features_->queryWeightsAreWeights())
+    queryWeights_.resize(0);
+  else
+    features_->queryWeights(weights_, queryWeights_);
+}
+
+template <int D>
+void HilbertMap<D>::trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<D>& schedule,
+                                     const std::vector<std::uint32_t>& permutation, int epoch,
+                                     int epochs, const ProgressCallback& progress) {
+  const auto& f = static_cast<const SparseFeatures<D>&>(*features_);
+  const std::size_t n = permutation.size();
+  const bool useL2 = options_.l2 > 0, useL1 = options_.l1 > 0;
+  auto stepSize = [&](std::size_t t) {
+    const double steps = static_cast<double>(steps_) + static_cast<double>(t);
+    return options_.learningRate / std::pow(1.0 + steps / options_.decaySteps, options_.decayPower);
+  };
+  // Rounds are cut for the L2 scale only when an epoch could shrink it that much at all.
+  std::function<double(std::size_t)> logShrink;
+  if (useL2 && static_cast<double>(n) * options_.learningRate * options_.l2 >
+                   SgdSchedule<D>::kMaxRoundShrink)
+    logShrink = [&](std::size_t t) { return std::log1p(-stepSize(t) * options_.l2); };
+  const std::vector<std::size_t> ends = SgdSchedule<D>::roundEnds(n, logShrink);
+  schedule.build(permutation, ends);
+  const auto& order = schedule.order();
+  const auto& groupStart = schedule.groupStart();
+  const auto& phaseStart = schedule.phaseStart();
+
+  const int threads = trainingThreads(options_.threads);
+  std::vector<FeatureRow<D>> rows(static_cast<std::size_t>(threads));
+  std::vector<double> eta, scale, l1Cumulative;
+  double* u = weights_.data();
+  double* received = l1Received_.data();
+  const double l1 = options_.l1, l2 = options_.l2;
+
+  // One step at epoch position t = first + k: z = s u^T phi, w <- (w - eta (sigma(z) - y) phi)
+  // (1 - eta l2) as u <- u - eta (sigma(z) - y) phi / s with s <- s (1 - eta l2); then the
+  // cumulative L1 penalty on the touched coordinates.
+  auto step = [&](std::uint32_t p, std::size_t k, FeatureRow<D>& row) {
+    f.evaluate(Point(data.points.row(p).transpose()), row, false);
+    double z = 0;
+    for (int i = 0; i < row.size; ++i) z += u[row.index[static_cast<std::size_t>(i)]] * row.value[static_cast<std::size_t>(i)];
+    const double s = scale[k];
+    const double g = eta[k] * (sigmoid(s * z) - data.labels[p]) / s;
+    for (int i = 0; i < row.size; ++i) u[row.index[static_cast<std::size_t>(i)]] -= g * row.value[static_cast<std::size_t>(i)];
+    if (useL1) {
+      const double total = l1Cumulative[k];
+      for (int i = 0; i < row.size; ++i) {
+        const auto j = static_cast<std::size_t>(row.index[static_cast<std::size_t>(i)]);
+        double& w = u[j];
+        const double before = w;
+        if (w > 0) w = std::max(0.0, w - (total + received[j]));
+        else if (w < 0) w = std::min(0.0, w + (total - received[j]));
+        received[j] += w - before;
+      }
+    }
+  };
+
+  for (std::size_t r = 0; r < ends.size(); ++r) {
+    const std::size_t first = r == 0 ? 0 : ends[r - 1], count = ends[r] - first;
+    if (logScale_ < -SgdSchedule<D>::kMaxRoundShrink) foldScale();
+    eta.resize(count);
+    scale.resize(count);
+    if (useL1) l1Cumulative.resize(count);
+    double logScale = logScale_;
+    for (std::size_t k = 0; k < count; ++k) {
+      eta[k] = stepSize(first + k);
+      scale[k] = std::exp(logScale);
+      if (useL2) logScale += std::log1p(-eta[k] * l2);
+      if (useL1) {
+        l1Total_ += eta[k] * l1 / std::exp(logScale);  // in units of u after this step's shrink
+        l1Cumulative[k] = l1Total_;
+      }
+    }
+    for (int colour = 0; colour < SgdSchedule<D>::kColours; ++colour) {
+      const std::size_t phase = r * SgdSchedule<D>::kColours + static_cast<std::size_t>(colour);
+      const auto g0 = static_cast<std::ptrdiff_t>(phaseStart[phase]);
+      const auto g1 = static_cast<std::ptrdiff_t>(phaseStart[phase + 1]);
+      const std::size_t steps = groupStart[static_cast<std::size_t>(g1)] - groupStart[static_cast<std::size_t>(g0)];
+      if (threads > 1 && steps >= kMinParallelPhase) {
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
+        for (std::ptrdiff_t g = g0; g < g1; ++g) {
+          FeatureRow<D>& row = rows[static_cast<std::size_t>(threadIndex())];
+          for (std::size_t t = groupStart[static_cast<std::size_t>(g)]; t < groupStart[static_cast<std::size_t>(g) + 1]; ++t)
+            step(order[t], t - first, row);
+        }
+      } else {
+        for (std::size_t t = groupStart[static_cast<std::size_t>(g0)]; t < groupStart[static_cast<std::size_t>(g1)]; ++t)
+          step(order[t], t - first, rows[0]);
+      }
+    }
+    logScale_ = logScale;
+    if (progress) progress((epoch + static_cast<double>(ends[r]) / n) / epochs, "sgd");
+  }
+  steps_ += static_cast<std::int64_t>(n);
 }
 
 template <int D>
 void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
-                                    const std::vector<Eigen::Index>& order, int epoch, int epochs,
+                                    const std::vector<std::uint32_t>& order, int epoch, int epochs,
                                     const ProgressCallback& progress) {
   // Dense features (Fourier, Nystrom) touch every coordinate at every step. Features are computed
   // for chunks of points at once with matrix products (Nystrom's phi = N k(x) would cost O(M^2)
@@ -211,8 +323,6 @@ void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
   const Eigen::Index chunk = 1024;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> phi(chunk, m);
   PointSet<D> x(chunk, D);
-  for (int j = 0; j < m; ++j)
-    if (options_.l2 > 0) lastLogShrink_[static_cast<size_t>(j)] = logShrink_;
   double scale = 1.0;
   Eigen::VectorXd u = weights_;
   for (Eigen::Index s = 0; s < n; s += chunk) {
@@ -241,10 +351,7 @@ void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
       const double z = scale * phi.row(i).dot(u);
       const double g = eta * (sigmoid(z) - data.labels[order[static_cast<size_t>(s + i)]]);
       u.noalias() -= (g / scale) * phi.row(i).transpose();
-      if (options_.l2 > 0) {
-        scale *= 1.0 - eta * options_.l2;
-        logShrink_ += std::log1p(-eta * options_.l2);
-      }
+      if (options_.l2 > 0) scale *= 1.0 - eta * options_.l2;
       if (options_.l1 > 0) {
         const double l = eta * options_.l1 / scale;
         u = u.unaryExpr([l](double w) { return w > l ? w - l : (w < -l ? w + l : 0.0); });
@@ -258,7 +365,6 @@ void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
     if (progress) progress((epoch + static_cast<double>(s + c) / n) / epochs, "sgd");
   }
   weights_ = scale * u;
-  std::fill(lastLogShrink_.begin(), lastLogShrink_.end(), logShrink_);
 }
 
 template <int D>
@@ -266,26 +372,31 @@ void HilbertMap<D>::train(const LabelledPoints<D>& data, int epochs,
                           const ProgressCallback& progress) {
   data.validate("training data");
   if (epochs < 0) throw InvalidArgument("HilbertMap::train: epochs must be >= 0");
-  const Eigen::Index n = data.size();
-  std::vector<Eigen::Index> order(static_cast<size_t>(n));
-  const bool dense = features_->kind() != FeatureKind::Sparse;
+  const auto n = static_cast<std::size_t>(data.size());
+  if (n > UINT32_MAX) throw InvalidArgument("HilbertMap::train: more than 2^32 observations");
+  if (epochs == 0 || n == 0) return;
+  const bool sparse = features_->kind() == FeatureKind::Sparse;
+  std::unique_ptr<SgdSchedule<D>> schedule;
+  if (sparse) {
+    checkMemory(static_cast<double>(n), 7 * sizeof(std::uint32_t), "SGD schedule");
+    auto& f = static_cast<SparseFeatures<D>&>(*features_);
+    f.allocate(data.points, bytesPerFeature(options_),
+               "sparse features (spacing " + num(f.spacing()) + " m) for " +
+                   formatCount(static_cast<double>(n)) + " points");
+    growWeights();
+    schedule = std::make_unique<SgdSchedule<D>>(f, data.points);
+  }
+  std::vector<std::uint32_t> order(n);
   for (int e = 0; e < epochs; ++e) {
-    std::iota(order.begin(), order.end(), Eigen::Index{0});
+    std::iota(order.begin(), order.end(), 0u);
     Rng rng(options_.seed ^ mixSeed(static_cast<std::uint64_t>(steps_) + 0x5eedULL));
     shuffle(order.begin(), order.end(), rng);
-    const Eigen::Index reportEvery = std::max<Eigen::Index>(1, n / 50);
-    if (dense) {
+    if (sparse)
+      trainSparseEpoch(data, *schedule, order, e, epochs, progress);
+    else
       trainDenseEpoch(data, order, e, epochs, progress);
-      continue;
-    }
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Eigen::Index k = order[static_cast<size_t>(i)];
-      sgdStep(Point(data.points.row(k).transpose()), data.labels[k]);
-      if (progress && (i + 1) % reportEvery == 0)
-        progress((e + static_cast<double>(i + 1) / n) / epochs, "sgd");
-    }
   }
-  flushRegularisation();
+  if (sparse) flushRegularisation();
   refreshQueryWeights();
 }
 
@@ -308,18 +419,18 @@ double HilbertMap<D>::objective(const LabelledPoints<D>& data) const {
 
 template <int D>
 double HilbertMap<D>::logit(const Point& x) const {
-  return features_->dot(queryWeights_, x, nullptr);
+  return features_->dot(query(), x, nullptr);
 }
 
 template <int D>
 double HilbertMap<D>::occupancy(const Point& x) const {
-  return sigmoid(features_->dot(queryWeights_, x, nullptr));  // Eq. (2)
+  return sigmoid(features_->dot(query(), x, nullptr));  // Eq. (2)
 }
 
 template <int D>
 double HilbertMap<D>::occupancy(const Point& x, Point& gradient) const {
   Point dz;
-  const double p = sigmoid(features_->dot(queryWeights_, x, &dz));
+  const double p = sigmoid(features_->dot(query(), x, &dz));
   gradient = (p * (1.0 - p)) * dz;  // Eq. (13)
   return p;
 }
@@ -331,10 +442,16 @@ void HilbertMap<D>::setWeights(const Eigen::VectorXd& w) {
                           " weights for " + std::to_string(features_->size()) + " features");
   if (!w.allFinite()) throw InvalidArgument("HilbertMap::setWeights: non-finite weights");
   weights_ = w;
-  std::fill(lastLogShrink_.begin(), lastLogShrink_.end(), logShrink_);
+  logScale_ = 0;
   std::fill(l1Received_.begin(), l1Received_.end(), 0.0);
   l1Total_ = 0;
   refreshQueryWeights();
+}
+
+template <int D>
+std::size_t HilbertMap<D>::memoryBytes() const {
+  return static_cast<std::size_t>(weights_.size() + queryWeights_.size()) * sizeof(double) +
+         l1Received_.capacity() * sizeof(double) + features_->memoryBytes();
 }
 
 template class HilbertMap<2>;

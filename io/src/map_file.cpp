@@ -1,26 +1,34 @@
 /// \file map_file.cpp
 /// \brief The Hilbert map file (.hmap).
 ///
-/// Version 1 layout (little-endian; f64 = IEEE-754 binary64, bit-exact):
+/// Version 2 layout (little-endian; f64 = IEEE-754 binary64, bit-exact):
 ///   header   magic "SFGMPMAP" | u32 version | u32 dimension D | u32 feature kind | u32 0
 ///   options  i32 features | f64 gamma, spacing, cutoff | i32 components | i32 centres |
 ///            f64 margin, l2, l1, learningRate, decaySteps, decayPower | i32 epochs | u64 seed
+///            (HilbertMapOptions::threads is not stored: it does not change the map)
 ///   bounds   D x f64 lo | D x f64 hi
 ///   training i64 steps
-///   features sparse:  D x f64 origin | D x i32 counts | f64 spacing, gamma, cutoff
+///   features sparse:  D x f64 origin | f64 spacing, gamma, cutoff | u32 block edge E (8) |
+///                     u64 B | B x D i32 block coordinates, in slot order
 ///            fourier: f64 gamma | u64 M | M x D f64 omega (row by row) | M x f64 phase
 ///            nystrom: f64 gamma | u64 M | M x D f64 centres (row by row); the normalisation
 ///                     K_mm^{-1/2} is recomputed from them (deterministic)
-///   weights  u64 M | M x f64 w
+///   weights  u64 M | M x f64 w (sparse: M = B E^D, block by block as SparseFeatures orders them)
 ///   trailer  u64 FNV-1a 64 of every byte before it
-/// Every count is checked against the bytes left before anything is allocated; the checksum is
-/// checked before the body is parsed, and the body must end exactly at the trailer.
+/// Version 1 differs only in the sparse features, a dense grid: D x f64 origin | D x i32 node
+/// counts | f64 spacing, gamma, cutoff, with one weight per node (node i_0 + n_0 (i_1 + n_1 i_2)).
+/// It loads into blocks holding the grid's non-zero weights (the same field: the other weights
+/// are zero). Every count is checked against the bytes left, and the memory the map will take
+/// against the memory budget, before anything is allocated; the checksum is checked before the
+/// body is parsed, and the body must end exactly at the trailer.
 
 #include "sfgmp/io/map_file.hpp"
 
 #include "binary.hpp"
 #include "sfgmp/io/atomic_file.hpp"
+#include "sfgmp/memory_budget.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
@@ -29,10 +37,10 @@ namespace sfgmp::io {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'F', 'G', 'M', 'P', 'M', 'A', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 constexpr std::size_t kHeaderBytes = 24;
 constexpr std::size_t kChecksumBytes = 8;
-constexpr std::uint64_t kMaxSparse = 100'000'000;  // weights of a sparse grid
+constexpr std::uint64_t kMaxSparse = 100'000'000;  // weights of a version-1 dense grid
 constexpr std::uint64_t kMaxDense = 1u << 24;      // Fourier components
 constexpr std::uint64_t kMaxNystrom = 1u << 15;    // Nystrom centres (K_mm is M x M)
 
@@ -97,7 +105,8 @@ template <int D>
 std::string encode(const HilbertMap<D>& map) {
   const FeatureMap<D>& features = map.features();
   detail::ByteWriter w;
-  w.reserve(512 + static_cast<std::size_t>(features.size()) * (8 * D + 16));
+  w.reserve(512 + static_cast<std::size_t>(features.size()) * 8 +
+            (features.kind() == FeatureKind::Sparse ? 0 : static_cast<std::size_t>(features.size()) * 8 * (D + 1)));
   w.raw(kMagic, sizeof kMagic);
   w.u32(kVersion);
   w.u32(static_cast<std::uint32_t>(D));
@@ -112,10 +121,13 @@ std::string encode(const HilbertMap<D>& map) {
     case FeatureKind::Sparse: {
       const auto& f = dynamic_cast<const SparseFeatures<D>&>(features);
       for (int d = 0; d < D; ++d) w.f64(f.origin()[d]);
-      for (int d = 0; d < D; ++d) w.i32(f.counts()[d]);
       w.f64(f.spacing());
       w.f64(f.gamma());
       w.f64(f.cutoff());
+      w.u32(SparseFeatures<D>::kBlockEdge);
+      w.u64(f.blocks().size());
+      for (const auto& b : f.blocks())
+        for (int d = 0; d < D; ++d) w.i32(b[d]);
       break;
     }
     case FeatureKind::Fourier: {
@@ -142,8 +154,102 @@ std::string encode(const HilbertMap<D>& map) {
   return std::move(w.bytes());
 }
 
+double bytesPerFeature(const HilbertMapOptions& o) { return o.l1 > 0 ? 16.0 : 8.0; }
+
+// Version 2 sparse features: the lattice and its blocks.
 template <int D>
-std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kind) {
+std::unique_ptr<SparseFeatures<D>> readBlocks(detail::ByteReader& r, double bytesPerFeature) {
+  Vec<D> origin;
+  for (int d = 0; d < D; ++d) origin[d] = r.finite("sparse lattice origin");
+  const double spacing = r.finite("sparse spacing");
+  const double gamma = r.finite("sparse gamma");
+  const double cutoff = r.finite("sparse cutoff");
+  const std::uint32_t edge = r.u32("sparse block edge");
+  if (edge != SparseFeatures<D>::kBlockEdge)
+    r.fail("sparse blocks of edge " + std::to_string(edge) + " (this build stores " +
+           std::to_string(SparseFeatures<D>::kBlockEdge) + ")");
+  // Each block is followed (later) by its kBlockSize weights: count both against the file.
+  const std::uint64_t nBlocks = r.count("sparse block count",
+                                        D * 4 + SparseFeatures<D>::kBlockSize * 8, UINT32_MAX);
+  checkMemory(static_cast<double>(nBlocks) * SparseFeatures<D>::kBlockSize, bytesPerFeature,
+              r.name() + ": sparse feature blocks");
+  std::vector<typename SparseFeatures<D>::Block> blocks(static_cast<std::size_t>(nBlocks));
+  for (auto& b : blocks)
+    for (int d = 0; d < D; ++d) b[d] = r.i32("sparse block coordinate");
+  auto f = std::make_unique<SparseFeatures<D>>(origin, spacing, gamma, cutoff);
+  f->addBlocks(blocks, bytesPerFeature, r.name() + ": sparse feature blocks");
+  return f;
+}
+
+// Version 1 sparse features, a dense grid of counts[0] x ... nodes: reads its weights too (they
+// follow the features) and returns them in `weights`, re-indexed into the blocks that hold the
+// grid's non-zero weights.
+template <int D>
+std::unique_ptr<SparseFeatures<D>> readDenseGrid(detail::ByteReader& r, Eigen::VectorXd& weights) {
+  Vec<D> origin;
+  Eigen::Matrix<int, D, 1> counts;
+  for (int d = 0; d < D; ++d) origin[d] = r.finite("sparse grid origin");
+  std::uint64_t total = 1;
+  for (int d = 0; d < D; ++d) {
+    counts[d] = r.i32("sparse grid node count");
+    if (counts[d] <= 0)
+      r.fail("sparse grid node count " + std::to_string(counts[d]) + " is not positive");
+    total *= static_cast<std::uint64_t>(counts[d]);
+    if (total > kMaxSparse)
+      r.fail("sparse grid of more than " + std::to_string(kMaxSparse) + " nodes (corrupt file?)");
+  }
+  const double spacing = r.finite("sparse spacing");
+  const double gamma = r.finite("sparse gamma");
+  const double cutoff = r.finite("sparse cutoff");
+  if (total > r.remaining() / 8)
+    r.fail("sparse grid of " + std::to_string(total) +
+           " nodes needs more weights than the file holds");
+  const std::uint64_t m = r.count("weight count", 8, kMaxSparse);
+  if (m != total) r.fail(std::to_string(m) + " weights for " + std::to_string(total) + " features");
+  checkMemory(static_cast<double>(total), 8.0, r.name() + ": version-1 sparse grid");
+  std::vector<double> grid(static_cast<std::size_t>(total));
+  for (double& w : grid) w = r.finite("weight");
+  using Block = typename SparseFeatures<D>::Block;
+  constexpr int kEdge = SparseFeatures<D>::kBlockEdge;
+  auto nodeOf = [&](std::uint64_t j) {
+    Eigen::Matrix<int, D, 1> n;
+    for (int d = 0; d < D; ++d) {
+      n[d] = static_cast<int>(j % static_cast<std::uint64_t>(counts[d]));
+      j /= static_cast<std::uint64_t>(counts[d]);
+    }
+    return n;
+  };
+  BlockIndex<D> seen;
+  std::vector<std::uint64_t> keys;
+  for (std::uint64_t j = 0; j < total; ++j) {
+    if (grid[static_cast<std::size_t>(j)] == 0.0) continue;
+    const Block b = nodeOf(j) / kEdge;  // nodes are >= 0
+    const std::uint64_t key = BlockIndex<D>::pack(b);
+    if (seen.insert(key, 0)) keys.push_back(key);
+  }
+  std::sort(keys.begin(), keys.end(), [](std::uint64_t a, std::uint64_t b) {
+    return BlockIndex<D>::morton(a) < BlockIndex<D>::morton(b);
+  });
+  std::vector<Block> blocks;
+  for (std::uint64_t k : keys) blocks.push_back(BlockIndex<D>::unpack(k));
+  auto f = std::make_unique<SparseFeatures<D>>(origin, spacing, gamma, cutoff);
+  f->addBlocks(blocks, 8.0, r.name() + ": sparse feature blocks");
+  weights = Eigen::VectorXd::Zero(f->size());
+  for (std::uint64_t j = 0; j < total; ++j) {
+    const double w = grid[static_cast<std::size_t>(j)];
+    if (w == 0.0) continue;
+    const Eigen::Matrix<int, D, 1> n = nodeOf(j);
+    const Block b = n / kEdge;
+    int local = 0;
+    for (int d = D - 1; d >= 0; --d) local = local * kEdge + (n[d] - kEdge * b[d]);
+    weights[f->slot(b) * SparseFeatures<D>::kBlockSize + local] = w;
+  }
+  return f;
+}
+
+template <int D>
+std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kind,
+                                          std::uint32_t version) {
   const HilbertMapOptions options = readOptions(r);
   if (options.features != kind)
     r.fail("the options say " + toString(options.features) + " features but the file holds " +
@@ -157,29 +263,13 @@ std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kin
 
   std::unique_ptr<FeatureMap<D>> features;
   std::uint64_t expectedWeights = 0;
+  Eigen::VectorXd denseWeights;  // a version-1 grid's weights, read with its features
   switch (kind) {
     case FeatureKind::Sparse: {
-      Vec<D> origin;
-      Eigen::Matrix<int, D, 1> counts;
-      for (int d = 0; d < D; ++d) origin[d] = r.finite("sparse grid origin");
-      std::uint64_t total = 1;
-      for (int d = 0; d < D; ++d) {
-        counts[d] = r.i32("sparse grid node count");
-        if (counts[d] <= 0)
-          r.fail("sparse grid node count " + std::to_string(counts[d]) + " is not positive");
-        total *= static_cast<std::uint64_t>(counts[d]);
-        if (total > kMaxSparse)
-          r.fail("sparse grid of more than " + std::to_string(kMaxSparse) +
-                 " nodes (corrupt file?)");
-      }
-      const double spacing = r.finite("sparse spacing");
-      const double gamma = r.finite("sparse gamma");
-      const double cutoff = r.finite("sparse cutoff");
-      if (total > r.remaining() / 8)
-        r.fail("sparse grid of " + std::to_string(total) +
-               " nodes needs more weights than the file holds");
-      features = std::make_unique<SparseFeatures<D>>(origin, counts, spacing, gamma, cutoff);
-      expectedWeights = total;
+      auto sparse = version == 1 ? readDenseGrid<D>(r, denseWeights)
+                                 : readBlocks<D>(r, bytesPerFeature(options));
+      expectedWeights = static_cast<std::uint64_t>(sparse->size());
+      features = std::move(sparse);
       break;
     }
     case FeatureKind::Fourier: {
@@ -205,11 +295,16 @@ std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kin
   }
   if (static_cast<std::uint64_t>(features->size()) != expectedWeights)
     r.fail("feature map size " + std::to_string(features->size()) + " disagrees with the file");
-  const std::uint64_t m = r.count("weight count", 8, kMaxSparse);
-  if (m != expectedWeights)
-    r.fail(std::to_string(m) + " weights for " + std::to_string(expectedWeights) + " features");
-  Eigen::VectorXd weights(static_cast<Eigen::Index>(m));
-  for (Eigen::Index i = 0; i < weights.size(); ++i) weights[i] = r.finite("weight");
+  Eigen::VectorXd weights;
+  if (kind == FeatureKind::Sparse && version == 1) {
+    weights = std::move(denseWeights);
+  } else {
+    const std::uint64_t m = r.count("weight count", 8, INT32_MAX);
+    if (m != expectedWeights)
+      r.fail(std::to_string(m) + " weights for " + std::to_string(expectedWeights) + " features");
+    weights.resize(static_cast<Eigen::Index>(m));
+    for (Eigen::Index i = 0; i < weights.size(); ++i) weights[i] = r.finite("weight");
+  }
   if (r.remaining() != 0)
     r.fail(std::to_string(r.remaining()) + " unexpected bytes after the weights");
 
@@ -242,7 +337,7 @@ MapFile loadMap(const std::string& path) {
   const std::uint32_t version = head.u32("version");
   if (version == 0 || version > kVersion)
     head.fail("map format version " + std::to_string(version) +
-              " is not supported (this build reads version " + std::to_string(kVersion) +
+              " is not supported (this build reads versions 1 to " + std::to_string(kVersion) +
               "; the file may come from a newer sfgmp)");
   const std::uint32_t dimension = head.u32("dimension");
   const std::uint32_t kind = head.u32("feature kind");
@@ -261,9 +356,11 @@ MapFile loadMap(const std::string& path) {
   file.dimension = static_cast<int>(dimension);
   try {
     if (dimension == 2)
-      file.map2 = decodeBody<2>(r, static_cast<FeatureKind>(kind));
+      file.map2 = decodeBody<2>(r, static_cast<FeatureKind>(kind), version);
     else
-      file.map3 = decodeBody<3>(r, static_cast<FeatureKind>(kind));
+      file.map3 = decodeBody<3>(r, static_cast<FeatureKind>(kind), version);
+  } catch (const ResourceLimit&) {
+    throw;  // the map is valid but larger than the budget: say so, not "corrupt"
   } catch (const InvalidArgument& e) {
     // Stored parameters the core rejects: the file is corrupt (or from an incompatible build).
     throw std::runtime_error(path + ": invalid map contents: " + e.what());

@@ -171,15 +171,16 @@ gradient : numpy.ndarray, shape (N, D)
 
   using Sparse = SparseFeatures<D>;
   const std::string sparseName = dimName("SparseFeatures", D);
-  py::class_<Sparse, Base>(m, sparseName.c_str(), R"doc(RBF features centred on a regular grid, truncated below `cutoff`.
+  py::class_<Sparse, Base>(m, sparseName.c_str(), R"doc(RBF features centred on a regular lattice, truncated below `cutoff`, stored in blocks.
 
 phi_j(x) = max(0, exp(-gamma ||x - c_j||^2) - cutoff) / (1 - cutoff), so a query touches only
-the features within r_c = sqrt(ln(1 / cutoff) / gamma) of it.
+the features within r_c = sqrt(ln(1 / cutoff) / gamma) of it. Features exist only in the blocks of
+block_edge^D nodes allocated so far (where data have been): elsewhere phi(x) = 0.
 
 Parameters
 ----------
 bounds : BoxND or (lo, hi)
-    Region the grid covers (m).
+    Region whose nodes are allocated (a dense grid over the box; node 0 at its lower corner), m.
 spacing : float
     Node spacing (m).
 gamma : float
@@ -192,26 +193,40 @@ cutoff : float, default 1e-3
            }),
            py::arg("bounds"), py::arg("spacing"), py::arg("gamma"), py::arg("cutoff") = 1e-3)
       .def_static(
-          "from_grid",
-          [](ArrayLike origin, ArrayLike counts, double spacing, double gamma, double cutoff) {
-            const Vec<D> o = toPoint<D>(origin, "origin");
-            const Eigen::VectorXi c = toIntVector(counts, "counts", D);
-            return Sparse(o, Eigen::Matrix<int, D, 1>(c), spacing, gamma, cutoff);
+          "lattice",
+          [](ArrayLike origin, double spacing, double gamma, double cutoff) {
+            return Sparse(toPoint<D>(origin, "origin"), spacing, gamma, cutoff);
           },
-          py::arg("origin"), py::arg("counts"), py::arg("spacing"), py::arg("gamma"),
-          py::arg("cutoff") = 1e-3,
-          "The grid with node 0 at `origin` and `counts` nodes along each axis (as stored in a "
-          "map file).")
-      .def_property_readonly("origin", [](const Sparse& f) { return toNumpy<D>(f.origin()); },
-                             "Position of grid node 0 (m).")
+          py::arg("origin"), py::arg("spacing"), py::arg("gamma"), py::arg("cutoff") = 1e-3,
+          "The lattice with node 0 at `origin` and no block allocated yet (see allocate).")
+      .def(
+          "allocate",
+          [](Sparse& f, ArrayLike points) {
+            PointsIn<D> in(points, "points", /*allowSingle=*/true);
+            PointSet<D> copy = in.copy();
+            py::gil_scoped_release release;
+            return f.allocate(copy);
+          },
+          py::arg("points"),
+          "Allocates the blocks the supports of `points` (N, D) reach; returns how many were "
+          "added. Raises ValueError when the memory budget would be exceeded.")
       .def_property_readonly(
-          "counts",
+          "blocks",
           [](const Sparse& f) {
-            py::array_t<std::int64_t> out(D);
-            for (int i = 0; i < D; ++i) out.mutable_data()[i] = f.counts()[i];
+            py::array_t<std::int64_t> out({static_cast<py::ssize_t>(f.blocks().size()),
+                                           static_cast<py::ssize_t>(D)});
+            auto v = out.mutable_unchecked<2>();
+            for (std::size_t b = 0; b < f.blocks().size(); ++b)
+              for (int i = 0; i < D; ++i)
+                v(static_cast<py::ssize_t>(b), i) = f.blocks()[b][i];
             return out;
           },
-          "Number of nodes along each axis.")
+          "Integer coordinates of the allocated blocks (B, D), in storage order; block b holds "
+          "features b * block_edge^D ... (b + 1) * block_edge^D - 1.")
+      .def_property_readonly_static(
+          "block_edge", [](py::object) { return Sparse::kBlockEdge; }, "Nodes per block and axis.")
+      .def_property_readonly("origin", [](const Sparse& f) { return toNumpy<D>(f.origin()); },
+                             "Position of lattice node 0 (m).")
       .def_property_readonly("spacing", &Sparse::spacing, "Node spacing (m).")
       .def_property_readonly("cutoff", &Sparse::cutoff,
                              "Relative kernel value below which a feature is zero.")

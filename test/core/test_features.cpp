@@ -1,6 +1,7 @@
 // Every feature map's values against the kernel it approximates, and every Jacobian against
 // central finite differences, in 2D and 3D.
 #include "sfgmp/features.hpp"
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
 #include <gtest/gtest.h>
@@ -139,19 +140,75 @@ TEST(Features, SparseCentreIndexing3D) {
   b.lo << 0, 0, 0;
   b.hi << 1, 0.5, 0.3;
   SparseFeatures<3> f(b, 0.1, 100.0, 1e-2);
-  EXPECT_EQ(f.counts()[0], 11);
-  EXPECT_EQ(f.counts()[1], 6);
-  EXPECT_EQ(f.counts()[2], 4);
-  // The feature with the largest value at a node is that node.
-  const Vec<3> node = f.centre(123);
-  FeatureRow<3> row;
-  f.evaluate(node, row, false);
-  int best = 0;
-  for (int k = 1; k < row.size; ++k)
-    if (row.value[k] > row.value[best]) best = k;
-  EXPECT_EQ(row.index[best], 123);
-  EXPECT_NEAR(row.value[best], 1.0, 1e-12);
+  // Nodes 0..10 x 0..5 x 0..3 cover the box: two blocks of 8 along x, one along y and z.
+  ASSERT_EQ(f.blocks().size(), 2u);
+  EXPECT_EQ(f.size(), 2 * SparseFeatures<3>::kBlockSize);
+  EXPECT_GE(f.slot(SparseFeatures<3>::Block(1, 0, 0)), 0);
+  EXPECT_EQ(f.slot(SparseFeatures<3>::Block(0, 1, 0)), -1);
+  // Every feature index names its node, and the feature largest at a node is that node's.
+  for (int j : {0, 123, 511, 512, 700, 1023}) {
+    const Vec<3> node = f.centre(j);
+    EXPECT_EQ(f.nearestNode(node), f.node(j));
+    FeatureRow<3> row;
+    f.evaluate(node, row, false);
+    int best = 0;
+    for (int k = 1; k < row.size; ++k)
+      if (row.value[k] > row.value[best]) best = k;
+    EXPECT_EQ(row.index[best], j);
+    EXPECT_NEAR(row.value[best], 1.0, 1e-12);
+  }
 }
+
+template <int D>
+void checkUnallocatedSpaceHasNoFeatures() {
+  // A lattice with blocks only around a few points: evaluate() and dot() agree with the explicit
+  // truncated kernel over the allocated nodes, and far away nothing is active.
+  Rng rng(D);
+  PointSet<D> pts(5, D);
+  for (int i = 0; i < pts.rows(); ++i)
+    for (int d = 0; d < D; ++d) pts(i, d) = rng.uniform(-3, 3);
+  SparseFeatures<D> f(Vec<D>::Constant(-0.05), 0.1, 60.0, 1e-3);
+  EXPECT_EQ(f.size(), 0);
+  FeatureRow<D> row;
+  f.evaluate(Vec<D>(pts.row(0).transpose()), row, true);
+  EXPECT_EQ(row.size, 0);
+  const Eigen::Index added = f.allocate(pts);
+  EXPECT_GT(added, 0);
+  EXPECT_EQ(f.allocate(pts), 0);  // idempotent
+  EXPECT_LE(static_cast<Eigen::Index>(f.blocks().size()), 5 * (1 << D));
+  Eigen::VectorXd w(f.size());
+  for (int j = 0; j < w.size(); ++j) w[j] = rng.normal();
+  for (int t = 0; t < 40; ++t) {
+    // Near the points (complete supports) and half-way out (partial or empty supports).
+    Vec<D> x = pts.row(t % pts.rows()).transpose();
+    for (int d = 0; d < D; ++d) x[d] += rng.uniform(-0.3, 0.3) * (t < 20 ? 1.0 : 3.0);
+    double z = 0;
+    Vec<D> g = Vec<D>::Zero();
+    for (int j = 0; j < f.size(); ++j) {
+      const Vec<D> c = f.centre(j);
+      const double k = kernel<D>(x, c, 60.0);
+      if (k <= 1e-3) continue;
+      z += w[j] * (k - 1e-3) / (1 - 1e-3);
+      g += w[j] * (-2.0 * 60.0 * (x - c) * k / (1 - 1e-3));
+    }
+    Vec<D> grad;
+    EXPECT_NEAR(f.dot(w, x, &grad), z, 1e-12 * (1 + std::abs(z)));
+    EXPECT_LT((grad - g).norm(), 1e-10 * (1 + g.norm()));
+    f.evaluate(x, row, false);
+    double zRow = 0;
+    for (int k = 0; k < row.size; ++k) zRow += w[row.index[k]] * row.value[k];
+    EXPECT_NEAR(zRow, z, 1e-12 * (1 + std::abs(z)));
+  }
+  Vec<D> far = Vec<D>::Constant(50.0), grad;
+  EXPECT_EQ(f.dot(w, far, &grad), 0.0);
+  EXPECT_EQ(grad, Vec<D>::Zero());
+  EXPECT_EQ(f.dot(w, Vec<D>::Constant(1e300), &grad), 0.0);
+  EXPECT_EQ(f.dot(w, Vec<D>::Constant(std::nan("")), &grad), 0.0);
+  EXPECT_THROW(f.allocate(PointSet<D>::Constant(1, D, 1e12)), InvalidArgument);
+}
+
+TEST(Features, SparseBlocksExistOnlyWhereAllocated2D) { checkUnallocatedSpaceHasNoFeatures<2>(); }
+TEST(Features, SparseBlocksExistOnlyWhereAllocated3D) { checkUnallocatedSpaceHasNoFeatures<3>(); }
 
 TEST(Features, InvalidParametersThrowNamingThem) {
   Box<2> b;
@@ -167,6 +224,12 @@ TEST(Features, InvalidParametersThrowNamingThem) {
     EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos);
   }
   EXPECT_THROW(featureKindFromString("wavelet"), InvalidArgument);
+  {  // a dense grid over a box that does not fit the memory budget fails before allocating
+    ScopedMemoryBudget budget(1 << 20);
+    Box<3> big;
+    big.hi << 100, 100, 10;
+    EXPECT_THROW(SparseFeatures<3>(big, 0.1, 60, 1e-3), ResourceLimit);
+  }
   EXPECT_EQ(featureKindFromString("nystrom"), FeatureKind::Nystrom);
 }
 

@@ -2,7 +2,10 @@
 // on a world with known geometry.
 #include "sfgmp/classification_metrics.hpp"
 #include "sfgmp/hilbert_map.hpp"
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
+
+#include <numeric>
 
 #include <gtest/gtest.h>
 
@@ -182,6 +185,220 @@ TEST(HilbertMap, LazyL2MatchesNaiveSgd) {
   }
   EXPECT_EQ(map.steps(), steps);
   EXPECT_LT((map.weights() - w).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// The serial SGD the documentation describes, written out plainly: each epoch shuffles with
+// Rng(seed ^ mixSeed(steps + 0x5eed)), visits SgdSchedule's order, and at every step shrinks
+// every weight by 1 - eta l2.
+Eigen::VectorXd naiveSerialSgd(const LabelledPoints<2>& data, const SparseFeatures<2>& features,
+                               const HilbertMapOptions& o) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(features.size());
+  const auto n = static_cast<std::size_t>(data.size());
+  SgdSchedule<2> schedule(features, data.points);
+  FeatureRow<2> row;
+  std::int64_t steps = 0;
+  for (int e = 0; e < o.epochs; ++e) {
+    std::vector<std::uint32_t> perm(n);
+    std::iota(perm.begin(), perm.end(), 0u);
+    Rng rng(o.seed ^ mixSeed(static_cast<std::uint64_t>(steps) + 0x5eedULL));
+    shuffle(perm.begin(), perm.end(), rng);
+    auto eta = [&](std::size_t t) {
+      return o.learningRate / std::pow(1.0 + static_cast<double>(steps + static_cast<std::int64_t>(t)) / o.decaySteps, o.decayPower);
+    };
+    schedule.build(perm, SgdSchedule<2>::roundEnds(n, [&](std::size_t t) {
+      return std::log1p(-eta(t) * o.l2);
+    }));
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::uint32_t p = schedule.order()[t];
+      features.evaluate(Vec<2>(data.points.row(p).transpose()), row, false);
+      double z = 0;
+      for (int k = 0; k < row.size; ++k) z += w[row.index[k]] * row.value[k];
+      const double g = 1.0 / (1.0 + std::exp(-z)) - data.labels[p];
+      for (int k = 0; k < row.size; ++k) w[row.index[k]] -= eta(t) * g * row.value[k];
+      w *= 1.0 - eta(t) * o.l2;
+    }
+    steps += static_cast<std::int64_t>(n);
+  }
+  return w;
+}
+
+TEST(HilbertMap, ParallelSgdIsTheSerialSgdOverItsScheduleOnAnyNumberOfThreads) {
+  const auto data = roomData(60, 12);  // enough steps for phases to run on several threads
+  HilbertMapOptions o;
+  o.l2 = 1e-3;
+  o.decaySteps = 5e3;
+  o.seed = 3;
+  const auto features = HilbertMap<2>::makeFeatures(data.points, o);
+  const Eigen::VectorXd oracle =
+      naiveSerialSgd(data, dynamic_cast<const SparseFeatures<2>&>(*features), o);
+  const double scale = oracle.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.1);
+  std::vector<Eigen::VectorXd> weights;
+  for (int threads : {1, 2, 2, 3}) {
+    o.threads = threads;
+    const auto map = HilbertMap<2>::fit(data, o);
+    ASSERT_EQ(map.weights().size(), oracle.size());
+    EXPECT_LT((map.weights() - oracle).cwiseAbs().maxCoeff(), 1e-12 * scale) << threads;
+    weights.push_back(map.weights());
+  }
+  for (std::size_t i = 1; i < weights.size(); ++i) EXPECT_EQ(weights[i], weights[0]) << i;
+}
+
+TEST(HilbertMap, ParallelSgdWithL1IsDeterministicAcrossThreadCounts) {
+  const auto data = roomData(40, 13);
+  HilbertMapOptions o;
+  o.l1 = 1e-5;
+  o.seed = 4;
+  o.threads = 1;
+  const auto one = HilbertMap<2>::fit(data, o);
+  o.threads = 2;
+  const auto two = HilbertMap<2>::fit(data, o);
+  const auto again = HilbertMap<2>::fit(data, o);
+  EXPECT_EQ(one.weights(), two.weights());
+  EXPECT_EQ(two.weights(), again.weights());
+}
+
+TEST(SgdSchedule, PhasesAreDisjointInFeaturesAndTheOrderIsAPermutation) {
+  const auto data = roomData(20, 14);
+  HilbertMapOptions o;
+  const auto features = HilbertMap<2>::makeFeatures(data.points, o);
+  const auto& f = dynamic_cast<const SparseFeatures<2>&>(*features);
+  SgdSchedule<2> schedule(f, data.points);
+  const auto n = static_cast<std::size_t>(data.size());
+  std::vector<std::uint32_t> perm(n);
+  std::iota(perm.begin(), perm.end(), 0u);
+  Rng rng(1);
+  shuffle(perm.begin(), perm.end(), rng);
+  const auto ends = SgdSchedule<2>::roundEnds(n, {});
+  schedule.build(perm, ends);
+  std::vector<std::uint32_t> sorted = schedule.order();
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i);
+  // Within a phase, the features each group touches are touched by no other group; within a
+  // group the permutation order is kept; a round holds exactly its permutation segment.
+  std::vector<std::uint32_t> position(n);
+  for (std::size_t t = 0; t < n; ++t) position[perm[t]] = static_cast<std::uint32_t>(t);
+  const auto& gs = schedule.groupStart();
+  const auto& ps = schedule.phaseStart();
+  ASSERT_EQ(ps.size(), ends.size() * SgdSchedule<2>::kColours + 1);
+  FeatureRow<2> row;
+  std::size_t multiGroupPhases = 0;
+  for (std::size_t p = 0; p + 1 < ps.size(); ++p) {
+    std::vector<int> owner(static_cast<std::size_t>(f.size()), -1);
+    const std::size_t round = p / SgdSchedule<2>::kColours;
+    const std::size_t lo = round == 0 ? 0 : ends[round - 1], hi = ends[round];
+    multiGroupPhases += ps[p + 1] - ps[p] > 1;
+    for (std::size_t g = ps[p]; g < ps[p + 1]; ++g)
+      for (std::size_t t = gs[g]; t < gs[g + 1]; ++t) {
+        const std::uint32_t i = schedule.order()[t];
+        ASSERT_GE(position[i], lo);
+        ASSERT_LT(position[i], hi);
+        if (t > gs[g]) {
+          ASSERT_LT(position[schedule.order()[t - 1]], position[i]);
+        }
+        f.evaluate(Vec<2>(data.points.row(i).transpose()), row, false);
+        for (int k = 0; k < row.size; ++k) {
+          int& o2 = owner[static_cast<std::size_t>(row.index[k])];
+          ASSERT_TRUE(o2 == -1 || o2 == static_cast<int>(g)) << "phase " << p;
+          o2 = static_cast<int>(g);
+        }
+      }
+  }
+  EXPECT_GT(multiGroupPhases, 4u);
+}
+
+TEST(HilbertMap, HashedStorageMatchesTheDenseGridAndLeavesUnobservedSpaceAtThePrior) {
+  // The dense grid: every block over the data's bounding box plus the margin, on the same
+  // lattice. The hashed map allocates only where the data reach.
+  auto data = roomData(30, 15);
+  std::vector<bool> keep(static_cast<std::size_t>(data.size()));
+  for (Eigen::Index i = 0; i < data.size(); ++i)  // leave the room's north-east quarter unseen
+    keep[static_cast<std::size_t>(i)] = !(data.points(i, 0) > 4.5 && data.points(i, 1) > 4.5);
+  data = data.select(keep);
+  HilbertMapOptions o;
+  o.seed = 5;
+  const auto hashed = HilbertMap<2>::fit(data, o);
+  Box<2> box = data.bounds();
+  box.lo.array() -= o.margin;
+  box.hi.array() += o.margin;
+  HilbertMap<2> dense(std::make_unique<SparseFeatures<2>>(box, o.spacing, o.gamma, o.cutoff), o,
+                      box);
+  const int denseSize = dense.features().size();
+  dense.train(data, o.epochs);
+  EXPECT_EQ(dense.features().size(), denseSize);  // the box already held every block
+  EXPECT_LT(hashed.features().size(), denseSize);
+  EXPECT_LT(hashed.memoryBytes(), dense.memoryBytes());
+  Rng rng(16);
+  int unobserved = 0;
+  for (int t = 0; t < 2000; ++t) {
+    const Vec<2> x(rng.uniform(box.lo[0], box.hi[0]), rng.uniform(box.lo[1], box.hi[1]));
+    Vec<2> gh, gd;
+    const double ph = hashed.occupancy(x, gh), pd = dense.occupancy(x, gd);
+    EXPECT_NEAR(ph, pd, 1e-14);
+    EXPECT_LT((gh - gd).norm(), 1e-12 * (1 + gd.norm()));
+    // Farther than the support radius plus a block from every observation: exactly the prior.
+    const double nearest = (data.points.rowwise() - x.transpose()).rowwise().norm().minCoeff();
+    const auto& sf = dynamic_cast<const SparseFeatures<2>&>(hashed.features());
+    if (nearest > sf.radius() + SparseFeatures<2>::kBlockEdge * o.spacing * std::sqrt(2.0)) {
+      ++unobserved;
+      EXPECT_EQ(ph, 0.5);
+      EXPECT_EQ(gh, Vec<2>::Zero());
+      EXPECT_EQ(pd, 0.5);
+    }
+  }
+  EXPECT_GT(unobserved, 50);
+}
+
+TEST(HilbertMap, StreamingAllocatesBlocksAndKeepsTrainedWeights) {
+  const auto data = roomData(6, 17);
+  LabelledPoints<2> west, east;
+  std::vector<bool> inWest(static_cast<std::size_t>(data.size()));
+  for (Eigen::Index i = 0; i < data.size(); ++i) inWest[static_cast<std::size_t>(i)] = data.points(i, 0) < 3.0;
+  west = data.select(inWest);
+  for (auto&& b : inWest) b = !b;
+  east = data.select(inWest);
+  HilbertMapOptions o;
+  HilbertMap<2> map(HilbertMap<2>::makeFeatures(west.points, o), o, data.bounds());
+  map.partialFit(west);
+  const int before = map.features().size();
+  const Eigen::VectorXd trained = map.weights();
+  Eigen::Index farthest;
+  east.points.col(0).maxCoeff(&farthest);
+  const Vec<2> probe = east.points.row(farthest).transpose();
+  EXPECT_EQ(map.occupancy(probe), 0.5);
+  map.partialFit(east);
+  EXPECT_GT(map.features().size(), before);
+  EXPECT_NE(map.occupancy(probe), 0.5);
+  // The west's weights kept their indices: far from the east's data they only shrank by the
+  // common L2 factor of the east's steps.
+  const auto& f = dynamic_cast<const SparseFeatures<2>&>(map.features());
+  int far = 0;
+  double factor = 0;
+  for (int j = 0; j < before; ++j) {
+    if (f.centre(j)[0] < 2.0 && trained[j] != 0) {
+      const double r = map.weights()[j] / trained[j];
+      if (far++ == 0) factor = r;
+      EXPECT_NEAR(r, factor, 1e-12);
+    }
+  }
+  EXPECT_GT(far, 100);
+  EXPECT_LT(factor, 1.0);
+  EXPECT_GT(factor, 0.99);
+}
+
+TEST(HilbertMap, MemoryBudgetStopsAFitBeforeItAllocates) {
+  const auto data = roomData(10, 18);
+  HilbertMapOptions o;
+  o.spacing = 0.02;  // 25x the nodes of the default
+  o.gamma = 1500;
+  ScopedMemoryBudget budget(256 << 10);
+  try {
+    HilbertMap<2>::fit(data, o);
+    FAIL() << "expected ResourceLimit";
+  } catch (const ResourceLimit& e) {
+    EXPECT_NE(std::string(e.what()).find("sparse features"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("memory budget"), std::string::npos) << e.what();
+  }
 }
 
 TEST(HilbertMap, L1MakesWeightsSparserAndTrainingLowersTheObjective) {

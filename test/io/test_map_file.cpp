@@ -3,6 +3,7 @@
 /// corrupt, foreign and garbage-size files rejected with a message naming the file.
 
 #include "sfgmp/io/map_file.hpp"
+#include "sfgmp/memory_budget.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -77,7 +78,7 @@ void expectSameMap(const HilbertMap<D>& a, const HilbertMap<D>& b) {
       const auto& fa = dynamic_cast<const SparseFeatures<D>&>(a.features());
       const auto& fb = dynamic_cast<const SparseFeatures<D>&>(b.features());
       EXPECT_EQ(fa.origin(), fb.origin());
-      EXPECT_EQ(fa.counts(), fb.counts());
+      EXPECT_EQ(fa.blocks(), fb.blocks());
       EXPECT_EQ(fa.spacing(), fb.spacing());
       EXPECT_EQ(fa.cutoff(), fb.cutoff());
       break;
@@ -240,6 +241,100 @@ TEST(MapFile, GarbageSizesWithValidChecksumAreRejected) {
   test::fixChecksum(b);
   test::writeBytes(path, b);
   EXPECT_NE(loadError(path).find("features"), std::string::npos) << loadError(path);
+}
+
+// Little-endian bytes, written independently of io's encoder.
+struct Bytes {
+  std::string b;
+  void u32(std::uint32_t v) { for (int i = 0; i < 4; ++i) b += static_cast<char>((v >> (8 * i)) & 0xff); }
+  void u64(std::uint64_t v) { for (int i = 0; i < 8; ++i) b += static_cast<char>((v >> (8 * i)) & 0xff); }
+  void f64(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    u64(bits);
+  }
+};
+
+TEST(MapFile, Version1DenseGridLoadsIntoBlocksWithTheSameField) {
+  // A version-1 sparse map written by hand: a 23 x 17 grid, weights non-zero in one corner.
+  const double spacing = 0.2, gamma = 20.0, cutoff = 1e-3;
+  const int nx = 23, ny = 17;
+  const Vec<2> origin(-1.3, 0.7);
+  std::vector<double> w(nx * ny, 0.0);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  for (int j = 0; j < nx * ny; ++j)
+    if (j % nx < 9 && j / nx < 11) w[static_cast<std::size_t>(j)] = normal(rng);
+  Bytes out;
+  out.b = "SFGMPMAP";
+  out.u32(1);
+  out.u32(2);
+  out.u32(0);
+  out.u32(0);
+  HilbertMapOptions o;
+  o.spacing = spacing;
+  o.gamma = gamma;
+  out.u32(0);  // options: features
+  out.f64(o.gamma);
+  out.f64(o.spacing);
+  out.f64(o.cutoff);
+  out.u32(static_cast<std::uint32_t>(o.components));
+  out.u32(0);
+  for (double v : {o.margin, o.l2, o.l1, o.learningRate, o.decaySteps, o.decayPower}) out.f64(v);
+  out.u32(static_cast<std::uint32_t>(o.epochs));
+  out.u64(o.seed);
+  for (double v : {origin[0], origin[1], origin[0] + nx * spacing, origin[1] + ny * spacing})
+    out.f64(v);
+  out.u64(1234);  // steps
+  out.f64(origin[0]);
+  out.f64(origin[1]);
+  out.u32(nx);
+  out.u32(ny);
+  out.f64(spacing);
+  out.f64(gamma);
+  out.f64(cutoff);
+  out.u64(w.size());
+  for (double v : w) out.f64(v);
+  out.u64(test::fnv1a64(out.b, out.b.size()));
+  test::TempDir dir;
+  const std::string path = dir.file("v1.hmap");
+  test::writeBytes(path, out.b);
+
+  const HilbertMap<2> map = loadMapAs<2>(path);
+  EXPECT_EQ(map.steps(), 1234);
+  const auto& f = dynamic_cast<const SparseFeatures<2>&>(map.features());
+  EXPECT_EQ(f.blocks().size(), 4u);  // nodes 0..8 x 0..10 lie in 2 x 2 blocks
+  std::uniform_real_distribution<double> ux(origin[0] - 0.5, origin[0] + nx * spacing + 0.5),
+      uy(origin[1] - 0.5, origin[1] + ny * spacing + 0.5);
+  for (int k = 0; k < 300; ++k) {
+    const Vec<2> x(ux(rng), uy(rng));
+    double z = 0;  // the dense grid's field, by brute force over its nodes
+    for (int j = 0; j < nx * ny; ++j) {
+      const Vec<2> c = origin + spacing * Vec<2>(j % nx, j / nx);
+      const double kv = std::exp(-gamma * (x - c).squaredNorm());
+      if (kv > cutoff) z += w[static_cast<std::size_t>(j)] * (kv - cutoff) / (1 - cutoff);
+    }
+    EXPECT_NEAR(map.logit(x), z, 1e-12 * (1 + std::abs(z)));
+  }
+  // Saved again, it is a version-2 file with the same field.
+  const std::string again = dir.file("v2.hmap");
+  saveMap(map, again);
+  EXPECT_EQ(static_cast<unsigned char>(test::readBytes(again)[8]), 2);
+  expectSameMap(map, loadMapAs<2>(again));
+}
+
+TEST(MapFile, MapsLargerThanTheMemoryBudgetAreRefusedBeforeLoading) {
+  test::TempDir dir;
+  const std::string path = dir.file("m.hmap");
+  saveMap(fitted<3>(FeatureKind::Sparse), path);
+  ScopedMemoryBudget budget(1024);
+  try {
+    loadMap(path);
+    FAIL() << "loaded past the budget";
+  } catch (const ResourceLimit& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("memory budget"), std::string::npos) << e.what();
+  }
 }
 
 TEST(MapFile, SaveIsAtomicAndNamesThePath) {

@@ -66,7 +66,8 @@ def test_dot_and_query_weights(kind):
 
 def test_sparse_features_are_the_truncated_rbf():
     f = sfgmp.SparseFeatures2D(((0, 0), (2, 2)), 0.5, 3.0, cutoff=1e-2)
-    assert tuple(f.counts) == (5, 5)
+    assert f.blocks.tolist() == [[0, 0]]  # nodes 0..4 on each axis: one block
+    assert f.size == sfgmp.SparseFeatures2D.block_edge ** 2
     np.testing.assert_allclose(f.origin, [0.0, 0.0])
     assert f.spacing == 0.5 and f.cutoff == 1e-2 and f.gamma == 3.0
     assert f.radius == pytest.approx(np.sqrt(np.log(100.0) / 3.0))
@@ -81,6 +82,18 @@ def test_sparse_features_are_the_truncated_rbf():
     assert set(index) == set(np.flatnonzero(inside))
     with pytest.raises(IndexError):
         f.centre(f.size)
+
+
+def test_sparse_features_exist_only_where_allocated():
+    f = sfgmp.SparseFeatures3D.lattice((0.0, 0.0, 0.0), 0.1, 60.0)
+    assert f.size == 0
+    index, values, _ = f.evaluate(np.array([1.0, 2.0, 3.0]))
+    assert len(index) == 0
+    assert f.allocate(np.array([[1.0, 2.0, 3.0]])) > 0
+    assert f.allocate(np.array([[1.0, 2.0, 3.0]])) == 0
+    index, values, _ = f.evaluate(np.array([1.0, 2.0, 3.0]))
+    assert len(index) > 100
+    assert f.blocks.shape[1] == 3 and f.size == len(f.blocks) * 512
 
 
 def test_fourier_features_approximate_the_kernel():

@@ -7,6 +7,7 @@
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/features.hpp"
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/sgd_schedule.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -22,9 +23,14 @@ namespace sfgmp {
 /// minimised by SGD over observations in a seeded random order. Step size at step t (counted over
 /// all observations seen, across epochs and partial fits):
 ///   eta_t = learningRate / (1 + t / decaySteps)^decayPower.
-/// The regularisers are applied lazily to the coordinates a step touches (exactly for L2, by the
-/// cumulative-penalty method of Tsuruoka et al. 2009 for L1), so a sparse step costs O(active
-/// features), not O(M).
+/// The regularisers are applied lazily, so a sparse step costs O(active features), not O(M): L2
+/// exactly, by keeping w = s u with one scale s for all weights (a step shrinks s and updates the
+/// touched coordinates of u), L1 by the cumulative-penalty method of Tsuruoka et al. 2009 on the
+/// coordinates a step touches.
+///
+/// Sparse features train on all cores: each epoch follows the space-partitioned order of
+/// SgdSchedule, whose phases update disjoint weights, so the map is exactly the serial SGD over
+/// that order and the same for any number of threads.
 struct HilbertMapOptions {
   FeatureKind features = FeatureKind::Sparse;  ///< kernel approximation
   double gamma = 60.0;            ///< RBF kernel exp(-gamma ||x - x'||^2) (1/m^2)
@@ -40,6 +46,8 @@ struct HilbertMapOptions {
   double decayPower = 1.0;        ///< exponent of the step-size decay
   int epochs = 2;                 ///< passes over the data in fit()
   std::uint64_t seed = 0;         ///< seeds the features and the order of SGD steps
+  int threads = 0;                ///< sparse: training threads, 0 = all cores (the result does
+                                  ///< not depend on it; not stored in map files)
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
@@ -54,6 +62,16 @@ struct HilbertMapOptions {
 using ProgressCallback = std::function<void(double, const char*)>;
 
 /// \brief A continuous occupancy map p(x) = sigma(w^T phi(x)) (Eq. (2)).
+///
+/// Thread safety: the const members (occupancy, occupancyBatch, logit, objective, weights, ...)
+/// may run concurrently with each other from any number of threads; they allocate nothing shared.
+/// fit() is a static function and may run concurrently with anything. train(), partialFit(),
+/// setWeights(), setSteps() and assignment modify the map (train() runs its own threads inside):
+/// nothing else may use the same map while one of them runs.
+///
+/// Sparse features grow with the data: train() and partialFit() allocate the feature blocks that
+/// their observations reach (features().size() and weights().size() grow; existing weights keep
+/// their indices), after checking the memory budget (ResourceLimit when it would be exceeded).
 template <int D>
 class HilbertMap final : public OccupancyField<D> {
  public:
@@ -67,8 +85,9 @@ class HilbertMap final : public OccupancyField<D> {
   HilbertMap(HilbertMap&&) noexcept = default;
   HilbertMap& operator=(HilbertMap&&) noexcept = default;
 
-  /// \brief The features `options` describe for data spread like `points` (the sparse grid
-  /// covers their bounding box plus the margin; Nystrom centres come from them).
+  /// \brief The features `options` describe for data spread like `points`: sparse features on
+  /// the lattice with a node at the points' lower corner minus the margin, with the blocks the
+  /// points reach allocated; Nystrom centres come from the points.
   static std::unique_ptr<FeatureMap<D>> makeFeatures(const PointSet<D>& points,
                                                      const HilbertMapOptions& options);
 
@@ -107,27 +126,34 @@ class HilbertMap final : public OccupancyField<D> {
   std::int64_t steps() const { return steps_; }
   /// \brief Restores the step counter (when a map is loaded to continue training).
   void setSteps(std::int64_t steps) { steps_ = steps; }
+  /// \brief Bytes held by the map: weights, regularisation state and the feature map.
+  std::size_t memoryBytes() const;
 
  private:
-  void sgdStep(const Point& x, int label);
-  void trainDenseEpoch(const LabelledPoints<D>& data, const std::vector<Eigen::Index>& order,
+  void trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<D>& schedule,
+                        const std::vector<std::uint32_t>& permutation, int epoch, int epochs,
+                        const ProgressCallback& progress);
+  void trainDenseEpoch(const LabelledPoints<D>& data, const std::vector<std::uint32_t>& order,
                        int epoch, int epochs, const ProgressCallback& progress);
+  void growWeights();
+  void foldScale();
   void flushRegularisation();
   void refreshQueryWeights();
+  const Eigen::VectorXd& query() const {
+    return features_->queryWeightsAreWeights() ? weights_ : queryWeights_;
+  }
 
   std::unique_ptr<FeatureMap<D>> features_;
   HilbertMapOptions options_;
   Box<D> bounds_;
-  Eigen::VectorXd weights_;
-  Eigen::VectorXd queryWeights_;
+  Eigen::VectorXd weights_;       // w, or during sparse training u with w = exp(logScale_) u
+  Eigen::VectorXd queryWeights_;  // only when the features fold weights (Nystrom)
   std::int64_t steps_ = 0;
-  // Lazy regularisation state: running log of prod (1 - eta l2), running sum of eta l1, and per
-  // coordinate the value each had when last touched and the L1 penalty it has received.
-  double logShrink_ = 0;
+  // Lazy regularisation state (sparse features): log of the common scale s, and for L1 the
+  // running total penalty and per coordinate the penalty it has received (in units of u).
+  double logScale_ = 0;
   double l1Total_ = 0;
-  std::vector<double> lastLogShrink_;
   std::vector<double> l1Received_;
-  FeatureRow<D> scratch_;
 };
 
 extern template class HilbertMap<2>;

@@ -1,0 +1,201 @@
+/// \file nystrom_features.cpp
+/// \brief Nystrom features phi(x) = K_mm^{-1/2} k_m(x), inducing points by k-means or on a grid.
+
+#include "sfgmp/nystrom_features.hpp"
+
+#include "feature_checks.hpp"
+#include "sfgmp/random.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace sfgmp {
+
+template <int D>
+NystromFeatures<D>::NystromFeatures(const PointSet<D>& centres, double gamma)
+    : centres_(centres), gamma_(gamma) {
+  if (centres.rows() == 0) throw InvalidArgument("nystrom features: no inducing points");
+  if (!centres.allFinite()) throw InvalidArgument("nystrom features: non-finite inducing points");
+  detail::requirePositive(gamma, "nystrom features: gamma");
+  const Eigen::Index m = centres.rows();
+  Eigen::MatrixXd k(m, m);
+  for (Eigen::Index a = 0; a < m; ++a)
+    for (Eigen::Index b = a; b < m; ++b)
+      k(a, b) = k(b, a) = std::exp(-gamma * (centres.row(a) - centres.row(b)).squaredNorm());
+  // N = K^{-1/2} as a pseudo-inverse square root: eigenvalues below 1e-10 of the largest are
+  // dropped (as near-duplicate centres make K singular), the rest inverted.
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(k);
+  const Eigen::VectorXd s = eig.eigenvalues();
+  const double tol = 1e-10 * std::max(s.maxCoeff(), 1e-300);
+  Eigen::VectorXd inv(m);
+  for (Eigen::Index i = 0; i < m; ++i) inv[i] = s[i] > tol ? 1.0 / std::sqrt(s[i]) : 0.0;
+  normalisation_ = eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+template <int D>
+PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int components,
+                                              NystromCentres method, std::uint64_t seed,
+                                              int maxSamples) {
+  if (components <= 0)
+    throw InvalidArgument("nystrom features: components must be > 0, got " +
+                          std::to_string(components));
+  if (points.rows() == 0) throw InvalidArgument("nystrom features: no data to pick centres from");
+  if (method == NystromCentres::Grid) {
+    const Vec<D> lo = points.colwise().minCoeff().transpose();
+    const Vec<D> hi = points.colwise().maxCoeff().transpose();
+    const Vec<D> ext = (hi - lo).cwiseMax(1e-9);
+    const double h = std::pow(ext.prod() / components, 1.0 / D);
+    Eigen::Matrix<int, D, 1> n;
+    int total = 1;
+    for (int i = 0; i < D; ++i) {
+      n[i] = std::max(1, static_cast<int>(std::lround(ext[i] / h)));
+      total *= n[i];
+    }
+    PointSet<D> c(total, D);
+    for (int j = 0; j < total; ++j) {
+      int r = j;
+      for (int i = 0; i < D; ++i) {
+        const int k = r % n[i];
+        r /= n[i];
+        c(j, i) = lo[i] + ext[i] * (n[i] == 1 ? 0.5 : static_cast<double>(k) / (n[i] - 1));
+      }
+    }
+    return c;
+  }
+  // k-means on a seeded subsample: k-means++ seeding, then Lloyd iterations.
+  Rng rng(seed);
+  const Eigen::Index n = points.rows();
+  const Eigen::Index ns = std::min<Eigen::Index>(n, std::max(maxSamples, components));
+  PointSet<D> sample(ns, D);
+  if (ns == n) {
+    sample = points;
+  } else {
+    std::vector<Eigen::Index> idx(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) idx[static_cast<size_t>(i)] = i;
+    for (Eigen::Index i = 0; i < ns; ++i) {  // partial Fisher-Yates
+      const auto j = i + static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(n - i)));
+      std::swap(idx[static_cast<size_t>(i)], idx[static_cast<size_t>(j)]);
+      sample.row(i) = points.row(idx[static_cast<size_t>(i)]);
+    }
+  }
+  if (ns < components)
+    throw InvalidArgument("nystrom features: " + std::to_string(components) +
+                          " k-means centres requested from only " + std::to_string(ns) +
+                          " points");
+  PointSet<D> c(components, D);
+  Eigen::VectorXd d2 = Eigen::VectorXd::Constant(ns, std::numeric_limits<double>::infinity());
+  c.row(0) = sample.row(static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(ns))));
+  for (int k = 1; k < components; ++k) {
+    for (Eigen::Index i = 0; i < ns; ++i)
+      d2[i] = std::min(d2[i], (sample.row(i) - c.row(k - 1)).squaredNorm());
+    const double total = d2.sum();
+    double target = rng.uniform() * total;
+    Eigen::Index pick = ns - 1;
+    for (Eigen::Index i = 0; i < ns; ++i) {
+      target -= d2[i];
+      if (target < 0) {
+        pick = i;
+        break;
+      }
+    }
+    c.row(k) = sample.row(pick);
+  }
+  std::vector<int> assign(static_cast<size_t>(ns), -1);
+  for (int iter = 0; iter < 25; ++iter) {
+    bool changed = false;
+#pragma omp parallel for schedule(static) reduction(|| : changed)
+    for (Eigen::Index i = 0; i < ns; ++i) {
+      int best = 0;
+      double bestD = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < components; ++k) {
+        const double d = (sample.row(i) - c.row(k)).squaredNorm();
+        if (d < bestD) {
+          bestD = d;
+          best = k;
+        }
+      }
+      if (assign[static_cast<size_t>(i)] != best) {
+        assign[static_cast<size_t>(i)] = best;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+    PointSet<D> sum = PointSet<D>::Zero(components, D);
+    std::vector<int> count(static_cast<size_t>(components), 0);
+    for (Eigen::Index i = 0; i < ns; ++i) {
+      sum.row(assign[static_cast<size_t>(i)]) += sample.row(i);
+      ++count[static_cast<size_t>(assign[static_cast<size_t>(i)])];
+    }
+    for (int k = 0; k < components; ++k)
+      if (count[static_cast<size_t>(k)] > 0) c.row(k) = sum.row(k) / count[static_cast<size_t>(k)];
+  }
+  return c;
+}
+
+template <int D>
+double NystromFeatures<D>::lengthScale() const {
+  return 1.0 / std::sqrt(2.0 * gamma_);
+}
+
+template <int D>
+void NystromFeatures<D>::evaluate(const Vec<D>& x, FeatureRow<D>& row, bool withJacobian) const {
+  const int m = size();
+  row.reserve(m, withJacobian);
+  row.size = m;
+  // phi = N k(x), d phi / dx = N dk/dx with dk_j/dx = -2 gamma (x - c_j) k_j.
+  Eigen::VectorXd k(m);
+  Eigen::Matrix<double, Eigen::Dynamic, D> dk(m, D);
+  for (int j = 0; j < m; ++j) {
+    const Vec<D> d = x - centres_.row(j).transpose();
+    k[j] = std::exp(-gamma_ * d.squaredNorm());
+    if (withJacobian) dk.row(j) = (-2.0 * gamma_ * k[j]) * d.transpose();
+  }
+  const Eigen::VectorXd phi = normalisation_ * k;
+  Eigen::Matrix<double, Eigen::Dynamic, D> jac;
+  if (withJacobian) jac = normalisation_ * dk;
+  for (int j = 0; j < m; ++j) {
+    row.index[static_cast<size_t>(j)] = j;
+    row.value[static_cast<size_t>(j)] = phi[j];
+    if (withJacobian) row.jacobian[static_cast<size_t>(j)] = jac.row(j).transpose();
+  }
+}
+
+template <int D>
+void NystromFeatures<D>::queryWeights(const Eigen::VectorXd& w, Eigen::VectorXd& v) const {
+  v.noalias() = normalisation_.transpose() * w;
+}
+
+template <int D>
+double NystromFeatures<D>::dot(const Eigen::VectorXd& v, const Vec<D>& x, Vec<D>* gradient) const {
+  double z = 0;
+  Vec<D> g = Vec<D>::Zero();
+  const int m = size();
+  for (int j = 0; j < m; ++j) {
+    Vec<D> d;
+    double r2 = 0;
+    for (int i = 0; i < D; ++i) {
+      d[i] = x[i] - centres_(j, i);
+      r2 += d[i] * d[i];
+    }
+    const double kj = v[j] * std::exp(-gamma_ * r2);
+    z += kj;
+    if (gradient) g += kj * d;
+  }
+  if (gradient) *gradient = -2.0 * gamma_ * g;
+  return z;
+}
+
+template <int D>
+std::unique_ptr<FeatureMap<D>> NystromFeatures<D>::clone() const {
+  return std::make_unique<NystromFeatures<D>>(*this);
+}
+
+template class NystromFeatures<2>;
+template class NystromFeatures<3>;
+
+}  // namespace sfgmp

@@ -1,0 +1,492 @@
+/// \file sparse_features.cpp
+/// \brief Truncated RBF features on a lattice stored in hashed blocks (see sparse_features.hpp).
+///
+/// Queries use the kernel's separability, exp(-gamma ||x - c||^2) = prod_i exp(-gamma dx_i^2):
+/// the per-axis factors of the window around x are computed once (two exponentials per axis by
+/// the Gaussian recurrence below), and each row of a block (kBlockEdge nodes along axis 0, one
+/// cache line of weights) is one fixed-length loop over lanes that the compiler vectorises;
+/// lanes outside the window carry a zero factor and drop out with the cutoff mask.
+
+#include "sfgmp/sparse_features.hpp"
+
+#include "feature_checks.hpp"
+#include "sfgmp/memory_budget.hpp"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <string>
+#include <vector>
+
+// The row kernels are compiled for AVX2+FMA and AVX-512 as well as the baseline, and the best
+// one the CPU supports is picked at load time (GCC/Clang function multi-versioning).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define SFGMP_ROW_KERNEL \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SFGMP_ROW_KERNEL
+#endif
+
+namespace sfgmp {
+namespace {
+
+constexpr int kEdge = 8;          // SparseFeatures<D>::kBlockEdge
+constexpr int kMaxPerAxis = 64;   // window nodes along one axis
+constexpr int kMaxBlocksPerAxis = kMaxPerAxis / kEdge + 2;
+constexpr int kMaxLanes = kMaxBlocksPerAxis * kEdge;
+// Node coordinates stay well inside the range whose blocks BlockIndex can key.
+constexpr double kNodeLimit = double(BlockIndex<3>::kLimit) * kEdge - 4.0 * kMaxPerAxis;
+
+int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The nodes within the support radius of x: per axis the window [first, first + count), the
+// blocks it overlaps, and the 1D factors exp(-gamma d^2) and offsets d = x_i - c_i.
+template <int D>
+struct Window {
+  std::array<int, D> first{}, count{}, blockFirst{}, blockCount{};
+  std::array<std::array<double, kMaxPerAxis>, D> factor;
+  std::array<std::array<double, kMaxPerAxis>, D> offset;
+};
+
+// Window of x; false when no node is within the radius or x is not finite / out of range.
+//
+// Along an axis the centres are s apart, so with d_k = d_0 - k s the factors obey
+// f_{k+1} = f_k g_k, g_k = exp(gamma s (2 d_k - s)), g_{k+1} = g_k exp(-2 gamma s^2):
+// two exponentials per axis instead of one per node. The relative error grows by about one
+// ulp per node (< 1e-14 over a window); for cutoffs so small that g could overflow the factors
+// are computed directly.
+template <int D>
+bool makeWindow(const Vec<D>& x, const Vec<D>& origin, double spacing, double gamma,
+                double rho, bool recurrence, double ratioStep, Window<D>& w) {
+  for (int i = 0; i < D; ++i) {
+    const double u = (x[i] - origin[i]) / spacing;
+    if (!(std::abs(u) < kNodeLimit)) return false;  // also catches NaN
+    const double loF = std::ceil(u - rho), hiF = std::floor(u + rho);
+    if (!(loF <= hiF)) return false;
+    const int lo = static_cast<int>(loF);
+    const int n = std::min(static_cast<int>(hiF) - lo + 1, kMaxPerAxis);
+    w.first[i] = lo;
+    w.count[i] = n;
+    w.blockFirst[i] = floorDiv(lo, kEdge);
+    w.blockCount[i] = floorDiv(lo + n - 1, kEdge) - w.blockFirst[i] + 1;
+    auto& f = w.factor[i];
+    auto& o = w.offset[i];
+    for (int k = 0; k < n; ++k) o[k] = x[i] - (origin[i] + spacing * (lo + k));
+    if (recurrence) {
+      double fk = std::exp(-gamma * o[0] * o[0]);
+      double gk = std::exp(gamma * spacing * (2.0 * o[0] - spacing));
+      for (int k = 0; k < n; ++k) {
+        f[k] = fk;
+        fk *= gk;
+        gk *= ratioStep;
+      }
+    } else {
+      for (int k = 0; k < n; ++k) f[k] = std::exp(-gamma * o[k] * o[k]);
+    }
+  }
+  return true;
+}
+
+// Axis-0 factors (and factor * offset) laid out on lanes aligned to the window's first block:
+// lane l is node kEdge * blockFirst[0] + l; lanes outside the window are 0.
+template <int D>
+void axisLanes(const Window<D>& w, double* fx, double* fxo) {
+  const int lanes = w.blockCount[0] * kEdge;
+  const int shift = w.first[0] - kEdge * w.blockFirst[0];
+  for (int l = 0; l < lanes; ++l) fx[l] = fxo[l] = 0.0;
+  for (int k = 0; k < w.count[0]; ++k) {
+    fx[shift + k] = w.factor[0][k];
+    fxo[shift + k] = w.factor[0][k] * w.offset[0][k];
+  }
+}
+
+// One row of a block inside the window: its kEdge weights, the axis-0 lanes of its block, the
+// row factor a = prod_{i>0} f_i and a d_1 (and a d_2 in 3D).
+struct RowRef {
+  const double* weights;
+  const double* fx;
+  const double* fxo;
+  double a, ad1, ad2;
+};
+
+// Sums over rows, lane by lane, with p = a f_0 the unshifted kernel value masked by p > c:
+// out = (sum w (p - c), sum w p d_0, sum w p d_1 [, sum w p d_2]).
+template <bool kThree>
+inline __attribute__((always_inline)) void rowsBody(const RowRef* rows, int nRows,
+                                                    double cutoff, double* out) {
+  double z[kEdge] = {}, g0[kEdge] = {}, g1[kEdge] = {}, g2[kEdge] = {};
+  for (int r = 0; r < nRows; ++r) {
+    const RowRef& row = rows[r];
+    const double a = row.a, ad1 = row.ad1, ad2 = row.ad2;
+    for (int l = 0; l < kEdge; ++l) {
+      const double p = a * row.fx[l];
+      const double w = p > cutoff ? row.weights[l] : 0.0;
+      z[l] += w * (p - cutoff);
+      g0[l] += w * (a * row.fxo[l]);
+      g1[l] += w * (ad1 * row.fx[l]);
+      if constexpr (kThree) g2[l] += w * (ad2 * row.fx[l]);
+    }
+  }
+  out[0] = out[1] = out[2] = out[3] = 0.0;
+  for (int l = 0; l < kEdge; ++l) {
+    out[0] += z[l];
+    out[1] += g0[l];
+    out[2] += g1[l];
+    if constexpr (kThree) out[3] += g2[l];
+  }
+}
+
+SFGMP_ROW_KERNEL
+void accumulateRows2(const RowRef* rows, int nRows, double cutoff, double* out) {
+  rowsBody<false>(rows, nRows, cutoff, out);
+}
+
+SFGMP_ROW_KERNEL
+void accumulateRows3(const RowRef* rows, int nRows, double cutoff, double* out) {
+  rowsBody<true>(rows, nRows, cutoff, out);
+}
+
+}  // namespace
+
+template <int D>
+SparseFeatures<D>::SparseFeatures(const Vec<D>& origin, double spacing, double gamma,
+                                  double cutoff)
+    : origin_(origin), spacing_(spacing), gamma_(gamma), cutoff_(cutoff) {
+  if (!origin.allFinite()) throw InvalidArgument("sparse features: non-finite origin");
+  init();
+}
+
+template <int D>
+SparseFeatures<D>::SparseFeatures(const Box<D>& bounds, double spacing, double gamma,
+                                  double cutoff)
+    : origin_(bounds.lo), spacing_(spacing), gamma_(gamma), cutoff_(cutoff) {
+  if (!bounds.lo.allFinite() || !bounds.hi.allFinite() ||
+      (bounds.hi.array() < bounds.lo.array()).any())
+    throw InvalidArgument("sparse features: invalid bounds");
+  init();
+  // The nodes of the box are 0 .. n_i - 1 on axis i, n_i the smallest count reaching hi.
+  Block hi;
+  double total = 1;
+  for (int i = 0; i < D; ++i) {
+    const double n = std::floor((bounds.hi[i] - bounds.lo[i]) / spacing_) + 1;
+    if (!(n < kNodeLimit))
+      throw InvalidArgument("sparse features: grid too large for spacing " +
+                            std::to_string(spacing_));
+    const int nodes = static_cast<int>(n) + (bounds.lo[i] + (n - 1) * spacing_ < bounds.hi[i]);
+    hi[i] = floorDiv(nodes - 1, kEdge);
+    total *= hi[i] + 1;
+  }
+  const std::string what = "sparse features over the box (spacing " + std::to_string(spacing_) + " m)";
+  checkCapacity(total, 8.0, what);
+  std::vector<Block> all;
+  all.reserve(static_cast<std::size_t>(total));
+  Block b = Block::Zero();
+  while (true) {
+    all.push_back(b);
+    int i = 0;
+    while (i < D && b[i] == hi[i]) b[i++] = 0;
+    if (i == D) break;
+    ++b[i];
+  }
+  addBlocks(all, 8.0, what);
+}
+
+template <int D>
+void SparseFeatures<D>::init() {
+  detail::requirePositive(spacing_, "sparse features: spacing");
+  detail::requirePositive(gamma_, "sparse features: gamma");
+  if (!(cutoff_ > 0 && cutoff_ < 1))
+    throw InvalidArgument("sparse features: cutoff must lie in (0, 1), got " +
+                          std::to_string(cutoff_));
+  radius_ = std::sqrt(std::log(1.0 / cutoff_) / gamma_);
+  const double span = std::floor(2 * radius_ / spacing_) + 1;
+  if (span > kMaxPerAxis)
+    throw InvalidArgument("sparse features: support radius " + std::to_string(radius_) +
+                          " m spans more than " + std::to_string(kMaxPerAxis) +
+                          " nodes of spacing " + std::to_string(spacing_) +
+                          " m; raise gamma or the cutoff");
+  span_ = static_cast<int>(span);
+  maxActive_ = 1;
+  for (int i = 0; i < D; ++i) maxActive_ *= span_;
+  // g_k <= exp(4 ln(1 / cutoff)) along the recurrence: keep it far from overflow.
+  recurrence_ = std::log(1.0 / cutoff_) < 150.0;
+  ratioStep_ = std::exp(-2.0 * gamma_ * spacing_ * spacing_);
+}
+
+template <int D>
+double SparseFeatures<D>::blockMeasure() const {
+  return std::pow(kBlockEdge * spacing_, D);
+}
+
+template <int D>
+std::size_t SparseFeatures<D>::memoryBytes() const {
+  return index_.memoryBytes() + blocks_.capacity() * sizeof(Block);
+}
+
+template <int D>
+void SparseFeatures<D>::checkCapacity(double blocks, double bytesPerFeature,
+                                      const std::string& what) const {
+  const double features = blocks * kBlockSize;
+  if (features > static_cast<double>(INT_MAX))
+    throw ResourceLimit(what + ": " + formatCount(features) + " features in " +
+                        formatCount(blocks) + " blocks is more than the " +
+                        formatCount(INT_MAX) + " supported");
+  checkMemory(features, bytesPerFeature, what);
+}
+
+template <int D>
+int SparseFeatures<D>::slot(const Block& b) const {
+  if (!BlockIndex<D>::inRange(b)) return -1;
+  return index_.find(BlockIndex<D>::pack(b));
+}
+
+template <int D>
+typename SparseFeatures<D>::Node SparseFeatures<D>::node(int j) const {
+  if (j < 0 || j >= size())
+    throw InvalidArgument("sparse features: feature index " + std::to_string(j) +
+                          " out of range [0, " + std::to_string(size()) + ")");
+  const Block& b = blocks_[static_cast<std::size_t>(j / kBlockSize)];
+  int local = j % kBlockSize;
+  Node n;
+  for (int i = 0; i < D; ++i) {
+    n[i] = kBlockEdge * b[i] + local % kBlockEdge;
+    local /= kBlockEdge;
+  }
+  return n;
+}
+
+template <int D>
+Vec<D> SparseFeatures<D>::centre(int j) const {
+  return origin_ + spacing_ * node(j).template cast<double>();
+}
+
+template <int D>
+typename SparseFeatures<D>::Node SparseFeatures<D>::nearestNode(const Vec<D>& x) const {
+  Node n;
+  for (int i = 0; i < D; ++i) {
+    const double u = std::round((x[i] - origin_[i]) / spacing_);
+    if (!(std::abs(u) < kNodeLimit))
+      throw InvalidArgument("sparse features: point outside the lattice's range");
+    n[i] = static_cast<int>(u);
+  }
+  return n;
+}
+
+template <int D>
+void SparseFeatures<D>::addBlocks(const std::vector<Block>& blocks, double bytesPerFeature,
+                                  const std::string& what) {
+  checkCapacity(static_cast<double>(blocks_.size() + blocks.size()), bytesPerFeature, what);
+  index_.reserve(blocks_.size() + blocks.size());
+  blocks_.reserve(blocks_.size() + blocks.size());
+  for (const Block& b : blocks) {
+    if (!BlockIndex<D>::inRange(b))
+      throw InvalidArgument(what + ": block coordinate out of range");
+    if (!index_.insert(BlockIndex<D>::pack(b), static_cast<int>(blocks_.size())))
+      throw InvalidArgument(what + ": block listed twice");
+    blocks_.push_back(b);
+  }
+}
+
+template <int D>
+Eigen::Index SparseFeatures<D>::allocate(const Eigen::Ref<const PointSet<D>>& points,
+                                         double bytesPerFeature, const std::string& what) {
+  const double rho = radius_ / spacing_;
+  BlockIndex<D> fresh;
+  std::vector<std::uint64_t> keys;
+  std::array<int, D> lastLo{}, lastHi{};
+  bool haveLast = false;
+  for (Eigen::Index p = 0; p < points.rows(); ++p) {
+    std::array<int, D> lo{}, hi{};
+    bool empty = false;
+    for (int i = 0; i < D; ++i) {
+      const double x = points(p, i);
+      const double u = (x - origin_[i]) / spacing_;
+      if (!(std::abs(u) < kNodeLimit))
+        throw InvalidArgument(what + ": point " + std::to_string(p) +
+                              (std::isfinite(x) ? " lies outside the feature lattice's range ("
+                                                  "more than " +
+                                                      formatCount(kNodeLimit * spacing_) +
+                                                      " m from its origin)"
+                                                : " has a non-finite coordinate"));
+      const double loF = std::ceil(u - rho), hiF = std::floor(u + rho);
+      if (!(loF <= hiF)) {
+        empty = true;
+        break;
+      }
+      lo[static_cast<std::size_t>(i)] = floorDiv(static_cast<int>(loF), kBlockEdge);
+      hi[static_cast<std::size_t>(i)] = floorDiv(static_cast<int>(hiF), kBlockEdge);
+    }
+    if (empty || (haveLast && lo == lastLo && hi == lastHi)) continue;
+    lastLo = lo;
+    lastHi = hi;
+    haveLast = true;
+    Block b;
+    for (int i = 0; i < D; ++i) b[i] = lo[static_cast<std::size_t>(i)];
+    while (true) {
+      const std::uint64_t key = BlockIndex<D>::pack(b);
+      if (index_.find(key) < 0 && fresh.insert(key, 0)) keys.push_back(key);
+      int i = 0;
+      while (i < D && b[i] == hi[static_cast<std::size_t>(i)]) {
+        b[i] = lo[static_cast<std::size_t>(i)];
+        ++i;
+      }
+      if (i == D) break;
+      ++b[i];
+    }
+  }
+  if (keys.empty()) return 0;
+  // Z-order keeps blocks that are neighbours in space close in memory.
+  std::sort(keys.begin(), keys.end(), [](std::uint64_t a, std::uint64_t b) {
+    return BlockIndex<D>::morton(a) < BlockIndex<D>::morton(b);
+  });
+  std::vector<Block> blocks;
+  blocks.reserve(keys.size());
+  for (std::uint64_t k : keys) blocks.push_back(BlockIndex<D>::unpack(k));
+  addBlocks(blocks, bytesPerFeature, what);
+  return static_cast<Eigen::Index>(blocks.size());
+}
+
+template <int D>
+void SparseFeatures<D>::evaluate(const Vec<D>& x, FeatureRow<D>& row, bool withJacobian) const {
+  row.size = 0;
+  Window<D> w;
+  if (blocks_.empty() ||
+      !makeWindow<D>(x, origin_, spacing_, gamma_, radius_ / spacing_, recurrence_,
+                     ratioStep_, w))
+    return;
+  row.reserve(maxActive_, withJacobian);
+  const double norm = 1.0 / (1.0 - cutoff_);
+  const double jac = -2.0 * gamma_ * norm;
+  // Blocks of the window, then their nodes inside it, axis 0 fastest.
+  Block b;
+  for (int i = 0; i < D; ++i) b[i] = w.blockFirst[i];
+  while (true) {
+    const int s = slot(b);
+    if (s >= 0) {
+      std::array<int, D> k0{}, k1{};  // window offsets of this block's part
+      for (int i = 0; i < D; ++i) {
+        k0[i] = std::max(w.first[i], kBlockEdge * b[i]) - w.first[i];
+        k1[i] = std::min(w.first[i] + w.count[i], kBlockEdge * (b[i] + 1)) - w.first[i];
+      }
+      std::array<int, D> k = k0;
+      while (true) {
+        double prod = 1.0;
+        int local = 0;
+        for (int i = D - 1; i >= 0; --i) {
+          prod *= w.factor[i][k[i]];
+          local = local * kBlockEdge + (w.first[i] + k[i] - kBlockEdge * b[i]);
+        }
+        if (prod > cutoff_) {
+          const auto n = static_cast<std::size_t>(row.size++);
+          row.index[n] = s * kBlockSize + local;
+          row.value[n] = (prod - cutoff_) * norm;
+          if (withJacobian) {
+            Vec<D> g;
+            for (int i = 0; i < D; ++i) g[i] = jac * w.offset[i][k[i]] * prod;
+            row.jacobian[n] = g;
+          }
+        }
+        int i = 0;
+        while (i < D && k[i] + 1 == k1[i]) {
+          k[i] = k0[i];
+          ++i;
+        }
+        if (i == D) break;
+        ++k[i];
+      }
+    }
+    int i = 0;
+    while (i < D && b[i] + 1 == w.blockFirst[i] + w.blockCount[i]) {
+      b[i] = w.blockFirst[i];
+      ++i;
+    }
+    if (i == D) break;
+    ++b[i];
+  }
+}
+
+template <int D>
+double SparseFeatures<D>::dot(const Eigen::VectorXd& v, const Vec<D>& x, Vec<D>* gradient) const {
+  if (gradient) gradient->setZero();
+  Window<D> w;
+  if (blocks_.empty() ||
+      !makeWindow<D>(x, origin_, spacing_, gamma_, radius_ / spacing_, recurrence_,
+                     ratioStep_, w))
+    return 0.0;
+  alignas(64) double fx[kMaxLanes], fxo[kMaxLanes];
+  axisLanes<D>(w, fx, fxo);
+  // The rows of every allocated block in the window (a row: kEdge nodes along axis 0), in
+  // grow-only per-thread scratch.
+  std::size_t maxRows = static_cast<std::size_t>(w.blockCount[0]);
+  for (int i = 1; i < D; ++i) maxRows *= static_cast<std::size_t>(w.count[i]);
+  thread_local std::vector<RowRef> rows;
+  if (rows.size() < maxRows) rows.resize(maxRows);
+  int nRows = 0;
+  const double* data = v.data();
+  Block b;
+  for (int i = 0; i < D; ++i) b[i] = w.blockFirst[i];
+  while (true) {
+    const int s = slot(b);
+    if (s >= 0) {
+      const double* block = data + static_cast<std::size_t>(s) * kBlockSize;
+      const int bx = b[0] - w.blockFirst[0];
+      const int y0 = std::max(w.first[1], kBlockEdge * b[1]) - w.first[1];
+      const int y1 = std::min(w.first[1] + w.count[1], kBlockEdge * (b[1] + 1)) - w.first[1];
+      int z0 = 0, z1 = 1;
+      if constexpr (D == 3) {
+        z0 = std::max(w.first[2], kBlockEdge * b[2]) - w.first[2];
+        z1 = std::min(w.first[2] + w.count[2], kBlockEdge * (b[2] + 1)) - w.first[2];
+      }
+      for (int kz = z0; kz < z1; ++kz) {
+        double az = 1.0, oz = 0.0;
+        int zBase = 0;
+        if constexpr (D == 3) {
+          az = w.factor[2][kz];
+          oz = w.offset[2][kz];
+          zBase = (w.first[2] + kz - kBlockEdge * b[2]) * kBlockEdge * kBlockEdge;
+        }
+        for (int ky = y0; ky < y1; ++ky) {
+          const double a = az * w.factor[1][ky];
+          if (!(a > cutoff_)) continue;  // the row's factors f_0 <= 1: nothing above the cutoff
+          RowRef& r = rows[static_cast<std::size_t>(nRows++)];
+          r.weights = block + zBase + (w.first[1] + ky - kBlockEdge * b[1]) * kBlockEdge;
+          r.fx = fx + kEdge * bx;
+          r.fxo = fxo + kEdge * bx;
+          r.a = a;
+          r.ad1 = a * w.offset[1][ky];
+          r.ad2 = a * oz;
+        }
+      }
+    }
+    int i = 0;
+    while (i < D && b[i] + 1 == w.blockFirst[i] + w.blockCount[i]) {
+      b[i] = w.blockFirst[i];
+      ++i;
+    }
+    if (i == D) break;
+    ++b[i];
+  }
+  if (nRows == 0) return 0.0;
+  double sums[4];
+  if constexpr (D == 2)
+    accumulateRows2(rows.data(), nRows, cutoff_, sums);
+  else
+    accumulateRows3(rows.data(), nRows, cutoff_, sums);
+  const double norm = 1.0 / (1.0 - cutoff_);
+  if (gradient) {
+    const double jac = -2.0 * gamma_ * norm;
+    for (int i = 0; i < D; ++i) (*gradient)[i] = jac * sums[1 + i];
+  }
+  return sums[0] * norm;
+}
+
+template <int D>
+std::unique_ptr<FeatureMap<D>> SparseFeatures<D>::clone() const {
+  return std::make_unique<SparseFeatures<D>>(*this);
+}
+
+template class SparseFeatures<2>;
+template class SparseFeatures<3>;
+
+}  // namespace sfgmp
