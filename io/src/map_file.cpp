@@ -93,8 +93,10 @@ PointSet<D> readPoints(detail::ByteReader& r, std::uint64_t rows, const char* wh
   return p;
 }
 
+}  // namespace
+
 template <int D>
-std::string encode(const HilbertMap<D>& map) {
+std::string encodeMap(const HilbertMap<D>& map) {
   const FeatureMap<D>& features = map.features();
   detail::ByteWriter w;
   w.reserve(512 + static_cast<std::size_t>(features.size()) * (8 * D + 16));
@@ -141,6 +143,8 @@ std::string encode(const HilbertMap<D>& map) {
   w.u64(sum);
   return std::move(w.bytes());
 }
+
+namespace {
 
 template <int D>
 std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kind) {
@@ -223,12 +227,13 @@ std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kin
 
 template <int D>
 void saveMap(const HilbertMap<D>& map, const std::string& path) {
-  const std::string bytes = encode(map);
+  const std::string bytes = encodeMap(map);
   writeFileAtomic(path, bytes.data(), bytes.size());
 }
 
-MapFile loadMap(const std::string& path) {
-  const std::string bytes = readFile(path);
+MapFile loadMap(const std::string& path) { return decodeMap(readFile(path), path); }
+
+MapFile decodeMap(std::string_view bytes, const std::string& path) {
   detail::ByteReader head(bytes, path);
   if (bytes.size() < kHeaderBytes + kChecksumBytes) {
     if (bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
@@ -249,7 +254,7 @@ MapFile loadMap(const std::string& path) {
   head.u32("reserved");
 
   const std::string_view body(bytes.data(), bytes.size() - kChecksumBytes);
-  detail::ByteReader tail(std::string_view(bytes).substr(body.size()), path);
+  detail::ByteReader tail(bytes.substr(body.size()), path);
   if (tail.u64("checksum") != detail::fnv1a64(body.data(), body.size()))
     head.fail("checksum mismatch: the file is truncated or corrupt");
   if (dimension != 2 && dimension != 3)
@@ -273,7 +278,12 @@ MapFile loadMap(const std::string& path) {
 
 template <int D>
 HilbertMap<D> loadMapAs(const std::string& path) {
-  MapFile file = loadMap(path);
+  return decodeMapAs<D>(readFile(path), path);
+}
+
+template <int D>
+HilbertMap<D> decodeMapAs(std::string_view bytes, const std::string& path) {
+  MapFile file = decodeMap(bytes, path);
   if (file.dimension != D)
     throw std::runtime_error(path + ": the map is " + std::to_string(file.dimension) +
                              "D, expected " + std::to_string(D) + "D");
@@ -283,6 +293,10 @@ HilbertMap<D> loadMapAs(const std::string& path) {
     return std::move(*file.map3);
 }
 
+template std::string encodeMap<2>(const HilbertMap<2>&);
+template std::string encodeMap<3>(const HilbertMap<3>&);
+template HilbertMap<2> decodeMapAs<2>(std::string_view, const std::string&);
+template HilbertMap<3> decodeMapAs<3>(std::string_view, const std::string&);
 template void saveMap<2>(const HilbertMap<2>&, const std::string&);
 template void saveMap<3>(const HilbertMap<3>&, const std::string&);
 template HilbertMap<2> loadMapAs<2>(const std::string&);

@@ -3,6 +3,7 @@
 /// by inserted scans in a known room, likelihood, matching and drawing.
 
 #include "room.hpp"
+#include "sfgmp/io/map_file.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 #include "sfgmp/mrpt/scan_conversion.hpp"
 
@@ -94,6 +95,15 @@ sfgmp::test::Room roomWithBox() {
   b.hi = sfgmp::Vec<2>(1.5, 0.8);
   room.box = b;
   return room;
+}
+
+// `map` written into an MRPT archive in memory.
+std::vector<uint8_t> archiveBytes(const CHilbertMap& map) {
+  mrpt::io::CMemoryStream buffer;
+  auto out = mrpt::serialization::archiveFrom(buffer);
+  out << map;
+  const auto* bytes = static_cast<const uint8_t*>(buffer.getRawBufferData());
+  return std::vector<uint8_t>(bytes, bytes + buffer.getTotalBytesCount());
 }
 
 // Writes `map` into an MRPT archive in memory and reads it back as a new object.
@@ -356,40 +366,63 @@ TEST(CHilbertMap, SerialisationRoundTripIsExactForEveryFeatureKind) {
   }
 }
 
+TEST(CHilbertMap, TheArchiveHoldsTheHmapBytes) {
+  // One map format: the archive embeds exactly what sfgmp::io::encodeMap (and so saveMap) writes.
+  CHilbertMap map = trainedRoomMap(roomWithBox(), sfgmp::FeatureKind::Sparse, 1, 64, 2);
+  const std::string hmap = sfgmp::io::encodeMap(map.hilbertMap());
+  const std::vector<uint8_t> archive = archiveBytes(map);
+  const std::string text(archive.begin(), archive.end());
+  EXPECT_NE(text.find(hmap), std::string::npos);
+  // Options survive bit-exactly, whatever their number of digits.
+  map.likelihoodOptions.searchRadius = 0.1234567890123456789;
+  map.insertionOptions.freePerMetre = 1.0 / 3.0;
+  const auto copy = roundTrip(map);
+  ASSERT_TRUE(copy);
+  EXPECT_EQ(copy->likelihoodOptions.searchRadius, map.likelihoodOptions.searchRadius);
+  EXPECT_EQ(copy->insertionOptions.freePerMetre, map.insertionOptions.freePerMetre);
+}
+
 TEST(CHilbertMap, TruncatedOrCorruptArchivesThrow) {
   const CHilbertMap map = trainedRoomMap(roomWithBox(), sfgmp::FeatureKind::Fourier, 1, 77, 1);
-  mrpt::io::CMemoryStream buffer;
-  auto out = mrpt::serialization::archiveFrom(buffer);
-  out << map;
-  const auto* bytes = static_cast<const uint8_t*>(buffer.getRawBufferData());
-  const std::vector<uint8_t> full(bytes, bytes + buffer.getTotalBytesCount());
-  for (const size_t keep : {size_t{10}, full.size() / 3, full.size() / 2, full.size() - 3}) {
-    mrpt::io::CMemoryStream cut;
-    cut.assignMemoryNotOwn(full.data(), keep);
-    auto in = mrpt::serialization::archiveFrom(cut);
-    EXPECT_ANY_THROW(in.ReadObject()) << keep;
-  }
-  // Garbage in the weight count: rejected before anything that size is allocated.
-  std::vector<uint8_t> bad = full;
-  // The second 77 stored as 32 bits is the Fourier feature count (the first is the
-  // `components` option): overwrite it with a huge one.
-  const uint32_t m = 77;
-  int seen = 0;
-  for (size_t i = 0; i + 4 <= bad.size(); ++i)
-    if (std::memcmp(&bad[i], &m, 4) == 0 && ++seen == 2) {
-      const uint32_t huge = 0xFFFFFFF0u;
-      std::memcpy(&bad[i], &huge, 4);
-      break;
-    }
-  ASSERT_EQ(seen, 2);
-  mrpt::io::CMemoryStream corrupt;
-  corrupt.assignMemoryNotOwn(bad.data(), bad.size());
-  auto in = mrpt::serialization::archiveFrom(corrupt);
-  try {
+  const std::vector<uint8_t> full = archiveBytes(map);
+  const auto read = [](const std::vector<uint8_t>& bytes, size_t keep) {
+    mrpt::io::CMemoryStream stream;
+    stream.assignMemoryNotOwn(bytes.data(), keep);
+    auto in = mrpt::serialization::archiveFrom(stream);
     in.ReadObject();
-    ADD_FAILURE() << "a corrupt archive was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("corrupt"), std::string::npos) << e.what();
+  };
+  const auto message = [&](const std::vector<uint8_t>& bytes) -> std::string {
+    try {
+      read(bytes, bytes.size());
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NO_THROW(read(full, full.size()));
+  for (const size_t keep : {size_t{10}, full.size() / 3, full.size() / 2, full.size() - 3})
+    EXPECT_ANY_THROW(read(full, keep)) << keep;
+
+  // The map bytes start with the .hmap magic, after their 64-bit length.
+  const std::string text(full.begin(), full.end());
+  const size_t magic = text.find("SFGMPMAP");
+  ASSERT_NE(magic, std::string::npos);
+  ASSERT_GE(magic, 8u);
+  // A flipped weight bit: the .hmap checksum catches it.
+  std::vector<uint8_t> flipped = full;
+  flipped[magic + 200] ^= 0x10;
+  std::string m = message(flipped);
+  EXPECT_NE(m.find("corrupt"), std::string::npos) << m;
+  // A garbage length: beyond the memory budget it is refused before anything is allocated;
+  // within it, the stream ends first.
+  for (const uint64_t length : {uint64_t{1} << 62, uint64_t{full.size()} + 4096}) {
+    std::vector<uint8_t> bad = full;
+    std::memcpy(&bad[magic - 8], &length, 8);
+    m = message(bad);
+    EXPECT_FALSE(m.empty()) << length;
+    if (length > full.size() + 4096) {
+      EXPECT_NE(m.find("memory budget"), std::string::npos) << m;
+    }
   }
 }
 
@@ -413,7 +446,7 @@ TEST(CHilbertMap, WrapsAFittedMapAsAnOccupancyField) {
   EXPECT_NE(other.asString().find("sparse"), std::string::npos) << other.asString();
 }
 
-TEST(CHilbertMap, DrawsATexturedPlaneAndWritesAPng) {
+TEST(CHilbertMap, DrawsATexturedPlaneAndWritesAPngAndTheMap) {
   CHilbertMap map = trainedRoomMap(roomWithBox(), sfgmp::FeatureKind::Sparse, 1);
   map.renderOptions.pixelSize = 0.1;
   mrpt::opengl::CSetOfObjects scene;
@@ -436,5 +469,9 @@ TEST(CHilbertMap, DrawsATexturedPlaneAndWritesAPng) {
   char magic[8] = {};
   png.read(magic, 8);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  // ... and the map itself, for sfgmp plan / eval: the same field, bit for bit.
+  const auto loaded = sfgmp::io::loadMapAs<2>(prefix + ".hmap");
+  EXPECT_EQ((loaded.weights() - map.hilbertMap().weights()).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(loaded.occupancy(sfgmp::Vec<2>(4.9, 0.3)), map.occupancy(4.9, 0.3));
   std::filesystem::remove_all(dir);
 }

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace sfgmp::io {
 
@@ -15,6 +16,19 @@ struct MapFile {
   std::unique_ptr<HilbertMap<2>> map2;     ///< set when dimension == 2
   std::unique_ptr<HilbertMap<3>> map3;     ///< set when dimension == 3
 };
+
+/// \brief The bytes of the .hmap file of `map`: what saveMap writes, and what the MRPT plugin's
+/// archives embed (one format, one encoder).
+template <int D>
+std::string encodeMap(const HilbertMap<D>& map);
+
+/// \brief Decodes the bytes of an .hmap file (as loadMap does); `name` stands for their source
+/// (a path, "MRPT archive") in messages. Throws std::runtime_error naming it and what is wrong.
+MapFile decodeMap(std::string_view bytes, const std::string& name);
+
+/// \brief decodeMap, requiring dimension D (throws naming `name` otherwise).
+template <int D>
+HilbertMap<D> decodeMapAs(std::string_view bytes, const std::string& name);
 
 /// \brief Writes `map` to `path` (temporary file in the same folder, then rename).
 /// Throws std::runtime_error naming the path on I/O failure.

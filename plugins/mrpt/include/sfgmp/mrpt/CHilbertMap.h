@@ -29,7 +29,8 @@ namespace sfgmp::mrpt {
 ///   map is occupied (searched on a grid around the point); compute3DMatchingRatio returns 0 as
 ///   MRPT's grid maps do; determineMatching3D is not supported (MRPT's base class throws).
 /// - Created from `.ini` files as `sfgmp::mrpt::CHilbertMap` or `hilbertMap` (see TMapDefinition),
-///   serialised in MRPT archives, and registered for deserialisation when the library is loaded
+///   serialised in MRPT archives (as the bytes of its .hmap file, sfgmp::io::encodeMap, plus the
+///   plugin's options), and registered for deserialisation when the library is loaded
 ///   (link it, or `mrpt::system::loadPluginModule("libsfgmp_mrpt.so")`).
 ///
 /// The wrapped map is an sfgmp::OccupancyField<2> (occupancyField()), so every sfgmp planner
@@ -133,7 +134,8 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
 
   /// \brief True while every weight is zero (p = 0.5 everywhere): nothing learnt.
   bool isEmpty() const override;
-  /// \brief Writes `prefix`.png: the occupancy over the map's bounds with a colour scale.
+  /// \brief Writes `prefix`.png (the occupancy over the map's bounds with a colour scale) and
+  /// `prefix`.hmap (the map, sfgmp::io::saveMap: what `sfgmp plan` / `eval` read), both atomically.
   void saveMetricMapRepresentationToFile(const std::string& prefix) const override;
   /// \brief Adds a textured plane (grey levels 1 - p, like MRPT's grid maps) over the bounds;
   /// nothing when genericMapParams.enableSaveAs3DObject is false.
