@@ -208,6 +208,8 @@ order, step size eta_t = learning_rate / (1 + t / decay_steps)^decay_power.)doc"
       .field("decay_power", &HilbertMapOptions::decayPower, "exponent of the step-size decay")
       .field("epochs", &HilbertMapOptions::epochs, "passes over the data in fit()")
       .field("seed", &HilbertMapOptions::seed, "seeds the features and the order of SGD steps")
+      .field("threads", &HilbertMapOptions::threads,
+             "sparse: training threads, 0 = all cores (the map does not depend on it)")
       .finish("Raises ValueError naming the first option out of range.");
 
   bindMap<2>(m);
