@@ -228,7 +228,9 @@ void HilbertMap<D>::trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<
   const bool useL2 = options_.l2 > 0, useL1 = options_.l1 > 0;
   auto stepSize = [&](std::size_t t) {
     const double steps = static_cast<double>(steps_) + static_cast<double>(t);
-    return options_.learningRate / std::pow(1.0 + steps / options_.decaySteps, options_.decayPower);
+    const double decay = 1.0 + steps / options_.decaySteps;
+    return options_.learningRate /
+           (options_.decayPower == 1.0 ? decay : std::pow(decay, options_.decayPower));
   };
   // Rounds are cut for the L2 scale only when an epoch could shrink it that much at all.
   std::function<double(std::size_t)> logShrink;
@@ -238,36 +240,36 @@ void HilbertMap<D>::trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<
   const std::vector<std::size_t> ends = SgdSchedule<D>::roundEnds(n, logShrink);
   schedule.build(permutation, ends);
   const auto& order = schedule.order();
+  const auto& position = schedule.permutationPosition();
   const auto& groupStart = schedule.groupStart();
   const auto& phaseStart = schedule.phaseStart();
 
   const int threads = trainingThreads(options_.threads);
-  std::vector<FeatureRow<D>> rows(static_cast<std::size_t>(threads));
+  using Support = typename SparseFeatures<D>::Support;
+  std::vector<Support> supports(static_cast<std::size_t>(threads));
   std::vector<double> eta, scale, l1Cumulative;
   double* u = weights_.data();
   double* received = l1Received_.data();
   const double l1 = options_.l1, l2 = options_.l2;
 
-  // One step at epoch position t = first + k: z = s u^T phi, w <- (w - eta (sigma(z) - y) phi)
+  // One step at visit t = first + k (with the step size of its permutation position): z = s u^T phi, w <- (w - eta (sigma(z) - y) phi)
   // (1 - eta l2) as u <- u - eta (sigma(z) - y) phi / s with s <- s (1 - eta l2); then the
   // cumulative L1 penalty on the touched coordinates.
-  auto step = [&](std::uint32_t p, std::size_t k, FeatureRow<D>& row) {
-    f.evaluate(Point(data.points.row(p).transpose()), row, false);
-    double z = 0;
-    for (int i = 0; i < row.size; ++i) z += u[row.index[static_cast<std::size_t>(i)]] * row.value[static_cast<std::size_t>(i)];
+  auto step = [&](std::uint32_t p, std::size_t k, Support& support) {
+    if (!f.support(Point(data.points.row(p).transpose()), support)) return;
     const double s = scale[k];
-    const double g = eta[k] * (sigmoid(s * z) - data.labels[p]) / s;
-    for (int i = 0; i < row.size; ++i) u[row.index[static_cast<std::size_t>(i)]] -= g * row.value[static_cast<std::size_t>(i)];
+    const double g = eta[k] * (sigmoid(s * f.dot(support, u)) - data.labels[p]) / s;
+    f.axpy(support, -g, u);
     if (useL1) {
       const double total = l1Cumulative[k];
-      for (int i = 0; i < row.size; ++i) {
-        const auto j = static_cast<std::size_t>(row.index[static_cast<std::size_t>(i)]);
+      f.forEachActive(support, [&](int j, double) {
         double& w = u[j];
+        double& q = received[j];
         const double before = w;
-        if (w > 0) w = std::max(0.0, w - (total + received[j]));
-        else if (w < 0) w = std::min(0.0, w + (total - received[j]));
-        received[j] += w - before;
-      }
+        if (w > 0) w = std::max(0.0, w - (total + q));
+        else if (w < 0) w = std::min(0.0, w + (total - q));
+        q += w - before;
+      });
     }
   };
 
@@ -279,7 +281,7 @@ void HilbertMap<D>::trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<
     if (useL1) l1Cumulative.resize(count);
     double logScale = logScale_;
     for (std::size_t k = 0; k < count; ++k) {
-      eta[k] = stepSize(first + k);
+      eta[k] = stepSize(position[first + k]);
       scale[k] = std::exp(logScale);
       if (useL2) logScale += std::log1p(-eta[k] * l2);
       if (useL1) {
@@ -295,13 +297,13 @@ void HilbertMap<D>::trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<
       if (threads > 1 && steps >= kMinParallelPhase) {
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
         for (std::ptrdiff_t g = g0; g < g1; ++g) {
-          FeatureRow<D>& row = rows[static_cast<std::size_t>(threadIndex())];
+          Support& support = supports[static_cast<std::size_t>(threadIndex())];
           for (std::size_t t = groupStart[static_cast<std::size_t>(g)]; t < groupStart[static_cast<std::size_t>(g) + 1]; ++t)
-            step(order[t], t - first, row);
+            step(order[t], t - first, support);
         }
       } else {
         for (std::size_t t = groupStart[static_cast<std::size_t>(g0)]; t < groupStart[static_cast<std::size_t>(g1)]; ++t)
-          step(order[t], t - first, rows[0]);
+          step(order[t], t - first, supports[0]);
       }
     }
     logScale_ = logScale;

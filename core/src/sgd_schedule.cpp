@@ -18,10 +18,14 @@ template <int D>
 SgdSchedule<D>::SgdSchedule(const SparseFeatures<D>& features,
                             const Eigen::Ref<const PointSet<D>>& points) {
   constexpr int kEdge = SparseFeatures<D>::kBlockEdge;
-  // A point at lattice coordinate u touches nodes in [u - rho, u + rho], rho = r_c / spacing,
-  // and span = floor(2 rho) + 1 > 2 rho: with W >= span, points of cells two apart never share
-  // a node.
-  cellEdge_ = kEdge * ((features.supportSpan() + kEdge - 1) / kEdge);
+  // A point of cell k (lattice coordinates u in [kW, (k + 1) W) along an axis) touches nodes
+  // within rho = r_c / spacing of u, so below (k + 1) W + rho; a point of cell k + 2 touches
+  // nodes above (k + 2) W - rho. With W = 2 E ceil((rho + 1) / E) (E the block edge), the block
+  // boundary B = (k + 1) W + E ceil((rho + 1) / E) lies strictly above the first set and at or
+  // below the second (W - E ceil((rho + 1) / E) >= rho): cells of one colour touch disjoint
+  // blocks, so even whole-row writes of neighbouring nodes cannot collide.
+  const double rho = features.radius() / features.spacing();
+  cellEdge_ = 2 * kEdge * static_cast<int>(std::ceil((rho + 1.0) / kEdge));
   const auto n = static_cast<std::size_t>(points.rows());
   if (n > UINT32_MAX) throw InvalidArgument("SgdSchedule: more than 2^32 observations");
   const Vec<D> origin = features.origin();
@@ -127,6 +131,8 @@ void SgdSchedule<D>::build(const std::vector<std::uint32_t>& permutation,
   }
   phaseStart_.push_back(groupStart_.size());
   groupStart_.push_back(order_.size());
+  visitPosition_.resize(n);
+  for (std::size_t t = 0; t < order_.size(); ++t) visitPosition_[t] = position[order_[t]];
   if (order_.size() != n)
     throw InvalidArgument("SgdSchedule::build: the rounds end before the last observation");
 }

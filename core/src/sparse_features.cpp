@@ -32,13 +32,23 @@ namespace sfgmp {
 namespace {
 
 constexpr int kEdge = 8;          // SparseFeatures<D>::kBlockEdge
-constexpr int kMaxPerAxis = 64;   // window nodes along one axis
-constexpr int kMaxBlocksPerAxis = kMaxPerAxis / kEdge + 2;
-constexpr int kMaxLanes = kMaxBlocksPerAxis * kEdge;
+constexpr int kMaxPerAxis = 64;   // SparseFeatures<D>::kMaxSpan
+static_assert(SparseFeatures<2>::kBlockEdge == kEdge && SparseFeatures<3>::kBlockEdge == kEdge);
+static_assert(SparseFeatures<2>::kMaxSpan == kMaxPerAxis);
 // Node coordinates stay well inside the range whose blocks BlockIndex can key.
 constexpr double kNodeLimit = double(BlockIndex<3>::kLimit) * kEdge - 4.0 * kMaxPerAxis;
 
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// floor / ceil of |v| < 2^31 without a libm call (the baseline x86-64 target has no roundsd).
+inline int floorInt(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i);
+}
+inline int ceilInt(double v) {
+  const int i = static_cast<int>(v);
+  return i + (v > i);
+}
 
 // The nodes within the support radius of x: per axis the window [first, first + count), the
 // blocks it overlaps, and the 1D factors exp(-gamma d^2) and offsets d = x_i - c_i.
@@ -62,17 +72,17 @@ bool makeWindow(const Vec<D>& x, const Vec<D>& origin, double spacing, double ga
   for (int i = 0; i < D; ++i) {
     const double u = (x[i] - origin[i]) / spacing;
     if (!(std::abs(u) < kNodeLimit)) return false;  // also catches NaN
-    const double loF = std::ceil(u - rho), hiF = std::floor(u + rho);
-    if (!(loF <= hiF)) return false;
-    const int lo = static_cast<int>(loF);
-    const int n = std::min(static_cast<int>(hiF) - lo + 1, kMaxPerAxis);
+    const int lo = ceilInt(u - rho), hi = floorInt(u + rho);
+    if (lo > hi) return false;
+    const int n = std::min(hi - lo + 1, kMaxPerAxis);
     w.first[i] = lo;
     w.count[i] = n;
     w.blockFirst[i] = floorDiv(lo, kEdge);
     w.blockCount[i] = floorDiv(lo + n - 1, kEdge) - w.blockFirst[i] + 1;
     auto& f = w.factor[i];
     auto& o = w.offset[i];
-    for (int k = 0; k < n; ++k) o[k] = x[i] - (origin[i] + spacing * (lo + k));
+    const double o0 = x[i] - (origin[i] + spacing * lo);
+    for (int k = 0; k < n; ++k) o[k] = o0 - spacing * k;
     if (recurrence) {
       double fk = std::exp(-gamma * o[0] * o[0]);
       double gk = std::exp(gamma * spacing * (2.0 * o[0] - spacing));
@@ -88,63 +98,102 @@ bool makeWindow(const Vec<D>& x, const Vec<D>& origin, double spacing, double ga
   return true;
 }
 
-// Axis-0 factors (and factor * offset) laid out on lanes aligned to the window's first block:
-// lane l is node kEdge * blockFirst[0] + l; lanes outside the window are 0.
-template <int D>
-void axisLanes(const Window<D>& w, double* fx, double* fxo) {
-  const int lanes = w.blockCount[0] * kEdge;
-  const int shift = w.first[0] - kEdge * w.blockFirst[0];
-  for (int l = 0; l < lanes; ++l) fx[l] = fxo[l] = 0.0;
-  for (int k = 0; k < w.count[0]; ++k) {
-    fx[shift + k] = w.factor[0][k];
-    fxo[shift + k] = w.factor[0][k] * w.offset[0][k];
-  }
+// The row kernels: lanes l of a row hold p = a fx[l], the unshifted kernel value, masked by
+// p > c (lanes outside the support have fx = 0, so p = 0). A row of kEdge doubles is handled as
+// kEdge / 4 vectors of four (GCC/Clang vector extensions: one AVX2 register, two SSE2 ones).
+using Row = SparseSupportRow;
+constexpr int kWidth = 4;
+constexpr int kParts = kEdge / kWidth;
+typedef double Quad __attribute__((vector_size(kWidth * sizeof(double)), aligned(sizeof(double))));
+
+// The helpers below are always inlined into the kernels, so no Quad crosses a call: GCC's note
+// that passing such vectors changes the ABI without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+inline __attribute__((always_inline)) Quad load(const double* p) {
+  return *reinterpret_cast<const Quad*>(p);
+}
+inline __attribute__((always_inline)) void store(double* p, const Quad& v) {
+  *reinterpret_cast<Quad*>(p) = v;
+}
+inline __attribute__((always_inline)) Quad splat(double v) { return Quad{} + v; }
+inline __attribute__((always_inline)) double sum(const Quad* v) {
+  double s = 0;
+  for (int h = 0; h < kParts; ++h)
+    for (int l = 0; l < kWidth; ++l) s += v[h][l];
+  return s;
 }
 
-// One row of a block inside the window: its kEdge weights, the axis-0 lanes of its block, the
-// row factor a = prod_{i>0} f_i and a d_1 (and a d_2 in 3D).
-struct RowRef {
-  const double* weights;
-  const double* fx;
-  const double* fxo;
-  double a, ad1, ad2;
-};
-
-// Sums over rows, lane by lane, with p = a f_0 the unshifted kernel value masked by p > c:
-// out = (sum w (p - c), sum w p d_0, sum w p d_1 [, sum w p d_2]).
-template <bool kThree>
-inline __attribute__((always_inline)) void rowsBody(const RowRef* rows, int nRows,
-                                                    double cutoff, double* out) {
-  double z[kEdge] = {}, g0[kEdge] = {}, g1[kEdge] = {}, g2[kEdge] = {};
+SFGMP_ROW_KERNEL
+double dotRows(const Row* rows, int nRows, const double* fx, const double* v, double c) {
+  const Quad cut = splat(c), zero = Quad{};
+  Quad z[kParts] = {};
   for (int r = 0; r < nRows; ++r) {
-    const RowRef& row = rows[r];
-    const double a = row.a, ad1 = row.ad1, ad2 = row.ad2;
-    for (int l = 0; l < kEdge; ++l) {
-      const double p = a * row.fx[l];
-      const double w = p > cutoff ? row.weights[l] : 0.0;
-      z[l] += w * (p - cutoff);
-      g0[l] += w * (a * row.fxo[l]);
-      g1[l] += w * (ad1 * row.fx[l]);
-      if constexpr (kThree) g2[l] += w * (ad2 * row.fx[l]);
+    for (int h = 0; h < kParts; ++h) {
+      const Quad p = rows[r].a * load(fx + rows[r].lane + kWidth * h);
+      const Quad all = load(v + rows[r].first + kWidth * h);  // loaded whole, then a blend
+      const Quad w = p > cut ? all : zero;                    // as in gradientBody
+      z[h] += w * (p - cut);
     }
   }
-  out[0] = out[1] = out[2] = out[3] = 0.0;
-  for (int l = 0; l < kEdge; ++l) {
-    out[0] += z[l];
-    out[1] += g0[l];
-    out[2] += g1[l];
-    if constexpr (kThree) out[3] += g2[l];
+  return sum(z);
+}
+
+// Stores whole rows, lanes outside the support unchanged: SgdSchedule runs concurrently only
+// points whose supports lie in disjoint blocks, so no other thread writes these rows meanwhile.
+SFGMP_ROW_KERNEL
+void axpyRows(const Row* rows, int nRows, const double* fx, double* v, double c, double scale) {
+  const Quad cut = splat(c);
+  for (int r = 0; r < nRows; ++r) {
+    for (int h = 0; h < kParts; ++h) {
+      const Quad p = rows[r].a * load(fx + rows[r].lane + kWidth * h);
+      double* w = v + rows[r].first + kWidth * h;
+      const Quad old = load(w);
+      store(w, p > cut ? old + scale * (p - cut) : old);
+    }
   }
 }
 
-SFGMP_ROW_KERNEL
-void accumulateRows2(const RowRef* rows, int nRows, double cutoff, double* out) {
-  rowsBody<false>(rows, nRows, cutoff, out);
+// out = (sum w (p - c), sum w p d_0, sum w p d_1 [, sum w p d_2]).
+template <bool kThree>
+inline __attribute__((always_inline)) void gradientBody(const Row* rows, int nRows,
+                                                        const double* fx, const double* fxo,
+                                                        const double* v, double c, double* out) {
+  const Quad cut = splat(c), zero = Quad{};
+  Quad z[kParts] = {}, g0[kParts] = {}, g1[kParts] = {}, g2[kParts] = {};
+  for (int r = 0; r < nRows; ++r) {
+    const double a = rows[r].a, ad1 = a * rows[r].d1, ad2 = a * rows[r].d2;
+    for (int h = 0; h < kParts; ++h) {
+      const Quad lx = load(fx + rows[r].lane + kWidth * h);
+      const Quad p = a * lx;
+      const Quad all = load(v + rows[r].first + kWidth * h);
+      const Quad w = p > cut ? all : zero;
+      z[h] += w * (p - cut);
+      g0[h] += w * (a * load(fxo + rows[r].lane + kWidth * h));
+      g1[h] += w * (ad1 * lx);
+      if constexpr (kThree) g2[h] += w * (ad2 * lx);
+    }
+  }
+  out[0] = sum(z);
+  out[1] = sum(g0);
+  out[2] = sum(g1);
+  out[3] = kThree ? sum(g2) : 0.0;
 }
 
 SFGMP_ROW_KERNEL
-void accumulateRows3(const RowRef* rows, int nRows, double cutoff, double* out) {
-  rowsBody<true>(rows, nRows, cutoff, out);
+void gradientRows2(const Row* rows, int nRows, const double* fx, const double* fxo,
+                   const double* v, double c, double* out) {
+  gradientBody<false>(rows, nRows, fx, fxo, v, c, out);
+}
+
+SFGMP_ROW_KERNEL
+void gradientRows3(const Row* rows, int nRows, const double* fx, const double* fxo,
+                   const double* v, double c, double* out) {
+  gradientBody<true>(rows, nRows, fx, fxo, v, c, out);
+}
+
+template <int D>
+const Row* rowsOf(const typename SparseFeatures<D>::Support& s) {
+  return s.rows.data();
 }
 
 }  // namespace
@@ -309,13 +358,13 @@ Eigen::Index SparseFeatures<D>::allocate(const Eigen::Ref<const PointSet<D>>& po
                                                       formatCount(kNodeLimit * spacing_) +
                                                       " m from its origin)"
                                                 : " has a non-finite coordinate"));
-      const double loF = std::ceil(u - rho), hiF = std::floor(u + rho);
-      if (!(loF <= hiF)) {
+      const int loN = ceilInt(u - rho), hiN = floorInt(u + rho);
+      if (loN > hiN) {
         empty = true;
         break;
       }
-      lo[static_cast<std::size_t>(i)] = floorDiv(static_cast<int>(loF), kBlockEdge);
-      hi[static_cast<std::size_t>(i)] = floorDiv(static_cast<int>(hiF), kBlockEdge);
+      lo[static_cast<std::size_t>(i)] = floorDiv(loN, kBlockEdge);
+      hi[static_cast<std::size_t>(i)] = floorDiv(hiN, kBlockEdge);
     }
     if (empty || (haveLast && lo == lastLo && hi == lastHi)) continue;
     lastLo = lo;
@@ -348,52 +397,57 @@ Eigen::Index SparseFeatures<D>::allocate(const Eigen::Ref<const PointSet<D>>& po
 }
 
 template <int D>
-void SparseFeatures<D>::evaluate(const Vec<D>& x, FeatureRow<D>& row, bool withJacobian) const {
-  row.size = 0;
+bool SparseFeatures<D>::support(const Vec<D>& x, Support& s) const {
+  s.nRows = 0;
   Window<D> w;
   if (blocks_.empty() ||
-      !makeWindow<D>(x, origin_, spacing_, gamma_, radius_ / spacing_, recurrence_,
-                     ratioStep_, w))
-    return;
-  row.reserve(maxActive_, withJacobian);
-  const double norm = 1.0 / (1.0 - cutoff_);
-  const double jac = -2.0 * gamma_ * norm;
-  // Blocks of the window, then their nodes inside it, axis 0 fastest.
+      !makeWindow<D>(x, origin_, spacing_, gamma_, radius_ / spacing_, recurrence_, ratioStep_, w))
+    return false;
+  // Axis 0 on lanes aligned to the window's first block: lane l is node kEdge blockFirst + l.
+  const int lanes = w.blockCount[0] * kEdge;
+  const int shift = w.first[0] - kEdge * w.blockFirst[0];
+  for (int l = 0; l < shift; ++l) s.fx[l] = s.fxo[l] = 0.0;
+  for (int k = 0; k < w.count[0]; ++k) {
+    s.fx[shift + k] = w.factor[0][k];
+    s.fxo[shift + k] = w.factor[0][k] * w.offset[0][k];
+  }
+  for (int l = shift + w.count[0]; l < lanes; ++l) s.fx[l] = s.fxo[l] = 0.0;
+  s.d0 = w.offset[0][0] + spacing_ * shift;
+  std::size_t maxRows = static_cast<std::size_t>(w.blockCount[0]);
+  for (int i = 1; i < D; ++i) maxRows *= static_cast<std::size_t>(w.count[i]);
+  if (s.rows.size() < maxRows) s.rows.resize(maxRows);
   Block b;
   for (int i = 0; i < D; ++i) b[i] = w.blockFirst[i];
   while (true) {
-    const int s = slot(b);
-    if (s >= 0) {
-      std::array<int, D> k0{}, k1{};  // window offsets of this block's part
-      for (int i = 0; i < D; ++i) {
-        k0[i] = std::max(w.first[i], kBlockEdge * b[i]) - w.first[i];
-        k1[i] = std::min(w.first[i] + w.count[i], kBlockEdge * (b[i] + 1)) - w.first[i];
+    const int slotIndex = index_.find(BlockIndex<D>::pack(b));  // b is in range (kNodeLimit)
+    if (slotIndex >= 0) {
+      const int base = slotIndex * kBlockSize;
+      const int lane = kEdge * (b[0] - w.blockFirst[0]);
+      const int y0 = std::max(w.first[1], kEdge * b[1]) - w.first[1];
+      const int y1 = std::min(w.first[1] + w.count[1], kEdge * (b[1] + 1)) - w.first[1];
+      int z0 = 0, z1 = 1;
+      if constexpr (D == 3) {
+        z0 = std::max(w.first[2], kEdge * b[2]) - w.first[2];
+        z1 = std::min(w.first[2] + w.count[2], kEdge * (b[2] + 1)) - w.first[2];
       }
-      std::array<int, D> k = k0;
-      while (true) {
-        double prod = 1.0;
-        int local = 0;
-        for (int i = D - 1; i >= 0; --i) {
-          prod *= w.factor[i][k[i]];
-          local = local * kBlockEdge + (w.first[i] + k[i] - kBlockEdge * b[i]);
+      for (int kz = z0; kz < z1; ++kz) {
+        double az = 1.0, dz = 0.0;
+        int zBase = base;
+        if constexpr (D == 3) {
+          az = w.factor[2][kz];
+          dz = w.offset[2][kz];
+          zBase += (w.first[2] + kz - kEdge * b[2]) * kEdge * kEdge;
         }
-        if (prod > cutoff_) {
-          const auto n = static_cast<std::size_t>(row.size++);
-          row.index[n] = s * kBlockSize + local;
-          row.value[n] = (prod - cutoff_) * norm;
-          if (withJacobian) {
-            Vec<D> g;
-            for (int i = 0; i < D; ++i) g[i] = jac * w.offset[i][k[i]] * prod;
-            row.jacobian[n] = g;
-          }
+        for (int ky = y0; ky < y1; ++ky) {
+          const double a = az * w.factor[1][ky];
+          if (!(a > cutoff_)) continue;  // f_0 <= 1 on the row: nothing above the cutoff
+          typename Support::Row& r = s.rows[static_cast<std::size_t>(s.nRows++)];
+          r.first = zBase + (w.first[1] + ky - kEdge * b[1]) * kEdge;
+          r.lane = lane;
+          r.a = a;
+          r.d1 = w.offset[1][ky];
+          r.d2 = dz;
         }
-        int i = 0;
-        while (i < D && k[i] + 1 == k1[i]) {
-          k[i] = k0[i];
-          ++i;
-        }
-        if (i == D) break;
-        ++k[i];
       }
     }
     int i = 0;
@@ -403,82 +457,78 @@ void SparseFeatures<D>::evaluate(const Vec<D>& x, FeatureRow<D>& row, bool withJ
     }
     if (i == D) break;
     ++b[i];
+  }
+  return s.nRows > 0;
+}
+
+template <int D>
+double SparseFeatures<D>::dot(const Support& s, const double* v) const {
+  const double norm = 1.0 / (1.0 - cutoff_);  // as dot() with the gradient, to round alike
+  return dotRows(rowsOf<D>(s), s.nRows, s.fx, v, cutoff_) * norm;
+}
+
+template <int D>
+double SparseFeatures<D>::dot(const Support& s, const double* v, Vec<D>& gradient) const {
+  double sums[4];
+  if constexpr (D == 2)
+    gradientRows2(rowsOf<D>(s), s.nRows, s.fx, s.fxo, v, cutoff_, sums);
+  else
+    gradientRows3(rowsOf<D>(s), s.nRows, s.fx, s.fxo, v, cutoff_, sums);
+  const double norm = 1.0 / (1.0 - cutoff_);
+  for (int i = 0; i < D; ++i) gradient[i] = -2.0 * gamma_ * norm * sums[1 + i];
+  return sums[0] * norm;
+}
+
+template <int D>
+void SparseFeatures<D>::axpy(const Support& s, double a, double* v) const {
+  axpyRows(rowsOf<D>(s), s.nRows, s.fx, v, cutoff_, a / (1.0 - cutoff_));
+}
+
+namespace {
+
+// Per-thread scratch for the FeatureMap interface's one-shot calls.
+template <int D>
+typename SparseFeatures<D>::Support& scratchSupport() {
+  thread_local typename SparseFeatures<D>::Support s;
+  return s;
+}
+
+}  // namespace
+
+template <int D>
+void SparseFeatures<D>::evaluate(const Vec<D>& x, FeatureRow<D>& row, bool withJacobian) const {
+  row.size = 0;
+  Support& s = scratchSupport<D>();
+  if (!support(x, s)) return;
+  row.reserve(maxActive_, withJacobian);
+  const double norm = 1.0 / (1.0 - cutoff_);
+  const double jac = -2.0 * gamma_ * norm;
+  for (int r = 0; r < s.nRows; ++r) {
+    const typename Support::Row& sr = s.rows[static_cast<std::size_t>(r)];
+    for (int l = 0; l < kEdge; ++l) {
+      const double p = sr.a * s.fx[sr.lane + l];
+      if (!(p > cutoff_)) continue;
+      const auto n = static_cast<std::size_t>(row.size++);
+      row.index[n] = sr.first + l;
+      row.value[n] = (p - cutoff_) * norm;
+      if (withJacobian) {
+        Vec<D> g;
+        g[0] = jac * (s.d0 - spacing_ * (sr.lane + l)) * p;
+        g[1] = jac * sr.d1 * p;
+        if constexpr (D == 3) g[2] = jac * sr.d2 * p;
+        row.jacobian[n] = g;
+      }
+    }
   }
 }
 
 template <int D>
 double SparseFeatures<D>::dot(const Eigen::VectorXd& v, const Vec<D>& x, Vec<D>* gradient) const {
   if (gradient) gradient->setZero();
-  Window<D> w;
-  if (blocks_.empty() ||
-      !makeWindow<D>(x, origin_, spacing_, gamma_, radius_ / spacing_, recurrence_,
-                     ratioStep_, w))
-    return 0.0;
-  alignas(64) double fx[kMaxLanes], fxo[kMaxLanes];
-  axisLanes<D>(w, fx, fxo);
-  // The rows of every allocated block in the window (a row: kEdge nodes along axis 0), in
-  // grow-only per-thread scratch.
-  std::size_t maxRows = static_cast<std::size_t>(w.blockCount[0]);
-  for (int i = 1; i < D; ++i) maxRows *= static_cast<std::size_t>(w.count[i]);
-  thread_local std::vector<RowRef> rows;
-  if (rows.size() < maxRows) rows.resize(maxRows);
-  int nRows = 0;
-  const double* data = v.data();
-  Block b;
-  for (int i = 0; i < D; ++i) b[i] = w.blockFirst[i];
-  while (true) {
-    const int s = slot(b);
-    if (s >= 0) {
-      const double* block = data + static_cast<std::size_t>(s) * kBlockSize;
-      const int bx = b[0] - w.blockFirst[0];
-      const int y0 = std::max(w.first[1], kBlockEdge * b[1]) - w.first[1];
-      const int y1 = std::min(w.first[1] + w.count[1], kBlockEdge * (b[1] + 1)) - w.first[1];
-      int z0 = 0, z1 = 1;
-      if constexpr (D == 3) {
-        z0 = std::max(w.first[2], kBlockEdge * b[2]) - w.first[2];
-        z1 = std::min(w.first[2] + w.count[2], kBlockEdge * (b[2] + 1)) - w.first[2];
-      }
-      for (int kz = z0; kz < z1; ++kz) {
-        double az = 1.0, oz = 0.0;
-        int zBase = 0;
-        if constexpr (D == 3) {
-          az = w.factor[2][kz];
-          oz = w.offset[2][kz];
-          zBase = (w.first[2] + kz - kBlockEdge * b[2]) * kBlockEdge * kBlockEdge;
-        }
-        for (int ky = y0; ky < y1; ++ky) {
-          const double a = az * w.factor[1][ky];
-          if (!(a > cutoff_)) continue;  // the row's factors f_0 <= 1: nothing above the cutoff
-          RowRef& r = rows[static_cast<std::size_t>(nRows++)];
-          r.weights = block + zBase + (w.first[1] + ky - kBlockEdge * b[1]) * kBlockEdge;
-          r.fx = fx + kEdge * bx;
-          r.fxo = fxo + kEdge * bx;
-          r.a = a;
-          r.ad1 = a * w.offset[1][ky];
-          r.ad2 = a * oz;
-        }
-      }
-    }
-    int i = 0;
-    while (i < D && b[i] + 1 == w.blockFirst[i] + w.blockCount[i]) {
-      b[i] = w.blockFirst[i];
-      ++i;
-    }
-    if (i == D) break;
-    ++b[i];
-  }
-  if (nRows == 0) return 0.0;
-  double sums[4];
-  if constexpr (D == 2)
-    accumulateRows2(rows.data(), nRows, cutoff_, sums);
-  else
-    accumulateRows3(rows.data(), nRows, cutoff_, sums);
-  const double norm = 1.0 / (1.0 - cutoff_);
-  if (gradient) {
-    const double jac = -2.0 * gamma_ * norm;
-    for (int i = 0; i < D; ++i) (*gradient)[i] = jac * sums[1 + i];
-  }
-  return sums[0] * norm;
+  Support& s = scratchSupport<D>();
+  if (!support(x, s)) return 0.0;
+  if (gradient) return dot(s, v.data(), *gradient);
+  return dot(s, v.data());
 }
 
 template <int D>

@@ -188,8 +188,8 @@ TEST(HilbertMap, LazyL2MatchesNaiveSgd) {
 }
 
 // The serial SGD the documentation describes, written out plainly: each epoch shuffles with
-// Rng(seed ^ mixSeed(steps + 0x5eed)), visits SgdSchedule's order, and at every step shrinks
-// every weight by 1 - eta l2.
+// Rng(seed ^ mixSeed(steps + 0x5eed)), visits SgdSchedule's order with each step's step size
+// from its permutation position, and at every step shrinks every weight by 1 - eta l2.
 Eigen::VectorXd naiveSerialSgd(const LabelledPoints<2>& data, const SparseFeatures<2>& features,
                                const HilbertMapOptions& o) {
   Eigen::VectorXd w = Eigen::VectorXd::Zero(features.size());
@@ -210,12 +210,13 @@ Eigen::VectorXd naiveSerialSgd(const LabelledPoints<2>& data, const SparseFeatur
     }));
     for (std::size_t t = 0; t < n; ++t) {
       const std::uint32_t p = schedule.order()[t];
+      const double step = eta(schedule.permutationPosition()[t]);
       features.evaluate(Vec<2>(data.points.row(p).transpose()), row, false);
       double z = 0;
       for (int k = 0; k < row.size; ++k) z += w[row.index[k]] * row.value[k];
       const double g = 1.0 / (1.0 + std::exp(-z)) - data.labels[p];
-      for (int k = 0; k < row.size; ++k) w[row.index[k]] -= eta(t) * g * row.value[k];
-      w *= 1.0 - eta(t) * o.l2;
+      for (int k = 0; k < row.size; ++k) w[row.index[k]] -= step * g * row.value[k];
+      w *= 1.0 - step * o.l2;
     }
     steps += static_cast<std::int64_t>(n);
   }
@@ -274,7 +275,7 @@ TEST(SgdSchedule, PhasesAreDisjointInFeaturesAndTheOrderIsAPermutation) {
   std::vector<std::uint32_t> sorted = schedule.order();
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i);
-  // Within a phase, the features each group touches are touched by no other group; within a
+  // Within a phase, the blocks each group touches are touched by no other group; within a
   // group the permutation order is kept; a round holds exactly its permutation segment.
   std::vector<std::uint32_t> position(n);
   for (std::size_t t = 0; t < n; ++t) position[perm[t]] = static_cast<std::uint32_t>(t);
@@ -284,13 +285,14 @@ TEST(SgdSchedule, PhasesAreDisjointInFeaturesAndTheOrderIsAPermutation) {
   FeatureRow<2> row;
   std::size_t multiGroupPhases = 0;
   for (std::size_t p = 0; p + 1 < ps.size(); ++p) {
-    std::vector<int> owner(static_cast<std::size_t>(f.size()), -1);
+    std::vector<int> owner(f.blocks().size(), -1);
     const std::size_t round = p / SgdSchedule<2>::kColours;
     const std::size_t lo = round == 0 ? 0 : ends[round - 1], hi = ends[round];
     multiGroupPhases += ps[p + 1] - ps[p] > 1;
     for (std::size_t g = ps[p]; g < ps[p + 1]; ++g)
       for (std::size_t t = gs[g]; t < gs[g + 1]; ++t) {
         const std::uint32_t i = schedule.order()[t];
+        ASSERT_EQ(schedule.permutationPosition()[t], position[i]);
         ASSERT_GE(position[i], lo);
         ASSERT_LT(position[i], hi);
         if (t > gs[g]) {
@@ -298,7 +300,7 @@ TEST(SgdSchedule, PhasesAreDisjointInFeaturesAndTheOrderIsAPermutation) {
         }
         f.evaluate(Vec<2>(data.points.row(i).transpose()), row, false);
         for (int k = 0; k < row.size; ++k) {
-          int& o2 = owner[static_cast<std::size_t>(row.index[k])];
+          int& o2 = owner[static_cast<std::size_t>(row.index[k] / SparseFeatures<2>::kBlockSize)];
           ASSERT_TRUE(o2 == -1 || o2 == static_cast<int>(g)) << "phase " << p;
           o2 = static_cast<int>(g);
         }

@@ -8,9 +8,9 @@
 /// map depend on thread timing; instead the epoch is partitioned by space:
 ///  - the observations are visited in a seeded random permutation, cut into rounds of consecutive
 ///    positions (HilbertMap chooses the cuts);
-///  - the lattice is tiled by cells of W nodes per axis, W a multiple of the block edge and at
-///    least the support's span, so an observation in a cell only touches features of that cell
-///    and its neighbours; a cell's colour is the parity of its coordinates (2^D colours);
+///  - the lattice is tiled by cells of W nodes per axis, W a multiple of the block edge large
+///    enough that an observation in a cell only touches blocks of that cell and the blocks next
+///    to it; a cell's colour is the parity of its coordinates (2^D colours);
 ///  - within a round the observations are grouped by colour, then by cell (in key order), and
 ///    keep their permutation order inside a cell.
 /// Two cells of one colour are at least W nodes apart, so no feature is touched from both: the
@@ -34,7 +34,7 @@ class SgdSchedule {
   SgdSchedule(const SparseFeatures<D>& features, const Eigen::Ref<const PointSet<D>>& points);
 
   /// \brief Rounds per epoch (unless rounds would be shorter than kMinRound).
-  static constexpr std::size_t kRoundsPerEpoch = 32;
+  static constexpr std::size_t kRoundsPerEpoch = 8;
   /// \brief Shortest round (steps): a streamed scan is one round.
   static constexpr std::size_t kMinRound = 4096;
   /// \brief Largest L2 shrinkage within a round, as -log of the product of its factors.
@@ -44,8 +44,9 @@ class SgdSchedule {
   /// ceil(n / kRoundsPerEpoch)) steps, and earlier where the sum of logShrink(t) (the log of step
   /// t's L2 factor 1 - eta_t l2, <= 0) since the round began falls below -kMaxRoundShrink, so that
   /// a common weight scale cannot underflow within a round. An empty logShrink never cuts.
-  /// Within a round the order departs from the permutation only by colour and cell, and the step
-  /// size changes little when a round is short against the decay.
+  /// Within a round the order departs from the permutation only by colour and cell. Every round
+  /// ends in a barrier per colour, so rounds are few (on a loaded machine a barrier can cost a
+  /// time slice).
   static std::vector<std::size_t> roundEnds(std::size_t n,
                                             const std::function<double(std::size_t)>& logShrink);
 
@@ -63,11 +64,13 @@ class SgdSchedule {
 
   /// \brief The observations in visiting order (N).
   const std::vector<std::uint32_t>& order() const { return order_; }
+  /// \brief For each visit t, the position of order()[t] in the permutation (N).
+  const std::vector<std::uint32_t>& permutationPosition() const { return visitPosition_; }
   /// \brief Group g is order()[groupStart()[g], groupStart()[g + 1]): one cell's observations in
   /// one round.
   const std::vector<std::size_t>& groupStart() const { return groupStart_; }
   /// \brief Phase p (round p / kColours, colour p % kColours) holds groups
-  /// [phaseStart()[p], phaseStart()[p + 1]); its groups touch disjoint features.
+  /// [phaseStart()[p], phaseStart()[p + 1]); its groups touch disjoint blocks of features.
   const std::vector<std::size_t>& phaseStart() const { return phaseStart_; }
 
  private:
@@ -76,6 +79,7 @@ class SgdSchedule {
   std::vector<std::uint32_t> members_;      // observations of each cell
   std::vector<std::size_t> colourStart_;    // cells of colour c: [colourStart_[c], [c + 1])
   std::vector<std::uint32_t> order_;
+  std::vector<std::uint32_t> visitPosition_;
   std::vector<std::size_t> groupStart_;
   std::vector<std::size_t> phaseStart_;
 };

@@ -11,6 +11,16 @@
 
 namespace sfgmp {
 
+/// \brief One block row inside the support of sparse features at a point (see
+/// SparseFeatures::Support).
+struct SparseSupportRow {
+  int first;  ///< feature index of the row's first node
+  int lane;   ///< offset of the row's block in the support's lanes (a multiple of the block edge)
+  double a;   ///< prod over axes i > 0 of exp(-gamma d_i^2)
+  double d1;  ///< offset x_1 - c_1 of the row (m)
+  double d2;  ///< offset x_2 - c_2 of the row (3D; m)
+};
+
 /// \brief RBF features centred on the nodes of an unbounded regular lattice, truncated below
 /// `cutoff`, that exist only in the blocks allocated so far.
 ///
@@ -36,6 +46,23 @@ class SparseFeatures final : public FeatureMap<D> {
   using Block = typename BlockIndex<D>::Coords;
   /// \brief Integer lattice coordinates of a node.
   using Node = Eigen::Matrix<int, D, 1>;
+  /// \brief Largest support along one axis, in nodes.
+  static constexpr int kMaxSpan = 64;
+  /// \brief Lanes along axis 0 that a support can cover (whole blocks).
+  static constexpr int kSupportLanes = (kMaxSpan / kBlockEdge + 2) * kBlockEdge;
+
+  /// \brief The part of phi(x) that lies in allocated blocks, row by row (a row: kBlockEdge nodes
+  /// along axis 0 of one block, contiguous in the weights), prepared once for several passes over
+  /// the same weights (an SGD step reads, then writes them). Grow-only scratch.
+  struct Support {
+    /// \brief One block row inside the support.
+    using Row = SparseSupportRow;
+    std::vector<Row> rows;         ///< the rows (first nRows valid)
+    int nRows = 0;                 ///< rows in use
+    double fx[kSupportLanes];      ///< exp(-gamma d_0^2) per lane, 0 outside the support
+    double fxo[kSupportLanes];     ///< fx * d_0 per lane
+    double d0 = 0;                 ///< d_0 = x_0 - c_0 of lane 0 (m); lane l: d0 - l spacing
+  };
 
   /// \brief The lattice with node 0 at `origin` and nodes `spacing` apart (m), no blocks yet.
   SparseFeatures(const Vec<D>& origin, double spacing, double gamma, double cutoff = 1e-3);
@@ -52,6 +79,28 @@ class SparseFeatures final : public FeatureMap<D> {
   double dot(const Eigen::VectorXd& v, const Vec<D>& x, Vec<D>* gradient) const override;
   std::size_t memoryBytes() const override;
   std::unique_ptr<FeatureMap<D>> clone() const override;
+
+  /// \brief The support of phi at x in allocated blocks; false (and s.nRows = 0) when phi(x) has
+  /// no entries there.
+  bool support(const Vec<D>& x, Support& s) const;
+  /// \brief v^T phi(x) over a support.
+  double dot(const Support& s, const double* v) const;
+  /// \brief v^T phi(x) over a support, with its gradient v^T d phi / d x.
+  double dot(const Support& s, const double* v, Vec<D>& gradient) const;
+  /// \brief v += a phi(x) over a support.
+  void axpy(const Support& s, double a, double* v) const;
+  /// \brief Calls f(j, phi_j(x)) for every non-zero entry of phi(x) over a support.
+  template <class F>
+  void forEachActive(const Support& s, F&& f) const {
+    const double norm = 1.0 / (1.0 - cutoff_);
+    for (int r = 0; r < s.nRows; ++r) {
+      const typename Support::Row& row = s.rows[static_cast<std::size_t>(r)];
+      for (int l = 0; l < kBlockEdge; ++l) {
+        const double p = row.a * s.fx[row.lane + l];
+        if (p > cutoff_) f(row.first + l, (p - cutoff_) * norm);
+      }
+    }
+  }
 
   /// \brief Allocates every block that the support of phi at one of `points` reaches, so that
   /// phi(x) is complete at each of them; returns the number of blocks added. Before allocating,
