@@ -1,6 +1,7 @@
 /// \file cmd_convert.cpp
-/// \brief `sfgmp convert`: a laser log (CARMEN, MRPT rawlog) or an OctoMap to a training dataset,
-/// with a block hold-out split.
+/// \brief `sfgmp convert`: a laser log (CARMEN, MRPT rawlog), an OctoMap or a point file to a
+/// training dataset, with a hold-out split: by blocks of scans for inputs made of scans, by points
+/// in a seeded random order for the others.
 
 #include "command.hpp"
 
@@ -14,6 +15,8 @@
 #ifdef SFGMP_HAVE_OCTOMAP
 #include "sfgmp/octomap/import.hpp"
 #endif
+
+#include "sfgmp/random.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -31,7 +34,16 @@ struct ConvertOptions {
   bool lenient = false;
   ScanSamplingOptions sampling;
   double maxPoints = 0;
+  // Options given on the command line (not just defaulted): each must apply to the input.
+  struct {
+    bool blockSize = false, rangeLimit = false, freePerMetre = false, noReturnCutoff = false,
+         maxPoints = false, lenient = false, seed = false;
+  } given;
 };
+
+// The kinds of input, by extension: they decide how points are made, how the hold-out works
+// and which options apply.
+enum class InputKind { CarmenLog, MrptLog, OctomapTree, ScanGraph, PointFile };
 
 std::string extension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
@@ -39,11 +51,51 @@ std::string extension(const std::string& path) {
   return e;
 }
 
+InputKind inputKind(const std::string& ext) {
+  if (ext == ".bt" || ext == ".ot") return InputKind::OctomapTree;
+  if (ext == ".graph") return InputKind::ScanGraph;
+  if (ext == ".hds" || ext == ".csv") return InputKind::PointFile;
+  if (ext == ".rawlog") return InputKind::MrptLog;
+  return InputKind::CarmenLog;
+}
+
+bool heldOutByScans(InputKind kind) {
+  return kind == InputKind::CarmenLog || kind == InputKind::MrptLog || kind == InputKind::ScanGraph;
+}
+
+// An option given for an input it does not apply to is an error, never silently ignored.
+void rejectOptionsThatDoNotApply(const ConvertOptions& o, InputKind kind, const std::string& input) {
+  const bool beams = heldOutByScans(kind);  // inputs whose beams are sampled into points
+  auto reject = [&](bool given, const char* name, const std::string& why) {
+    if (given) throw CLI::ValidationError(name, "does not apply to '" + input + "': " + why);
+  };
+  reject(o.given.blockSize && !beams, "--block-size",
+         "it has no scans, so its points are held out one by one in a seeded random order");
+  if (o.given.blockSize && o.holdoutEvery <= 0)
+    throw CLI::ValidationError("--block-size", "needs --holdout-every K");
+  reject(o.given.rangeLimit && !beams, "--range-limit", "it has no laser beams");
+  reject(o.given.freePerMetre && !beams, "--free-per-metre", "it has no laser beams");
+  reject(o.given.noReturnCutoff && kind != InputKind::CarmenLog && kind != InputKind::MrptLog,
+         "--no-return-cutoff", "only laser logs have no-return beams");
+  reject(o.given.maxPoints && kind != InputKind::OctomapTree, "--max-points",
+         "it caps the points taken from an OctoMap tree (.bt, .ot)");
+  reject(o.given.lenient && kind != InputKind::CarmenLog, "--lenient",
+         "it skips malformed lines of CARMEN logs");
+  reject(o.given.seed && kind == InputKind::PointFile && o.holdoutEvery <= 0, "--seed",
+         "a point file is copied as it is unless --holdout-every draws a random hold-out");
+}
+
 template <int D>
-void writeSplit(const ConvertOptions& o, const LabelledPoints<D>& all, nlohmann::json& report) {
+void writeSplit(const ConvertOptions& o, const LabelledPoints<D>& all, bool byScans,
+                nlohmann::json& report) {
   if (o.holdoutEvery > 0) {
     LabelledPoints<D> train, test;
-    splitByScanBlocks(all, o.blockSize, o.holdoutEvery, train, test);
+    if (byScans)
+      splitByScanBlocks(all, o.blockSize, o.holdoutEvery, train, test);
+    else  // its own stream of random numbers, apart from the sampling's
+      splitEveryKth(all, o.holdoutEvery, mixSeed(o.sampling.seed ^ 0x686f6c646f7574ULL), train,
+                    test);
+    report["holdout"] = byScans ? "scan blocks" : "points";
     io::saveDataset(train, o.output);
     if (!o.testOutput.empty()) io::saveDataset(test, o.testOutput);
     report["n_train"] = train.size();
@@ -67,8 +119,17 @@ void run(const ConvertOptions& o) {
   report["input"] = input;
   report["output"] = o.output;
   const std::string ext = extension(input);
+  const InputKind kind = inputKind(ext);
+  rejectOptionsThatDoNotApply(o, kind, input);
   Progress progress("convert", !o.common.quiet);
-  if (ext == ".bt" || ext == ".ot" || ext == ".graph") {
+  if (kind == InputKind::PointFile) {
+    progress.update(0.1, "reading points");
+    if (io::datasetDimension(input) == 3)
+      writeSplit<3>(o, io::loadDataset<3>(input), false, report);
+    else
+      writeSplit<2>(o, io::loadDataset<2>(input), false, report);
+    report["n_scans"] = 0;
+  } else if (kind == InputKind::OctomapTree || kind == InputKind::ScanGraph) {
 #ifdef SFGMP_HAVE_OCTOMAP
     progress.update(0.1, "reading octree");
     LabelledPoints<3> points;
@@ -86,7 +147,7 @@ void run(const ConvertOptions& o) {
     }
     report["n_scans"] = points.scan.size() ? points.scan.maxCoeff() + 1 : 0;
     progress.update(0.8, "writing");
-    writeSplit<3>(o, points, report);
+    writeSplit<3>(o, points, kind == InputKind::ScanGraph, report);
 #else
     throw std::runtime_error("'" + input + "': this build has no OctoMap support");
 #endif
@@ -130,7 +191,7 @@ void run(const ConvertOptions& o) {
     progress.update(0.5, "sampling beams");
     const LabelledPoints<2> points = scansToPoints(scans, o.sampling);
     progress.update(0.8, "writing");
-    writeSplit<2>(o, points, report);
+    writeSplit<2>(o, points, true, report);
   }
   progress.update(1.0);
   progress.finish();
@@ -148,35 +209,53 @@ const Register reg("convert", [](CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   auto* cmd = app.add_subcommand(
       "convert",
-      "Turn a laser log (CARMEN .log/.clf, MRPT .rawlog) or an OctoMap (.bt/.ot, ScanGraph .graph)\n"
-      "into a training dataset (.hds native binary, or .csv): an occupied point at each return,\n"
-      "max(1, floor(d * free-per-metre)) free points uniformly along each beam of length d.\n"
+      "Turn a laser log (CARMEN .log/.clf, MRPT .rawlog), an OctoMap (.bt/.ot, ScanGraph .graph)\n"
+      "or a point file (.hds, .csv) into a training dataset (.hds native binary, or .csv): an\n"
+      "occupied point at each return, max(1, floor(d * free-per-metre)) free points uniformly\n"
+      "along each beam of length d; a tree gives its leaves' centres. Inputs made of scans hold\n"
+      "out blocks of scans, the others single points in a seeded random order. An option that\n"
+      "does not apply to the input is an error.\n"
       "With an output ending in .rawlog, a laser log is rewritten as an MRPT rawlog instead.");
   cmd->add_option("LOG", o->input, "Input log or map (relative paths also tried in the data dir)")
       ->required();
   cmd->add_option("-o,--output", o->output, "Training dataset to write (.hds or .csv), or a .rawlog")->required();
   cmd->add_option("--holdout-every", o->holdoutEvery,
-                  "Hold out every K-th block of scans (scan i is held out when "
-                  "floor(i / B) mod K = K - 1); 0 keeps all")
+                  "Hold out every K-th block of scans for logs and scan graphs (scan i is held "
+                  "out when floor(i / B) mod K = K - 1), every K-th point of a seeded random order "
+                  "(--seed) for OctoMap trees and point files; 0 keeps all")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--block-size", o->blockSize, "Scans per block B")
+  auto* blockSize = cmd->add_option("--block-size", o->blockSize,
+                                    "Scans per hold-out block B (logs, scan graphs)")
       ->default_val(10)->check(CLI::PositiveNumber);
   cmd->add_option("--test-out", o->testOutput, "Where the held-out points go (.hds or .csv)");
-  cmd->add_option("--range-limit", o->sampling.rangeLimit, "Drop returns farther than this (m)")
+  auto* rangeLimit = cmd->add_option("--range-limit", o->sampling.rangeLimit,
+                                     "Drop returns farther than this (m; logs, scan graphs)")
       ->default_val(40.0)->check(CLI::PositiveNumber);
-  cmd->add_option("--free-per-metre", o->sampling.freePerMetre,
-                  "Free samples per metre of beam (min one per beam)")
+  auto* freePerMetre = cmd->add_option("--free-per-metre", o->sampling.freePerMetre,
+                                       "Free samples per metre of beam, min one per beam (logs, "
+                                       "scan graphs)")
       ->default_val(0.5)->check(CLI::NonNegativeNumber);
-  cmd->add_option("--no-return-cutoff", o->sampling.noReturnCutoff,
-                  "Free points along no-return beams up to this range (m); 0: none")
+  auto* noReturnCutoff = cmd->add_option("--no-return-cutoff", o->sampling.noReturnCutoff,
+                                         "Free points along no-return beams up to this range (m; "
+                                         "logs); 0: none")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-points", o->maxPoints, "OctoMaps: cap on the number of points; 0: all")
+  auto* maxPoints = cmd->add_option("--max-points", o->maxPoints,
+                                    "OctoMap trees: cap on the number of points; 0: all")
       ->default_val(0)->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", o->sampling.seed, "Seed of the free-point sampler")->default_val(0);
-  cmd->add_flag("--lenient", o->lenient, "Skip (and count) malformed log lines instead of failing");
+  auto* seed = cmd->add_option("--seed", o->sampling.seed,
+                               "Seed of the free-point sampler, the tree subsample and the point "
+                               "hold-out")
+      ->default_val(0);
+  auto* lenient = cmd->add_flag("--lenient", o->lenient,
+                                "Skip (and count) malformed log lines instead of failing (CARMEN)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
-  cmd->callback([o] { run(*o); });
+  cmd->callback([=] {
+    o->given = {blockSize->count() > 0, rangeLimit->count() > 0, freePerMetre->count() > 0,
+                noReturnCutoff->count() > 0, maxPoints->count() > 0, lenient->count() > 0,
+                seed->count() > 0};
+    run(*o);
+  });
 });
 
 }  // namespace

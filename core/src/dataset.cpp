@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unordered_set>
+#include <vector>
 
 namespace sfgmp {
 
@@ -165,11 +167,66 @@ void splitByScanBlocks(const LabelledPoints<D>& all, int blockSize, int every,
   train = all.select(held);
 }
 
+template <int D>
+void splitEveryKth(const LabelledPoints<D>& all, int every, std::uint64_t seed,
+                   LabelledPoints<D>& train, LabelledPoints<D>& test) {
+  if (every <= 0)
+    throw InvalidArgument("splitEveryKth: the hold-out period must be > 0, got " +
+                          std::to_string(every));
+  const auto n = static_cast<std::size_t>(all.size());
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  Rng rng(seed);
+  shuffle(order.begin(), order.end(), rng);
+  std::vector<bool> held(n, false);
+  const auto k = static_cast<std::size_t>(every);
+  for (std::size_t i = k - 1; i < n; i += k) held[order[i]] = true;
+  test = all.select(held);
+  held.flip();
+  train = all.select(held);
+}
+
+template <int D>
+double observedMeasure(const PointSet<D>& points, double cell) {
+  if (!(cell > 0) || !std::isfinite(cell))
+    throw InvalidArgument("observedMeasure: cell size must be > 0, got " + std::to_string(cell));
+  // Cells keyed by their integer coordinates (64 bits per axis, hashed into one key).
+  std::unordered_set<std::uint64_t> cells;
+  cells.reserve(static_cast<std::size_t>(points.rows() / 4 + 16));
+  std::unordered_set<std::string> overflow;  // only for coordinates beyond 2^20 cells
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    std::uint64_t key = 0;
+    bool small = true;
+    for (int d = 0; d < D; ++d) {
+      const double c = std::floor(points(i, d) / cell);
+      if (!(std::abs(c) < 1048576.0)) {
+        small = false;
+        break;
+      }
+      key |= static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + 1048576) << (21 * d);
+    }
+    if (small) {
+      cells.insert(key);
+    } else {
+      std::string k;
+      for (int d = 0; d < D; ++d) k += std::to_string(std::floor(points(i, d) / cell)) + ",";
+      overflow.insert(k);
+    }
+  }
+  return static_cast<double>(cells.size() + overflow.size()) * std::pow(cell, D);
+}
+
 template struct LabelledPoints<2>;
 template struct LabelledPoints<3>;
 template void splitByScanBlocks<2>(const LabelledPoints<2>&, int, int, LabelledPoints<2>&,
                                    LabelledPoints<2>&);
 template void splitByScanBlocks<3>(const LabelledPoints<3>&, int, int, LabelledPoints<3>&,
                                    LabelledPoints<3>&);
+template void splitEveryKth<2>(const LabelledPoints<2>&, int, std::uint64_t, LabelledPoints<2>&,
+                               LabelledPoints<2>&);
+template void splitEveryKth<3>(const LabelledPoints<3>&, int, std::uint64_t, LabelledPoints<3>&,
+                               LabelledPoints<3>&);
+template double observedMeasure<2>(const PointSet<2>&, double);
+template double observedMeasure<3>(const PointSet<3>&, double);
 
 }  // namespace sfgmp

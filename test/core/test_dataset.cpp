@@ -127,5 +127,55 @@ TEST(BlockSplit, HoldsOutTheLastBlockOfEveryPeriod) {
   EXPECT_EQ(test.points(0, 0), 90);
 }
 
+TEST(PointSplit, EveryKthInASeededOrderIsDeterministicDisjointAndComplete) {
+  LabelledPoints<3> all;
+  const int n = 1003;
+  all.resize(n);
+  for (int i = 0; i < n; ++i) {
+    all.points.row(i) << i, 0.5 * i, -i;  // x names the point
+    all.labels[i] = (i * 7) % 3 == 0;
+    all.scan[i] = -1;
+  }
+  LabelledPoints<3> train, test, train2, test2, train3, test3;
+  splitEveryKth(all, 10, 42, train, test);
+  EXPECT_EQ(test.size(), n / 10);
+  EXPECT_EQ(train.size() + test.size(), n);
+  splitEveryKth(all, 10, 42, train2, test2);
+  EXPECT_EQ(test.points, test2.points);
+  EXPECT_EQ(train.points, train2.points);
+  splitEveryKth(all, 10, 43, train3, test3);
+  EXPECT_NE(test.points, test3.points);
+  // Disjoint and complete: every point once, with its label; input order kept.
+  std::vector<int> seen(n, 0);
+  for (const auto* part : {&train, &test})
+    for (Eigen::Index i = 0; i < part->size(); ++i) {
+      const int id = static_cast<int>(part->points(i, 0));
+      ++seen[static_cast<std::size_t>(id)];
+      EXPECT_EQ(part->labels[i], all.labels[id]);
+      if (i > 0) {
+        EXPECT_LT(part->points(i - 1, 0), part->points(i, 0));
+      }
+    }
+  for (int c : seen) EXPECT_EQ(c, 1);
+  // Not a stride of the input order: the held-out points are spread over it.
+  int firstHalf = 0;
+  for (Eigen::Index i = 0; i < test.size(); ++i) firstHalf += test.points(i, 0) < n / 2;
+  EXPECT_GT(firstHalf, 30);
+  EXPECT_LT(firstHalf, 70);
+  EXPECT_THROW(splitEveryKth(all, 0, 1, train, test), InvalidArgument);
+  splitEveryKth(all, 1, 1, train, test);
+  EXPECT_EQ(test.size(), n);
+}
+
+TEST(ObservedMeasure, CountsTheCellsHoldingPoints) {
+  PointSet<2> p(5, 2);
+  p << 0.05, 0.05, 0.06, 0.01, 0.15, 0.05, -0.05, 0.05, 3.0, 3.0;  // 4 distinct 0.1 m cells
+  EXPECT_NEAR(observedMeasure<2>(p, 0.1), 4 * 0.01, 1e-12);
+  PointSet<3> q(2, 3);
+  q << 0, 0, 0, 1e9, 1e9, 1e9;  // far away still counts
+  EXPECT_NEAR(observedMeasure<3>(q, 0.5), 2 * 0.125, 1e-12);
+  EXPECT_THROW(observedMeasure<2>(p, 0.0), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace sfgmp

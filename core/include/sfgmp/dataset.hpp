@@ -75,6 +75,20 @@ template <int D>
 void splitByScanBlocks(const LabelledPoints<D>& all, int blockSize, int every,
                        LabelledPoints<D>& train, LabelledPoints<D>& test);
 
+/// \brief Point hold-out, for observations without scans (OctoMap leaves, point files): the
+/// observations are put in a seeded random order (Fisher-Yates driven by Rng(seed)) and the one
+/// at position i of that order is held out when i mod every == every - 1, so exactly
+/// floor(N / every) are held out. train and test keep the input order. Throws InvalidArgument
+/// when every <= 0.
+template <int D>
+void splitEveryKth(const LabelledPoints<D>& all, int every, std::uint64_t seed,
+                   LabelledPoints<D>& train, LabelledPoints<D>& test);
+
+/// \brief Area (2D, m^2) or volume (3D, m^3) of the cells of edge `cell` (m), on the grid with a
+/// corner at the origin, that hold at least one of `points`: a measure of the observed space.
+template <int D>
+double observedMeasure(const PointSet<D>& points, double cell);
+
 extern template struct LabelledPoints<2>;
 extern template struct LabelledPoints<3>;
 
