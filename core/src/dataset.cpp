@@ -23,6 +23,8 @@ void LabelledPoints<D>::resize(Eigen::Index n) {
 template <int D>
 void LabelledPoints<D>::append(const LabelledPoints& other) {
   const Eigen::Index n = size();
+  if (n == 0) resolution = other.resolution;
+  else if (other.size() > 0 && other.resolution != resolution) resolution = 0;
   resize(n + other.size());
   points.bottomRows(other.size()) = other.points;
   labels.tail(other.size()) = other.labels;
@@ -37,6 +39,7 @@ LabelledPoints<D> LabelledPoints<D>::select(const std::vector<bool>& mask) const
   const auto kept = static_cast<Eigen::Index>(std::count(mask.begin(), mask.end(), true));
   LabelledPoints out;
   out.resize(kept);
+  out.resolution = resolution;
   Eigen::Index k = 0;
   for (Eigen::Index i = 0; i < size(); ++i) {
     if (!mask[static_cast<size_t>(i)]) continue;
@@ -54,6 +57,9 @@ void LabelledPoints<D>::validate(const char* what) const {
     throw InvalidArgument(std::string(what) + ": " + std::to_string(points.rows()) + " points, " +
                           std::to_string(labels.size()) + " labels, " +
                           std::to_string(scan.size()) + " scan ids");
+  if (!(resolution >= 0) || !std::isfinite(resolution))
+    throw InvalidArgument(std::string(what) + ": resolution " + std::to_string(resolution) +
+                          " is not a finite number >= 0");
   for (Eigen::Index i = 0; i < size(); ++i) {
     if (!points.row(i).allFinite())
       throw InvalidArgument(std::string(what) + ": point " + std::to_string(i) +

@@ -65,14 +65,25 @@ void HilbertMapOptions::validate() const {
                           std::to_string(threads));
 }
 
-HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind) {
+HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind, double dataResolution) {
+  if (!(dataResolution >= 0) || !std::isfinite(dataResolution))
+    throw InvalidArgument("HilbertMapOptions::defaultsFor: data resolution must be >= 0, got " +
+                          num(dataResolution));
   HilbertMapOptions o;
   o.features = kind;
   if (kind != FeatureKind::Sparse) {
     o.gamma = 2.0;
     o.components = kind == FeatureKind::Fourier ? 1000 : 300;
+  } else if (dataResolution > o.spacing) {
+    o.spacing = dataResolution;
+    o.gamma = defaultGammaFor(o.spacing);
   }
   return o;
+}
+
+double HilbertMapOptions::defaultGammaFor(double spacing) {
+  const HilbertMapOptions o;
+  return o.gamma * (o.spacing * o.spacing) / (spacing * spacing);
 }
 
 namespace {

@@ -25,8 +25,10 @@ namespace sfgmp::io {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'F', 'G', 'M', 'P', 'H', 'D', 'S'};
-constexpr std::uint32_t kVersion = 1;
-constexpr std::size_t kHeaderBytes = 24;
+constexpr std::uint32_t kVersion = 2;
+constexpr std::size_t kHeaderBytesMax = 32;
+// Version 1 had no resolution field.
+constexpr std::size_t headerBytes(std::uint32_t version) { return version >= 2 ? 32 : 24; }
 constexpr std::size_t kChecksumBytes = 8;
 
 std::string lower(std::string_view s) {
@@ -81,7 +83,10 @@ struct CsvHeader {
   int dimension = 0;
   int x = -1, y = -1, z = -1, label = -1, scan = -1;
   std::size_t columns = 0;
+  double resolution = 0;  // from a "# resolution: R" comment before the header
 };
+
+constexpr std::string_view kResolutionComment = "# resolution:";
 
 bool skippable(std::string_view line) {
   const std::string_view t = detail::trim(line);
@@ -123,12 +128,24 @@ CsvHeader parseHeader(std::string_view line, const std::string& name, long lineN
 // Reads the header of a CSV stream; returns it and the line number it was on.
 CsvHeader readHeader(std::istream& in, const std::string& name, long& lineNo) {
   std::string line;
+  double resolution = 0;
   while (std::getline(in, line)) {
     ++lineNo;
     if (lineNo == 1 && line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
       line.erase(0, 3);  // UTF-8 byte-order mark
+    const std::string_view t = detail::trim(line);
+    if (t.substr(0, kResolutionComment.size()) == kResolutionComment) {
+      const std::string value(detail::trim(t.substr(kResolutionComment.size())));
+      if (!detail::parseFinite(value, resolution) || resolution < 0)
+        throw std::runtime_error(name + ":" + std::to_string(lineNo) +
+                                 ": the resolution must be a number >= 0, got " +
+                                 detail::quoteToken(value));
+      continue;
+    }
     if (skippable(line)) continue;
-    return parseHeader(line, name, lineNo);
+    CsvHeader h = parseHeader(line, name, lineNo);
+    h.resolution = resolution;
+    return h;
   }
   throw std::runtime_error(name + ": empty CSV file (no header line x,y[,z],label)");
 }
@@ -140,11 +157,12 @@ template <int D>
 std::string encodeNative(const LabelledPoints<D>& data) {
   const auto n = static_cast<std::size_t>(data.size());
   detail::ByteWriter w;
-  w.reserve(kHeaderBytes + n * (8 * D + 5) + kChecksumBytes);
+  w.reserve(headerBytes(kVersion) + n * (8 * D + 5) + kChecksumBytes);
   w.raw(kMagic, sizeof kMagic);
   w.u32(kVersion);
   w.u32(static_cast<std::uint32_t>(D));
   w.u64(n);
+  w.f64(data.resolution);
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) w.f64(data.points(static_cast<Eigen::Index>(i), d));
   for (std::size_t i = 0; i < n; ++i)
@@ -159,6 +177,7 @@ struct NativeHeader {
   std::uint32_t version = 0;
   std::uint32_t dimension = 0;
   std::uint64_t count = 0;
+  double resolution = 0;
 };
 
 NativeHeader readNativeHeader(detail::ByteReader& r) {
@@ -172,11 +191,15 @@ NativeHeader readNativeHeader(detail::ByteReader& r) {
   h.version = r.u32("version");
   if (h.version == 0 || h.version > kVersion)
     r.fail("dataset format version " + std::to_string(h.version) +
-           " is not supported (this build reads version " + std::to_string(kVersion) + ")");
+           " is not supported (this build reads versions 1 to " + std::to_string(kVersion) + ")");
   h.dimension = r.u32("dimension");
   if (h.dimension != 2 && h.dimension != 3)
     r.fail("dimension " + std::to_string(h.dimension) + " is not 2 or 3 (corrupt file?)");
   h.count = r.u64("point count");
+  if (h.version >= 2) {
+    h.resolution = r.finite("resolution");
+    if (h.resolution < 0) r.fail("negative resolution " + std::to_string(h.resolution));
+  }
   return h;
 }
 
@@ -188,6 +211,7 @@ LabelledPoints<D> decodeNative(std::string_view bytes, const std::string& path) 
     r.fail("dataset has dimension " + std::to_string(h.dimension) + ", expected " +
            std::to_string(D));
   const std::uint64_t record = 8 * D + 5;
+  const std::size_t kHeaderBytes = headerBytes(h.version);
   const std::uint64_t payload = bytes.size() >= kHeaderBytes + kChecksumBytes
                                     ? bytes.size() - kHeaderBytes - kChecksumBytes
                                     : 0;
@@ -210,6 +234,7 @@ LabelledPoints<D> decodeNative(std::string_view bytes, const std::string& path) 
 
   const auto n = static_cast<Eigen::Index>(h.count);
   LabelledPoints<D> data;
+  data.resolution = h.resolution;
   data.points.resize(n, D);
   data.labels.resize(n);
   data.scan.resize(n);
@@ -257,7 +282,7 @@ DatasetFormat detectDatasetFormat(const std::string& path) {
 int datasetDimension(const std::string& path) {
   if (detectDatasetFormat(path) == DatasetFormat::Native) {
     std::ifstream in(path, std::ios::binary);
-    char head[kHeaderBytes];
+    char head[kHeaderBytesMax];
     in.read(head, sizeof head);
     detail::ByteReader r(std::string_view(head, static_cast<std::size_t>(in.gcount())), path);
     return static_cast<int>(readNativeHeader(r).dimension);
@@ -282,6 +307,12 @@ LabelledPoints<D> loadDatasetNative(const std::string& path) {
 
 template <int D>
 void writeDatasetCsv(const LabelledPoints<D>& data, std::ostream& out) {
+  if (data.resolution > 0) {
+    std::string r(kResolutionComment);
+    r += ' ';
+    detail::appendShortest(r, data.resolution);
+    out << r << '\n';
+  }
   out << (D == 3 ? "x,y,z,label,scan\n" : "x,y,label,scan\n");
   std::string line;
   for (Eigen::Index i = 0; i < data.size(); ++i) {
@@ -360,6 +391,7 @@ LabelledPoints<D> readDatasetCsv(std::istream& in, const std::string& name) {
   if (in.bad())
     throw std::runtime_error(name + ": read error after line " + std::to_string(lineNo));
   LabelledPoints<D> data;
+  data.resolution = h.resolution;
   const auto n = static_cast<Eigen::Index>(labels.size());
   data.points.resize(n, D);
   data.labels.resize(n);

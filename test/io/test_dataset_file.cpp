@@ -92,7 +92,7 @@ TEST(DatasetFile, FormatFollowsExtensionAndContent) {
   expectIdentical(data, loadDataset<2>(dir.file("a.dat")));
   expectIdentical(data, loadDataset<2>(dir.file("b.txt")));
   // Native file size is exactly header + records + checksum.
-  EXPECT_EQ(test::readBytes(dir.file("a.hds")).size(), 24u + 10u * (16 + 5) + 8u);
+  EXPECT_EQ(test::readBytes(dir.file("a.hds")).size(), 32u + 10u * (16 + 5) + 8u);
 }
 
 TEST(DatasetFile, WrongDimensionIsNamed) {
@@ -143,17 +143,51 @@ TEST(DatasetFile, GarbageCountIsRejectedBeforeAllocating) {
   // A label outside {0, 1} with a valid checksum.
   saveDataset(randomData<2>(4, 3), path);
   bytes = test::readBytes(path);
-  bytes[24 + 4 * 16 + 1] = 7;
+  bytes[32 + 4 * 16 + 1] = 7;
   test::fixChecksum(bytes);
   test::writeBytes(path, bytes);
   EXPECT_NE(errorOf([&] { loadDataset<2>(path); }).find("label 7"), std::string::npos);
   // A newer version.
   saveDataset(randomData<2>(4, 3), path);
   bytes = test::readBytes(path);
-  bytes[8] = 2;
+  bytes[8] = 3;
   test::fixChecksum(bytes);
   test::writeBytes(path, bytes);
-  EXPECT_NE(errorOf([&] { loadDataset<2>(path); }).find("version 2"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadDataset<2>(path); }).find("version 3 is not supported"),
+            std::string::npos);
+}
+
+TEST(DatasetFile, ResolutionRoundTripsAndVersion1FilesStillLoad) {
+  test::TempDir dir;
+  LabelledPoints<3> data = randomData<3>(7, 5);
+  data.resolution = 0.2;
+  for (const char* name : {"r.hds", "r.csv"}) {
+    saveDataset(data, dir.file(name));
+    const LabelledPoints<3> back = loadDataset<3>(dir.file(name));
+    EXPECT_EQ(back.resolution, 0.2) << name;
+    EXPECT_EQ(back.points, data.points) << name;
+  }
+  EXPECT_EQ(test::readBytes(dir.file("r.csv")).rfind("# resolution: 0.2\n", 0), 0u);
+  // A version-1 file: the same bytes without the resolution field.
+  std::string v2 = test::readBytes(dir.file("r.hds"));
+  std::string v1 = v2.substr(0, 24) + v2.substr(32);
+  v1[8] = 1;
+  test::fixChecksum(v1);
+  test::writeBytes(dir.file("v1.hds"), v1);
+  const LabelledPoints<3> old = loadDataset<3>(dir.file("v1.hds"));
+  EXPECT_EQ(old.resolution, 0.0);
+  EXPECT_EQ(old.points, data.points);
+  EXPECT_EQ(old.labels, data.labels);
+  EXPECT_EQ(datasetDimension(dir.file("v1.hds")), 3);
+  // A negative resolution is rejected, naming the file.
+  std::string bad = v2;
+  const double negative = -1.0;
+  std::memcpy(&bad[24], &negative, 8);
+  test::fixChecksum(bad);
+  test::writeBytes(dir.file("bad.hds"), bad);
+  const std::string msg = errorOf([&] { loadDataset<3>(dir.file("bad.hds")); });
+  EXPECT_NE(msg.find("resolution"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("bad.hds"), std::string::npos) << msg;
 }
 
 TEST(DatasetFile, CsvColumnsByNameWithExtrasAndMinusOneLabels) {

@@ -17,17 +17,20 @@ struct LabelledPoints {
   PointSet<D> points;       ///< N x D positions (m)
   Eigen::VectorXi labels;   ///< N labels: 1 occupied, 0 free
   Eigen::VectorXi scan;     ///< N scan indices (0-based, log order), -1 when not from a scan
+  double resolution = 0;    ///< spacing of the grid the points were sampled on (m), e.g. an
+                            ///< OctoMap's leaf size; 0 when they are not on a grid (scans)
 
   /// \brief Number of observations N.
   Eigen::Index size() const { return points.rows(); }
   /// \brief Resizes all three arrays to n rows (contents of kept rows preserved).
   void resize(Eigen::Index n);
-  /// \brief Appends all observations of `other`.
+  /// \brief Appends all observations of `other` (the resolution is kept when both agree or this
+  /// set is empty, else it becomes 0).
   void append(const LabelledPoints& other);
-  /// \brief The observations whose mask entry is true.
+  /// \brief The observations whose mask entry is true (same resolution).
   LabelledPoints select(const std::vector<bool>& mask) const;
-  /// \brief Throws InvalidArgument when sizes disagree, a label is not 0/1 or a coordinate is not
-  /// finite; `what` names the data in the message.
+  /// \brief Throws InvalidArgument when sizes disagree, a label is not 0/1, a coordinate is not
+  /// finite or the resolution is negative; `what` names the data in the message.
   void validate(const char* what = "dataset") const;
   /// \brief Bounding box of the points (throws on an empty set).
   Box<D> bounds() const;

@@ -52,10 +52,16 @@ struct HilbertMapOptions {
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 
-  /// \brief Defaults that suit a building-sized 2D map (e.g. Intel-Lab) for each feature kind:
-  /// sparse features use the values above; the global approximations (Fourier, Nystrom) need a
-  /// wider kernel (gamma = 2 / m^2) and use 1000 (Fourier) or 300 (Nystrom) components.
-  static HilbertMapOptions defaultsFor(FeatureKind kind);
+  /// \brief Defaults for each feature kind. Sparse features use the values above, except on data
+  /// sampled on a grid coarser than the default spacing (dataResolution, e.g. an OctoMap's leaf
+  /// size): features finer than the data's own sampling cannot be told apart by them, so the
+  /// lattice takes the data's resolution, spacing = max(0.1 m, dataResolution), and the kernel
+  /// keeps its width in lattice units, gamma = 0.6 / spacing^2 (60 / m^2 at 0.1 m). The global
+  /// approximations (Fourier, Nystrom) need a wider kernel (gamma = 2 / m^2) and use 1000
+  /// (Fourier) or 300 (Nystrom) components.
+  static HilbertMapOptions defaultsFor(FeatureKind kind, double dataResolution = 0);
+  /// \brief The RBF parameter the defaults pair with a sparse lattice spacing: 0.6 / spacing^2.
+  static double defaultGammaFor(double spacing);
 };
 
 /// \brief Called with (fraction done in [0, 1], a short message) during long work.

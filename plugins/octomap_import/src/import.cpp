@@ -335,6 +335,7 @@ LabelledPoints<3> treeToPoints(const Tree& tree, const OctomapImportOptions& o,
   out.points.resize(n, 3);
   out.labels.resize(n);
   out.scan.setConstant(n, -1);
+  out.resolution = tree.getResolution();  // the points are leaf (or voxel) centres
   std::mt19937_64 rng(o.seed);
   std::array<std::uint64_t, 2> seen{0, 0}, chosen{0, 0};
   Eigen::Index row = 0;

@@ -2,27 +2,30 @@
 /// \file dataset_file.hpp
 /// \brief Training datasets on disk: the native binary format (.hds) and CSV.
 ///
-/// Native format, version 1 (all integers and floats little-endian, floats IEEE-754 binary64):
+/// Native format, version 2 (all integers and floats little-endian, floats IEEE-754 binary64):
 ///
 /// | offset | size | field |
 /// | --- | --- | --- |
 /// | 0 | 8 | magic `SFGMPHDS` |
-/// | 8 | 4 | u32 format version (1) |
+/// | 8 | 4 | u32 format version (2) |
 /// | 12 | 4 | u32 dimension D (2 or 3) |
 /// | 16 | 8 | u64 number of points N |
-/// | 24 | 8 N D | f64 coordinates, point by point: x_0 y_0 [z_0] x_1 y_1 ... (m) |
+/// | 24 | 8 | f64 resolution of the grid the points were sampled on (m; 0: none) |
+/// | 32 | 8 N D | f64 coordinates, point by point: x_0 y_0 [z_0] x_1 y_1 ... (m) |
 /// | ... | N | i8 labels (1 occupied, 0 free) |
 /// | ... | 4 N | i32 scan ids (-1: not from a scan) |
 /// | end - 8 | 8 | u64 FNV-1a 64 of every byte before it |
 ///
-/// Readers check the magic, version and dimension, that the file is exactly
-/// 24 + N (8 D + 5) + 8 bytes (before allocating anything), the checksum, and that labels are 0/1
-/// and coordinates finite.
+/// Version 1 has no resolution field (the coordinates start at offset 24; resolution 0); it is
+/// still read. Readers check the magic, version and dimension, that the file is exactly
+/// header + N (8 D + 5) + 8 bytes (before allocating anything), the checksum, and that labels are
+/// 0/1, coordinates finite and the resolution >= 0.
 ///
 /// CSV: a header line naming the columns, then one row per point. Required columns `x`, `y`
 /// (and `z` for 3D data) and `label`; optional `scan`; other columns are ignored; any order;
 /// names are case-insensitive. label 1 = occupied, 0 or -1 = free. Blank lines and lines
-/// starting with `#` are skipped; fields may be double-quoted. A bad row (missing field,
+/// starting with `#` are skipped, except `# resolution: R` before the header, which gives
+/// LabelledPoints::resolution (written when it is not 0); fields may be double-quoted. A bad row (missing field,
 /// non-number, NaN/inf, bad label) throws std::runtime_error "FILE:LINE: what is wrong".
 /// Written CSV has the header `x,y[,z],label,scan` and shortest round-trip numbers.
 

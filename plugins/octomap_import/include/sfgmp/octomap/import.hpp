@@ -48,7 +48,8 @@ struct OctomapInfo {
 };
 
 /// \brief Reads the tree at `path` (.bt binary or .ot full format, OcTree or ColorOcTree) and
-/// turns its leaves into labelled points (scan id -1), see OctomapImportOptions.
+/// turns its leaves into labelled points (scan id -1, resolution the tree's), see
+/// OctomapImportOptions.
 LabelledPoints<3> octomapToPoints(const std::string& path,
                                   const OctomapImportOptions& options = {});
 
