@@ -61,6 +61,8 @@ if(SFGMP_WITH_OMPL)
     set(SFGMP_WITH_OMPL OFF)
   endif()
 endif()
+# The studies stand on core, io and (for Table I) the OMPL plugin.
+add_subdirectory(experiments)
 
 if(SFGMP_BUILD_APPS)
   add_subdirectory(apps)

@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 file(GLOB SFGMP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sfgmp_cli ${SFGMP_APP_SOURCES})
 set_target_properties(sfgmp_cli PROPERTIES OUTPUT_NAME sfgmp)
-target_link_libraries(sfgmp_cli PRIVATE sfgmp_core sfgmp_io CLI11::CLI11
+target_link_libraries(sfgmp_cli PRIVATE sfgmp_core sfgmp_io sfgmp_experiments CLI11::CLI11
   nlohmann_json::nlohmann_json sfgmp_warnings)
 target_compile_definitions(sfgmp_cli PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SFGMP_VERSION="${PROJECT_VERSION}")

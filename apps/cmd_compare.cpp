@@ -6,9 +6,10 @@
 
 #include "command.hpp"
 
+#include "sfgmp/experiments/comparison.hpp"
 #include "sfgmp/io/atomic_file.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
-#include "sfgmp/ompl/comparison.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -40,14 +41,14 @@ std::vector<std::string> splitNames(const std::string& text) {
 }
 
 template <int D>
-std::vector<ompl::StartGoal<D>> queries(const CompareOptions& o) {
-  if (!o.pairs.empty()) return ompl::readPairs<D>(resolveInput(o.pairs, o.common));
+std::vector<StartGoal<D>> queries(const CompareOptions& o) {
+  if (!o.pairs.empty()) return io::readPairs<D>(resolveInput(o.pairs, o.common));
   const auto s = parsePoint(o.start, "--start"), g = parsePoint(o.goal, "--goal");
   if (static_cast<int>(s.size()) != D || static_cast<int>(g.size()) != D)
     throw CLI::ValidationError("--start/--goal", "the map is " + std::to_string(D) +
                                                      "D: give " + std::to_string(D) +
                                                      " coordinates each");
-  ompl::StartGoal<D> q;
+  StartGoal<D> q;
   for (int i = 0; i < D; ++i) {
     q.start[i] = s[static_cast<std::size_t>(i)];
     q.goal[i] = g[static_cast<std::size_t>(i)];
@@ -57,13 +58,14 @@ std::vector<ompl::StartGoal<D>> queries(const CompareOptions& o) {
 
 template <int D>
 void compare(const CompareOptions& o, const OccupancyField<D>& field) {
-  const std::vector<ompl::StartGoal<D>> pairs = queries<D>(o);
-  ompl::ComparisonOptions<D> options;
+  const std::vector<StartGoal<D>> pairs = queries<D>(o);
+  experiments::ComparisonOptions<D> options;
   options.planners = splitNames(o.planners);
   options.repetitions = o.reps;
   options.budget = o.budget;
   options.seed = o.seed;
-  options.sfgmpInit = o.init == "straight" ? ompl::SfgmpInit::Straight : ompl::SfgmpInit::Coarse;
+  options.sfgmpInit =
+      o.init == "straight" ? experiments::SfgmpInit::Straight : experiments::SfgmpInit::Coarse;
   try {
     options.validate();
   } catch (const InvalidArgument& e) {
@@ -71,14 +73,14 @@ void compare(const CompareOptions& o, const OccupancyField<D>& field) {
   }
 
   Progress progress("compare", !o.common.quiet);
-  const ompl::Comparison<D> result = ompl::runComparison<D>(
+  const experiments::Comparison<D> result = experiments::runComparison<D>(
       field, pairs, options,
       [&](double f, const std::string& msg) { progress.update(f, msg.c_str()); });
   progress.finish();
 
-  const std::string json = ompl::comparisonJson<D>(result);
+  const std::string json = experiments::comparisonJson<D>(result);
   const std::string table = "# sfgmp compare " + o.map + "\n\n" +
-                            ompl::comparisonTable<D>(result);
+                            experiments::comparisonTable<D>(result);
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     const std::filesystem::path dir(o.out);
@@ -87,10 +89,10 @@ void compare(const CompareOptions& o, const OccupancyField<D>& field) {
     std::size_t figures = 0;
     if constexpr (D == 2) {
       if (o.figures != "none") {
-        ompl::FigureOptions fo;
+        experiments::FigureOptions fo;
         fo.allPairs = o.figures == "all";
         if (!o.common.quiet) std::cerr << "compare: drawing figures\n";
-        figures = ompl::writeComparisonFigures(result, field, o.out, fo).size();
+        figures = experiments::writeComparisonFigures(result, field, o.out, fo).size();
       }
     } else if (!o.common.quiet && o.figures != "none") {
       std::cerr << "compare: no figures for 3D maps\n";

@@ -7,9 +7,10 @@
 #    build/python/sfgmp/ (module + .py files), so `PYTHONPATH=build/python python -c "import sfgmp"`
 #    works without installing; `cmake --install` puts it under SFGMP_PYTHON_INSTALL_DIR.
 #
-# The libraries (sfgmp_core, sfgmp_io and the OMPL / OctoMap plugins when they were built) are
-# static and position-independent, so they are linked into the module: the installed package
-# needs no RPATH to find them. System libraries (OpenMP, OMPL, OctoMap) are found by the loader.
+# The libraries (sfgmp_core, sfgmp_io, sfgmp_experiments and the OMPL / OctoMap plugins when they
+# were built) are static and position-independent, so they are linked into the module: the
+# installed package needs no RPATH to find them. System libraries (OpenMP, OMPL, OctoMap) are
+# found by the loader.
 #
 # Python is looked up with CMake's FindPython (PYBIND11_FINDPYTHON): pybind11's legacy lookup
 # picks the wrong interpreter on these machines. Pass -DPython_EXECUTABLE=... to choose one.
@@ -50,7 +51,7 @@ set_target_properties(sfgmp_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/sfgmp)
 target_include_directories(sfgmp_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(sfgmp_python PRIVATE sfgmp_core sfgmp_io sfgmp_warnings)
+target_link_libraries(sfgmp_python PRIVATE sfgmp_core sfgmp_io sfgmp_experiments sfgmp_warnings)
 target_compile_definitions(sfgmp_python PRIVATE SFGMP_VERSION="${PROJECT_VERSION}")
 # The plugins that exist are linked and announced to the module (sfgmp.HAVE_OMPL,
 # sfgmp.HAVE_OCTOMAP). The MRPT plugin is not bound: it serves MRPT applications (CHilbertMap,

@@ -13,11 +13,12 @@
 /// PASS/FAIL, the pairs that miss, and one JSON line (the comparison plus the targets).
 /// With --out, also the comparison's JSON, markdown table and figures.
 
+#include "sfgmp/experiments/comparison.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/carmen.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
-#include "sfgmp/ompl/comparison.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -122,11 +123,11 @@ int main(int argc, char** argv) {
   try {
     const Args args = parse(argc, argv);
     const HilbertMap<2> map = intelMap(args);
-    std::vector<ompl::StartGoal<2>> pairs = ompl::readPairs<2>(args.pairs);
+    std::vector<StartGoal<2>> pairs = io::readPairs<2>(args.pairs);
     std::vector<std::size_t> ids(pairs.size());
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
     if (args.quick) {
-      std::vector<ompl::StartGoal<2>> some;
+      std::vector<StartGoal<2>> some;
       std::vector<std::size_t> someIds;
       for (std::size_t i = 0; i < pairs.size(); i += 4) {
         some.push_back(pairs[i]);
@@ -136,7 +137,7 @@ int main(int argc, char** argv) {
       ids = someIds;
     }
 
-    ompl::ComparisonOptions<2> options;
+    experiments::ComparisonOptions<2> options;
     options.planners = {"sfgmp", "rrtstar", "prmstar"};
     options.repetitions = args.reps;
     options.budget = args.budget;
@@ -145,7 +146,7 @@ int main(int argc, char** argv) {
                  pairs.size(), args.reps, args.budget);
     const auto t0 = std::chrono::steady_clock::now();
     int lastDecile = -1;
-    const ompl::Comparison<2> c = ompl::runComparison<2>(
+    const experiments::Comparison<2> c = experiments::runComparison<2>(
         map, pairs, options, [&](double f, const std::string& msg) {
           const int decile = static_cast<int>(f * 20);
           if (decile != lastDecile) {
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
                 "success SFGMP RRT* PRM*", "max occupancy SFGMP | RRT* | PRM*",
                 "length [m] SFGMP | RRT* | PRM*", "time [s] SFGMP RRT* PRM*");
     const auto row = [&](const char* label,
-                         const std::map<std::string, ompl::PlannerStats>& s) {
+                         const std::map<std::string, experiments::PlannerStats>& s) {
       std::printf("%-5s | %5.0f%% %5.0f%% %5.0f%%   | %-11s %-11s %-11s | %-14s %-14s %-14s | "
                   "%6.3f %6.3f %6.3f\n",
                   label, 100 * s.at(names[0]).successRate, 100 * s.at(names[1]).successRate,
@@ -187,8 +188,8 @@ int main(int argc, char** argv) {
     std::printf("paper | (Table I, one pair)     | 0.36±0.02   0.44±0.03   0.46±0.03   | "
                 "20.90±0.10    21.50±0.10    22.50±0.50    |\n");
 
-    // --- the targets (ompl::sfgmpVersusBaselines, also in table.md) ------------------
-    const ompl::SfgmpVersusBaselines v = *ompl::sfgmpVersusBaselines<2>(c);
+    // --- the targets (experiments::sfgmpVersusBaselines, also in table.md) ------------------
+    const experiments::SfgmpVersusBaselines v = *experiments::sfgmpVersusBaselines<2>(c);
     const auto toIds = [&](const std::vector<std::size_t>& ks) {
       std::vector<std::size_t> out;
       for (std::size_t k : ks) out.push_back(ids[k]);
@@ -217,7 +218,7 @@ int main(int argc, char** argv) {
                 "(mean coarse part %.4f s)\n",
                 t3 ? "PASS" : "FAIL", 0.1 * args.budget, medianTime, v.sfgmpMeanCoarseSeconds);
 
-    nlohmann::json j = nlohmann::json::parse(ompl::comparisonJson<2>(c));
+    nlohmann::json j = nlohmann::json::parse(experiments::comparisonJson<2>(c));
     j["targets"] = {{"sfgmp_all_pairs", t1},
                     {"sfgmp_dominates_fraction", dominated},
                     {"sfgmp_dominates_90pct", t2},
@@ -235,8 +236,8 @@ int main(int argc, char** argv) {
       io::writeFileAtomic((std::filesystem::path(args.out) / "comparison.json").string(),
                           j.dump() + "\n");
       io::writeFileAtomic((std::filesystem::path(args.out) / "table.md").string(),
-                          ompl::comparisonTable<2>(c));
-      ompl::writeComparisonFigures(c, map, args.out);
+                          experiments::comparisonTable<2>(c));
+      experiments::writeComparisonFigures(c, map, args.out);
     }
     return 0;
   } catch (const std::exception& e) {

@@ -20,8 +20,8 @@
 /// Prints one markdown row per pair (for datasets/pairs.md) and writes the CSV atomically.
 
 #include "sfgmp/io/carmen.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
-#include "sfgmp/ompl/comparison.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -266,7 +266,7 @@ int main(int argc, char** argv) {
                      bin.lo, bin.hi);
     }
 
-    std::vector<sfgmp::ompl::StartGoal<2>> pairs;
+    std::vector<sfgmp::StartGoal<2>> pairs;
     std::printf("| pair | start (m) | goal (m) | start scan (log line) | goal scan (log line) | "
                 "straight (m) | grid path (m) | max p on clearance circles |\n"
                 "| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: |\n");
@@ -280,7 +280,7 @@ int main(int argc, char** argv) {
                   b.line, chosen[k].straight, chosen[k].geodesic,
                   std::max(a.clearance, b.clearance));
     }
-    sfgmp::ompl::writePairs<2>(pairs, args.out);
+    sfgmp::io::writePairs<2>(pairs, args.out);
     std::fprintf(stderr, "pick_pairs: wrote %zu pairs to %s\n", pairs.size(), args.out.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -22,12 +22,12 @@
 /// default sampling and the 10 x 10 block hold-out, fit with the sparse defaults).
 
 #include "sfgmp/dataset.hpp"
+#include "sfgmp/experiments/simulation.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
-#include "sfgmp/simulation.hpp"
 #if SFGMP_BENCH_WITH_OMPL
 #include "sfgmp/ompl/baselines.hpp"
 #endif
@@ -51,6 +51,9 @@
 #endif
 
 using namespace sfgmp;
+using experiments::runSimulationStudy;
+using experiments::SimulationOptions;
+using experiments::SimulationReport;
 
 namespace {
 

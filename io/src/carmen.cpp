@@ -3,7 +3,7 @@
 
 #include "sfgmp/io/carmen.hpp"
 
-#include "text.hpp"
+#include "sfgmp/io/text.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -16,10 +16,6 @@
 
 namespace sfgmp::io {
 namespace {
-
-using detail::parseFinite;
-using detail::parseInteger;
-using detail::quoteToken;
 
 constexpr double kDegree = M_PI / 180.0;
 constexpr long long kMaxBeams = 1 << 20;  // far above any laser; guards against garbage counts
@@ -106,7 +102,7 @@ class Reader {
   }
 
   void handleLine(std::string_view line, long lineNo, bool terminated) {
-    detail::splitWhitespace(line, tokens_);
+    splitWhitespace(line, tokens_);
     if (tokens_.empty() || tokens_[0].front() == '#') {
       ++log_.skippedLines;
       return;

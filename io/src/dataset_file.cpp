@@ -3,9 +3,10 @@
 
 #include "sfgmp/io/dataset_file.hpp"
 
-#include "binary.hpp"
+#include "sfgmp/io/binary.hpp"
 #include "sfgmp/io/atomic_file.hpp"
-#include "text.hpp"
+#include "sfgmp/io/csv.hpp"
+#include "sfgmp/io/text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -42,41 +43,6 @@ bool endsWithCsv(const std::string& path) {
 // ---------------------------------------------------------------------------------------------
 // CSV
 
-// Splits one CSV record at commas; a field may be double-quoted ("" is a literal quote).
-// Returns false on an unterminated quote.
-bool splitCsv(std::string_view line, std::vector<std::string>& fields) {
-  fields.clear();
-  std::string field;
-  bool quoted = false, wasQuoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"') {
-        if (i + 1 < line.size() && line[i + 1] == '"') {
-          field += '"';
-          ++i;
-        } else {
-          quoted = false;
-        }
-      } else {
-        field += c;
-      }
-    } else if (c == '"' && detail::trim(field).empty()) {
-      quoted = wasQuoted = true;
-      field.clear();
-    } else if (c == ',') {
-      fields.push_back(wasQuoted ? field : std::string(detail::trim(field)));
-      field.clear();
-      wasQuoted = false;
-    } else {
-      field += c;
-    }
-  }
-  if (quoted) return false;
-  fields.push_back(wasQuoted ? field : std::string(detail::trim(field)));
-  return true;
-}
-
 struct CsvHeader {
   int dimension = 0;
   int x = -1, y = -1, z = -1, label = -1, scan = -1;
@@ -84,7 +50,7 @@ struct CsvHeader {
 };
 
 bool skippable(std::string_view line) {
-  const std::string_view t = detail::trim(line);
+  const std::string_view t = trim(line);
   return t.empty() || t.front() == '#';
 }
 
@@ -95,7 +61,7 @@ CsvHeader parseHeader(std::string_view line, const std::string& name, long lineN
   CsvHeader h;
   h.columns = fields.size();
   for (std::size_t i = 0; i < fields.size(); ++i) {
-    const std::string key = lower(detail::trim(fields[i]));
+    const std::string key = lower(trim(fields[i]));
     int* slot = key == "x"       ? &h.x
                 : key == "y"     ? &h.y
                 : key == "z"     ? &h.z
@@ -115,7 +81,7 @@ CsvHeader parseHeader(std::string_view line, const std::string& name, long lineN
     throw std::runtime_error(where +
                              "the CSV header must name the columns x, y[, z] and label; "
                              "missing:" +
-                             missing + " (header: " + detail::quoteToken(line) + ")");
+                             missing + " (header: " + quoteToken(line) + ")");
   h.dimension = h.z >= 0 ? 3 : 2;
   return h;
 }
@@ -139,7 +105,7 @@ CsvHeader readHeader(std::istream& in, const std::string& name, long& lineNo) {
 template <int D>
 std::string encodeNative(const LabelledPoints<D>& data) {
   const auto n = static_cast<std::size_t>(data.size());
-  detail::ByteWriter w;
+  ByteWriter w;
   w.reserve(kHeaderBytes + n * (8 * D + 5) + kChecksumBytes);
   w.raw(kMagic, sizeof kMagic);
   w.u32(kVersion);
@@ -150,7 +116,7 @@ std::string encodeNative(const LabelledPoints<D>& data) {
   for (std::size_t i = 0; i < n; ++i)
     w.i8(static_cast<std::int8_t>(data.labels[static_cast<Eigen::Index>(i)]));
   for (std::size_t i = 0; i < n; ++i) w.i32(data.scan[static_cast<Eigen::Index>(i)]);
-  const std::uint64_t sum = detail::fnv1a64(w.bytes().data(), w.bytes().size());
+  const std::uint64_t sum = fnv1a64(w.bytes().data(), w.bytes().size());
   w.u64(sum);
   return std::move(w.bytes());
 }
@@ -161,7 +127,7 @@ struct NativeHeader {
   std::uint64_t count = 0;
 };
 
-NativeHeader readNativeHeader(detail::ByteReader& r) {
+NativeHeader readNativeHeader(ByteReader& r) {
   char magic[8];
   if (r.remaining() < sizeof magic)
     r.fail("too short to be an sfgmp dataset (" + std::to_string(r.remaining()) + " bytes)");
@@ -182,7 +148,7 @@ NativeHeader readNativeHeader(detail::ByteReader& r) {
 
 template <int D>
 LabelledPoints<D> decodeNative(std::string_view bytes, const std::string& path) {
-  detail::ByteReader r(bytes, path);
+  ByteReader r(bytes, path);
   const NativeHeader h = readNativeHeader(r);
   if (static_cast<int>(h.dimension) != D)
     r.fail("dataset has dimension " + std::to_string(h.dimension) + ", expected " +
@@ -200,10 +166,10 @@ LabelledPoints<D> decodeNative(std::string_view bytes, const std::string& path) 
                 : std::string("more")) +
            " bytes): truncated or corrupt file");
   const std::uint64_t stored = [&] {
-    detail::ByteReader tail(bytes.substr(bytes.size() - kChecksumBytes), path);
+    ByteReader tail(bytes.substr(bytes.size() - kChecksumBytes), path);
     return tail.u64("checksum");
   }();
-  const std::uint64_t actual = detail::fnv1a64(bytes.data(), bytes.size() - kChecksumBytes);
+  const std::uint64_t actual = fnv1a64(bytes.data(), bytes.size() - kChecksumBytes);
   if (stored != actual) r.fail("checksum mismatch: the file is corrupt");
   if (h.count > static_cast<std::uint64_t>(std::numeric_limits<Eigen::Index>::max()))
     r.fail("too many points");
@@ -259,7 +225,7 @@ int datasetDimension(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     char head[kHeaderBytes];
     in.read(head, sizeof head);
-    detail::ByteReader r(std::string_view(head, static_cast<std::size_t>(in.gcount())), path);
+    ByteReader r(std::string_view(head, static_cast<std::size_t>(in.gcount())), path);
     return static_cast<int>(readNativeHeader(r).dimension);
   }
   std::ifstream in(path, std::ios::binary);
@@ -287,7 +253,7 @@ void writeDatasetCsv(const LabelledPoints<D>& data, std::ostream& out) {
   for (Eigen::Index i = 0; i < data.size(); ++i) {
     line.clear();
     for (int d = 0; d < D; ++d) {
-      detail::appendShortest(line, data.points(i, d));
+      appendShortest(line, data.points(i, d));
       line += ',';
     }
     line += std::to_string(data.labels[i]);
@@ -328,28 +294,28 @@ LabelledPoints<D> readDatasetCsv(std::istream& in, const std::string& name) {
                                std::to_string(fields.size()));
     for (int d = 0; d < D; ++d) {
       double v;
-      if (!detail::parseFinite(fields[static_cast<std::size_t>(axis[d])], v))
+      if (!parseFinite(fields[static_cast<std::size_t>(axis[d])], v))
         throw std::runtime_error(where() + "column " + "xyz"[d] + " is not a finite number: " +
-                                 detail::quoteToken(fields[static_cast<std::size_t>(axis[d])]));
+                                 quoteToken(fields[static_cast<std::size_t>(axis[d])]));
       coords.push_back(v);
     }
     double label;
     const std::string& labelText = fields[static_cast<std::size_t>(h.label)];
-    if (!detail::parseFinite(labelText, label) || !(label == 1 || label == 0 || label == -1))
+    if (!parseFinite(labelText, label) || !(label == 1 || label == 0 || label == -1))
       throw std::runtime_error(where() + "label must be 1 (occupied), 0 or -1 (free), got " +
-                               detail::quoteToken(labelText));
+                               quoteToken(labelText));
     labels.push_back(label == 1 ? 1 : 0);
     int scan = -1;
     if (h.scan >= 0) {
       const std::string& scanText = fields[static_cast<std::size_t>(h.scan)];
       long long s;
       double sd;
-      if (detail::parseInteger(scanText, s)) {
-      } else if (detail::parseFinite(scanText, sd) && sd == std::floor(sd) && std::abs(sd) < 1e15) {
+      if (parseInteger(scanText, s)) {
+      } else if (parseFinite(scanText, sd) && sd == std::floor(sd) && std::abs(sd) < 1e15) {
         s = static_cast<long long>(sd);
       } else {
         throw std::runtime_error(where() + "scan must be an integer, got " +
-                                 detail::quoteToken(scanText));
+                                 quoteToken(scanText));
       }
       if (s < INT_MIN || s > INT_MAX)
         throw std::runtime_error(where() + "scan id " + scanText + " is out of range");

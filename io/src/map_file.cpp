@@ -18,7 +18,7 @@
 
 #include "sfgmp/io/map_file.hpp"
 
-#include "binary.hpp"
+#include "sfgmp/io/binary.hpp"
 #include "sfgmp/io/atomic_file.hpp"
 
 #include <cstring>
@@ -36,7 +36,7 @@ constexpr std::uint64_t kMaxSparse = 100'000'000;  // weights of a sparse grid
 constexpr std::uint64_t kMaxDense = 1u << 24;      // Fourier components
 constexpr std::uint64_t kMaxNystrom = 1u << 15;    // Nystrom centres (K_mm is M x M)
 
-void writeOptions(detail::ByteWriter& w, const HilbertMapOptions& o) {
+void writeOptions(ByteWriter& w, const HilbertMapOptions& o) {
   w.i32(static_cast<std::int32_t>(o.features));
   w.f64(o.gamma);
   w.f64(o.spacing);
@@ -53,7 +53,7 @@ void writeOptions(detail::ByteWriter& w, const HilbertMapOptions& o) {
   w.u64(o.seed);
 }
 
-HilbertMapOptions readOptions(detail::ByteReader& r) {
+HilbertMapOptions readOptions(ByteReader& r) {
   HilbertMapOptions o;
   const std::int32_t kind = r.i32("options.features");
   if (kind < 0 || kind > 2)
@@ -79,13 +79,13 @@ HilbertMapOptions readOptions(detail::ByteReader& r) {
 }
 
 template <int D>
-void writePoints(detail::ByteWriter& w, const PointSet<D>& p) {
+void writePoints(ByteWriter& w, const PointSet<D>& p) {
   for (Eigen::Index i = 0; i < p.rows(); ++i)
     for (int d = 0; d < D; ++d) w.f64(p(i, d));
 }
 
 template <int D>
-PointSet<D> readPoints(detail::ByteReader& r, std::uint64_t rows, const char* what) {
+PointSet<D> readPoints(ByteReader& r, std::uint64_t rows, const char* what) {
   r.need(rows * D * 8, what);  // rows was checked against the bytes left by ByteReader::count
   PointSet<D> p(static_cast<Eigen::Index>(rows), D);
   for (Eigen::Index i = 0; i < p.rows(); ++i)
@@ -96,7 +96,7 @@ PointSet<D> readPoints(detail::ByteReader& r, std::uint64_t rows, const char* wh
 template <int D>
 std::string encode(const HilbertMap<D>& map) {
   const FeatureMap<D>& features = map.features();
-  detail::ByteWriter w;
+  ByteWriter w;
   w.reserve(512 + static_cast<std::size_t>(features.size()) * (8 * D + 16));
   w.raw(kMagic, sizeof kMagic);
   w.u32(kVersion);
@@ -137,13 +137,13 @@ std::string encode(const HilbertMap<D>& map) {
   const Eigen::VectorXd& weights = map.weights();
   w.u64(static_cast<std::uint64_t>(weights.size()));
   for (Eigen::Index i = 0; i < weights.size(); ++i) w.f64(weights[i]);
-  const std::uint64_t sum = detail::fnv1a64(w.bytes().data(), w.bytes().size());
+  const std::uint64_t sum = fnv1a64(w.bytes().data(), w.bytes().size());
   w.u64(sum);
   return std::move(w.bytes());
 }
 
 template <int D>
-std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kind) {
+std::unique_ptr<HilbertMap<D>> decodeBody(ByteReader& r, FeatureKind kind) {
   const HilbertMapOptions options = readOptions(r);
   if (options.features != kind)
     r.fail("the options say " + toString(options.features) + " features but the file holds " +
@@ -229,7 +229,7 @@ void saveMap(const HilbertMap<D>& map, const std::string& path) {
 
 MapFile loadMap(const std::string& path) {
   const std::string bytes = readFile(path);
-  detail::ByteReader head(bytes, path);
+  ByteReader head(bytes, path);
   if (bytes.size() < kHeaderBytes + kChecksumBytes) {
     if (bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
       head.fail("not an sfgmp map file (bad magic)");
@@ -249,14 +249,14 @@ MapFile loadMap(const std::string& path) {
   head.u32("reserved");
 
   const std::string_view body(bytes.data(), bytes.size() - kChecksumBytes);
-  detail::ByteReader tail(std::string_view(bytes).substr(body.size()), path);
-  if (tail.u64("checksum") != detail::fnv1a64(body.data(), body.size()))
+  ByteReader tail(std::string_view(bytes).substr(body.size()), path);
+  if (tail.u64("checksum") != fnv1a64(body.data(), body.size()))
     head.fail("checksum mismatch: the file is truncated or corrupt");
   if (dimension != 2 && dimension != 3)
     head.fail("dimension " + std::to_string(dimension) + " is not 2 or 3");
   if (kind > 2) head.fail("unknown feature kind " + std::to_string(kind));
 
-  detail::ByteReader r(body.substr(kHeaderBytes), path);
+  ByteReader r(body.substr(kHeaderBytes), path);
   MapFile file;
   file.dimension = static_cast<int>(dimension);
   try {

@@ -1,31 +1,23 @@
 /// \file bind_comparison.cpp
-/// \brief Bindings of plugins/ompl's comparison.hpp: SFGMP against RRT*, PRM* (and RKHS,
-/// RRT-Connect) over start-goal pairs — the paper's Table I made repeatable. Empty without the
-/// OMPL plugin.
+/// \brief Bindings of experiments/comparison.hpp: SFGMP against RRT*, PRM* (and RKHS,
+/// RRT-Connect) over start-goal pairs — the paper's Table I made repeatable (only with the OMPL
+/// plugin); and the pairs files it reads (io/csv.hpp, always).
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
 
+#include "sfgmp/io/csv.hpp"
 #ifdef SFGMP_HAVE_OMPL
-#include "sfgmp/ompl/comparison.hpp"
+#include "sfgmp/experiments/comparison.hpp"
 #endif
 
 namespace sfgmp::python {
-
-#ifdef SFGMP_HAVE_OMPL
-
 namespace {
-
-ompl::SfgmpInit sfgmpInitFromString(const std::string& s) {
-  if (s == "coarse") return ompl::SfgmpInit::Coarse;
-  if (s == "straight") return ompl::SfgmpInit::Straight;
-  throw InvalidArgument("unknown SFGMP initialisation '" + s + "' (expected coarse or straight)");
-}
 
 // Pairs from a (K, 2 D) array [start, goal] or a sequence of (start, goal).
 template <int D>
-std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
-  std::vector<ompl::StartGoal<D>> pairs;
+std::vector<StartGoal<D>> toPairs(py::handle obj) {
+  std::vector<StartGoal<D>> pairs;
   if (py::isinstance<py::array>(obj)) {
     DoubleArray a = toDoubleArray(obj, "pairs");
     if (a.ndim() != 2 || a.shape(1) != 2 * D)
@@ -33,7 +25,7 @@ std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
                             ") (start then goal coordinates), got shape " + shapeString(a));
     requireFinite(a, "pairs");
     for (py::ssize_t i = 0; i < a.shape(0); ++i) {
-      ompl::StartGoal<D> p;
+      StartGoal<D> p;
       for (int k = 0; k < D; ++k) {
         p.start[k] = a.data()[i * 2 * D + k];
         p.goal[k] = a.data()[i * 2 * D + D + k];
@@ -45,7 +37,7 @@ std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
   for (py::handle item : py::reinterpret_borrow<py::iterable>(obj)) {
     auto seq = py::reinterpret_borrow<py::sequence>(item);
     if (py::len(seq) != 2) throw py::value_error("each pair must be (start, goal)");
-    ompl::StartGoal<D> p;
+    StartGoal<D> p;
     p.start = toPoint<D>(seq[0], "start");
     p.goal = toPoint<D>(seq[1], "goal");
     pairs.push_back(p);
@@ -54,7 +46,7 @@ std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
 }
 
 template <int D>
-py::array_t<double> pairsToNumpy(const std::vector<ompl::StartGoal<D>>& pairs) {
+py::array_t<double> pairsToNumpy(const std::vector<StartGoal<D>>& pairs) {
   auto out = newMatrix(static_cast<Eigen::Index>(pairs.size()), 2 * D);
   double* o = out.mutable_data();
   for (std::size_t i = 0; i < pairs.size(); ++i)
@@ -65,7 +57,47 @@ py::array_t<double> pairsToNumpy(const std::vector<ompl::StartGoal<D>>& pairs) {
   return out;
 }
 
-py::dict statsDict(const ompl::PlannerStats& s) {
+void bindPairs(py::module_& m) {
+  m.def(
+      "read_pairs",
+      [](PathLike path) -> py::object {
+        const std::string p = toPath(path);
+        const int dim = withFile(p, FileAccess::Read, [&] { return io::pairsDimension(p); });
+        if (dim == 2)
+          return pairsToNumpy<2>(withFile(p, FileAccess::Read, [&] { return io::readPairs<2>(p); }));
+        return pairsToNumpy<3>(withFile(p, FileAccess::Read, [&] { return io::readPairs<3>(p); }));
+      },
+      py::arg("path"),
+      "Reads a pairs CSV file (header start_x,start_y[,start_z],goal_x,goal_y[,goal_z], any "
+      "order): an array (K, 2 D), start then goal per row. OSError / FormatError on bad files.");
+  m.def(
+      "write_pairs",
+      [](ArrayLike pairs, PathLike path) {
+        const std::string p = toPath(path);
+        DoubleArray a = toDoubleArray(pairs, "pairs");
+        if (a.ndim() == 2 && a.shape(1) == 6) {
+          const auto v = toPairs<3>(pairs);
+          withFile(p, FileAccess::Write, [&] { io::writePairs<3>(v, p); });
+        } else {
+          const auto v = toPairs<2>(pairs);
+          withFile(p, FileAccess::Write, [&] { io::writePairs<2>(v, p); });
+        }
+      },
+      py::arg("pairs"), py::arg("path"),
+      "Writes pairs (K, 4) or (K, 6) as the CSV read_pairs reads, atomically.");
+}
+
+#ifdef SFGMP_HAVE_OMPL
+
+namespace ex = experiments;
+
+ex::SfgmpInit sfgmpInitFromString(const std::string& s) {
+  if (s == "coarse") return ex::SfgmpInit::Coarse;
+  if (s == "straight") return ex::SfgmpInit::Straight;
+  throw InvalidArgument("unknown SFGMP initialisation '" + s + "' (expected coarse or straight)");
+}
+
+py::dict statsDict(const ex::PlannerStats& s) {
   py::dict d;
   d["runs"] = s.runs;
   d["complete_runs"] = s.completeRuns;
@@ -81,7 +113,7 @@ py::dict statsDict(const ompl::PlannerStats& s) {
 
 template <int D>
 void bindComparisonDim(py::module_& m) {
-  using Options = ompl::ComparisonOptions<D>;
+  using Options = ex::ComparisonOptions<D>;
   OptionsBinder<Options>(m, dimName("ComparisonOptions", D),
                          "Everything that configures run_comparison (the paper's Table I).")
       .field("planners", &Options::planners,
@@ -100,7 +132,7 @@ void bindComparisonDim(py::module_& m) {
       .field("metrics", &Options::metrics, "how every path is measured (PathMetricsOptions)")
       .finish();
 
-  using Run = ompl::RunRecord<D>;
+  using Run = ex::RunRecord<D>;
   py::class_<Run>(m, dimName("RunRecord", D).c_str(), "One run of one planner on one pair.")
       .def_readonly("status", &Run::status, "the planner's outcome (PlannerStatus)")
       .def_property_readonly("path", [](const Run& r) { return toNumpy<D>(r.path); },
@@ -117,7 +149,7 @@ void bindComparisonDim(py::module_& m) {
       .def_readonly("max_occupancy_trace", &Run::maxOccupancyTrace,
                     "max occupancy after each iteration (SFGMP, RKHS; empty for OMPL)");
 
-  using Pair = ompl::PairResult<D>;
+  using Pair = ex::PairResult<D>;
   py::class_<Pair>(m, dimName("PairResult", D).c_str(), "All runs of all planners on one pair.")
       .def_property_readonly("start", [](const Pair& p) { return toNumpy<D>(p.pair.start); },
                              "start (D,)")
@@ -126,7 +158,7 @@ void bindComparisonDim(py::module_& m) {
       .def_readonly("runs", &Pair::runs, "planner -> list of RunRecordND")
       .def_readonly("stats", &Pair::stats, "planner -> PlannerStats");
 
-  using Comp = ompl::Comparison<D>;
+  using Comp = ex::Comparison<D>;
   auto cls = py::class_<Comp>(m, dimName("Comparison", D).c_str(),
                               "A whole comparison: every run, per-pair and pooled statistics.")
       .def_readonly("planners", &Comp::planners, "planner names in report order")
@@ -134,21 +166,21 @@ void bindComparisonDim(py::module_& m) {
       .def_readonly("summary", &Comp::summary, "planner -> PlannerStats pooled over all pairs")
       .def_readonly("repetitions", &Comp::repetitions, "runs per planner and pair")
       .def_readonly("budget", &Comp::budget, "the OMPL planners' budget (s)")
-      .def("to_json", [](const Comp& c) { return ompl::comparisonJson<D>(c); },
+      .def("to_json", [](const Comp& c) { return ex::comparisonJson<D>(c); },
            "The JSON of `sfgmp compare --json`: {\"pairs\": [...], \"summary\": {PLANNER: STATS}} "
            "(NaN as null).")
-      .def("to_markdown", [](const Comp& c) { return ompl::comparisonTable<D>(c); },
+      .def("to_markdown", [](const Comp& c) { return ex::comparisonTable<D>(c); },
            "A markdown report: the summary in the form of the paper's Table I, then one row per "
            "pair and planner.");
   if constexpr (D == 2) {
     cls.def(
         "write_figures",
         [](const Comp& c, const OccupancyField<2>& field, PathLike dir,
-           const std::optional<ompl::FigureOptions>& options) {
+           const std::optional<ex::FigureOptions>& options) {
           const std::string d = toPath(dir, "dir");
-          const ompl::FigureOptions o = options.value_or(ompl::FigureOptions{});
+          const ex::FigureOptions o = options.value_or(ex::FigureOptions{});
           return withFile(d, FileAccess::Write,
-                          [&] { return ompl::writeComparisonFigures(c, field, d, o); });
+                          [&] { return ex::writeComparisonFigures(c, field, d, o); });
         },
         py::arg("field"), py::arg("dir"), py::arg("options") = py::none(),
         "Writes pair_<i>_<planner>.png (the map with paths, Fig. 6a-c) and "
@@ -161,7 +193,7 @@ void bindComparisonDim(py::module_& m) {
          Callback progress) {
         const auto p = toPairs<D>(pairs);
         const Options o = options.value_or(Options{});
-        ompl::ComparisonProgress cb;
+        ex::ComparisonProgress cb;
         if (!progress.is_none()) {
           PyCallback fn(progress, "progress (fraction, message) -> None");
           cb = [fn](double fraction, const std::string& message) { fn(fraction, message); };
@@ -169,7 +201,7 @@ void bindComparisonDim(py::module_& m) {
         Comp result;
         {
           py::gil_scoped_release release;
-          result = ompl::runComparison<D>(field, p, o, cb);
+          result = ex::runComparison<D>(field, p, o, cb);
         }
         return result;
       },
@@ -199,74 +231,49 @@ ValueError
              : "The same for 3D fields.");
 }
 
-}  // namespace
-
-void bindComparison(py::module_& m) {
-  py::enum_<ompl::SfgmpInit> init(m, "SfgmpInit", "How SFGMP's prior mean is chosen in a comparison.");
-  init.value("coarse", ompl::SfgmpInit::Coarse, "a coarse RRT-Connect path (§III-C-2)")
-      .value("straight", ompl::SfgmpInit::Straight, "the straight line start -> goal");
+void bindComparisonAll(py::module_& m) {
+  py::enum_<ex::SfgmpInit> init(m, "SfgmpInit", "How SFGMP's prior mean is chosen in a comparison.");
+  init.value("coarse", ex::SfgmpInit::Coarse, "a coarse RRT-Connect path (§III-C-2)")
+      .value("straight", ex::SfgmpInit::Straight, "the straight line start -> goal");
   enumFromString(init, &sfgmpInitFromString);
-  py::class_<ompl::PlannerStats>(m, "PlannerStats", "Figures of one planner over a set of runs.")
-      .def_readonly("runs", &ompl::PlannerStats::runs, "runs counted")
-      .def_readonly("complete_runs", &ompl::PlannerStats::completeRuns,
+  py::class_<ex::PlannerStats>(m, "PlannerStats", "Figures of one planner over a set of runs.")
+      .def_readonly("runs", &ex::PlannerStats::runs, "runs counted")
+      .def_readonly("complete_runs", &ex::PlannerStats::completeRuns,
                     "runs with a complete path (the occupancy / length sample)")
-      .def_readonly("success_rate", &ompl::PlannerStats::successRate, "fraction of successes")
-      .def_readonly("max_occupancy_mean", &ompl::PlannerStats::maxOccupancyMean, "mean max occupancy")
-      .def_readonly("max_occupancy_std", &ompl::PlannerStats::maxOccupancyStd,
+      .def_readonly("success_rate", &ex::PlannerStats::successRate, "fraction of successes")
+      .def_readonly("max_occupancy_mean", &ex::PlannerStats::maxOccupancyMean, "mean max occupancy")
+      .def_readonly("max_occupancy_std", &ex::PlannerStats::maxOccupancyStd,
                     "sample standard deviation of max occupancy")
-      .def_readonly("length_mean", &ompl::PlannerStats::lengthMean, "mean length (m)")
-      .def_readonly("length_std", &ompl::PlannerStats::lengthStd, "length standard deviation (m)")
-      .def_readonly("time_mean", &ompl::PlannerStats::timeMean, "mean wall time per run (s)")
-      .def_readonly("time_median", &ompl::PlannerStats::timeMedian, "median wall time per run (s)")
+      .def_readonly("length_mean", &ex::PlannerStats::lengthMean, "mean length (m)")
+      .def_readonly("length_std", &ex::PlannerStats::lengthStd, "length standard deviation (m)")
+      .def_readonly("time_mean", &ex::PlannerStats::timeMean, "mean wall time per run (s)")
+      .def_readonly("time_median", &ex::PlannerStats::timeMedian, "median wall time per run (s)")
       .def("to_dict", &statsDict, "The figures as a dict.")
-      .def("__repr__", [](const ompl::PlannerStats& s) {
+      .def("__repr__", [](const ex::PlannerStats& s) {
         return "PlannerStats(" + py::cast<std::string>(py::repr(statsDict(s))) + ")";
       });
 
-  OptionsBinder<ompl::FigureOptions>(m, "FigureOptions", "Options of Comparison2D.write_figures.")
-      .field("overlay_runs", &ompl::FigureOptions::overlayRuns,
+  OptionsBinder<ex::FigureOptions>(m, "FigureOptions", "Options of Comparison2D.write_figures.")
+      .field("overlay_runs", &ex::FigureOptions::overlayRuns,
              "repetitions drawn per planner (Fig. 6a-c show five)")
-      .field("pixel_size", &ompl::FigureOptions::pixelSize, "m per pixel of the map images")
-      .field("all_pairs", &ompl::FigureOptions::allPairs,
+      .field("pixel_size", &ex::FigureOptions::pixelSize, "m per pixel of the map images")
+      .field("all_pairs", &ex::FigureOptions::allPairs,
              "figures for every pair; False: only the first pair")
       .finish();
 
   bindComparisonDim<2>(m);
   bindComparisonDim<3>(m);
-
-  m.def(
-      "read_pairs",
-      [](PathLike path) -> py::object {
-        const std::string p = toPath(path);
-        const int dim = withFile(p, FileAccess::Read, [&] { return ompl::pairsDimension(p); });
-        if (dim == 2)
-          return pairsToNumpy<2>(withFile(p, FileAccess::Read, [&] { return ompl::readPairs<2>(p); }));
-        return pairsToNumpy<3>(withFile(p, FileAccess::Read, [&] { return ompl::readPairs<3>(p); }));
-      },
-      py::arg("path"),
-      "Reads a pairs CSV file (header start_x,start_y[,start_z],goal_x,goal_y[,goal_z], any "
-      "order): an array (K, 2 D), start then goal per row. OSError / FormatError on bad files.");
-  m.def(
-      "write_pairs",
-      [](ArrayLike pairs, PathLike path) {
-        const std::string p = toPath(path);
-        DoubleArray a = toDoubleArray(pairs, "pairs");
-        if (a.ndim() == 2 && a.shape(1) == 6) {
-          const auto v = toPairs<3>(pairs);
-          withFile(p, FileAccess::Write, [&] { ompl::writePairs<3>(v, p); });
-        } else {
-          const auto v = toPairs<2>(pairs);
-          withFile(p, FileAccess::Write, [&] { ompl::writePairs<2>(v, p); });
-        }
-      },
-      py::arg("pairs"), py::arg("path"),
-      "Writes pairs (K, 4) or (K, 6) as the CSV read_pairs reads, atomically.");
 }
 
-#else
+#endif  // SFGMP_HAVE_OMPL
 
-void bindComparison(py::module_&) {}
+}  // namespace
 
+void bindComparison(py::module_& m) {
+  bindPairs(m);
+#ifdef SFGMP_HAVE_OMPL
+  bindComparisonAll(m);
 #endif
+}
 
 }  // namespace sfgmp::python

@@ -44,11 +44,12 @@ void bindCostField(pybind11::module_& m);
 void bindSfgmpPlanner(pybind11::module_& m);
 /// \brief RkhsOptions, RkhsPlanner (rkhs_planner.hpp).
 void bindRkhsPlanner(pybind11::module_& m);
-/// \brief The §IV-A simulation study (simulation.hpp).
+/// \brief The §IV-A simulation study and its report (experiments/simulation.hpp).
 void bindSimulation(pybind11::module_& m);
 /// \brief The OMPL baselines (plugins/ompl); a no-op without the plugin.
 void bindOmpl(pybind11::module_& m);
-/// \brief The SFGMP vs OMPL comparison (plugins/ompl comparison.hpp); a no-op without OMPL.
+/// \brief Pairs files (io/csv.hpp); the SFGMP vs OMPL comparison (experiments/comparison.hpp)
+/// with the OMPL plugin.
 void bindComparison(pybind11::module_& m);
 /// \brief The OctoMap importer (plugins/octomap_import); a no-op without the plugin.
 void bindOctomap(pybind11::module_& m);

@@ -1,12 +1,19 @@
 /// \file bind_simulation.cpp
-/// \brief Bindings of simulation.hpp: the paper's §IV-A simulation study as one call.
+/// \brief Bindings of experiments/simulation.hpp: the paper's §IV-A simulation study as one call,
+/// and its report (JSON, markdown, figures) as `sfgmp simulate --out` writes it.
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
 
-#include "sfgmp/simulation.hpp"
+#include "sfgmp/experiments/simulation.hpp"
+
+#include <filesystem>
 
 namespace sfgmp::python {
+
+using experiments::SimulationOptions;
+using experiments::SimulationReport;
+using experiments::SimulationRun;
 
 void bindSimulation(py::module_& m) {
   using O = SimulationOptions;
@@ -82,7 +89,26 @@ void bindSimulation(py::module_& m) {
                     "mean max occupancy per iteration (Fig. 4b)")
       .def_readonly("sfgmp_mean_path_metrics", &R::sfgmpMeanPathMetrics,
                     "the mean path measured on the map (PathMetrics)")
-      .def_readonly("sfgmp_successes", &R::sfgmpSuccesses, "SFGMP runs that succeed on the map");
+      .def_readonly("sfgmp_successes", &R::sfgmpSuccesses, "SFGMP runs that succeed on the map")
+      .def_readonly("rkhs_map_successes", &R::rkhsMapSuccesses,
+                    "RKHS runs on the map that succeed")
+      .def_readonly("options", &R::options, "the options the study ran with (SimulationOptions)")
+      .def("to_json", &experiments::simulationJson,
+           "The JSON of `sfgmp simulate --out DIR` (DIR/simulation.json).")
+      .def("to_markdown", &experiments::simulationTable,
+           "The markdown table of `sfgmp simulate` (DIR/simulation.md).")
+      .def(
+          "write_figures",
+          [](const R& r, PathLike dir) {
+            const std::string d = toPath(dir, "dir");
+            return withFile(d, FileAccess::Write, [&] {
+              std::filesystem::create_directories(d);
+              return experiments::writeSimulationFigures(r, d);
+            });
+          },
+          py::arg("dir"),
+          "Writes the figures of `sfgmp simulate --out` (fig1 ... fig4b PNG files) into `dir` "
+          "(created if missing); returns the files written.");
 
   m.def(
       "run_simulation_study",
@@ -96,7 +122,7 @@ void bindSimulation(py::module_& m) {
         SimulationReport report;
         {
           py::gil_scoped_release release;
-          report = runSimulationStudy(o, cb);
+          report = experiments::runSimulationStudy(o, cb);
         }
         return report;
       },

@@ -1,4 +1,4 @@
-# Planning: GP paths, SFGMP, the RKHS baseline, cost fields, worlds, path metrics, the study.
+# Planning: GP paths, SFGMP, the RKHS baseline, cost fields, worlds, path metrics.
 file(GLOB SFGMP_PLANNING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM SFGMP_PLANNING_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_plan.cpp)
 sfgmp_add_gtest(test_planning SOURCES ${SFGMP_PLANNING_TESTS} LIBS sfgmp_core)

@@ -26,7 +26,8 @@ STRUCTS = [
     (CORE / "cost_field.hpp", "CostFieldOptions", sfgmp.CostFieldOptions),
     (CORE / "world.hpp", "WorldOptions", sfgmp.WorldOptions2D),
     (CORE / "world.hpp", "WorldSamplingOptions", sfgmp.WorldSamplingOptions),
-    (CORE / "simulation.hpp", "SimulationOptions", sfgmp.SimulationOptions),
+    (REPO / "experiments" / "include" / "sfgmp" / "experiments" / "simulation.hpp",
+     "SimulationOptions", sfgmp.SimulationOptions),
     (CORE / "world.hpp", "Disc", sfgmp.Disc2D),
     (CORE / "world.hpp", "AlignedBox", sfgmp.AlignedBox2D),
     (CORE / "world.hpp", "World", sfgmp.World2D),
@@ -37,7 +38,7 @@ STRUCTS = [
 ]
 if sfgmp.HAVE_OMPL:
     OMPL = REPO / "plugins" / "ompl" / "include" / "sfgmp" / "ompl" / "baselines.hpp"
-    COMP = OMPL.parent / "comparison.hpp"
+    COMP = REPO / "experiments" / "include" / "sfgmp" / "experiments" / "comparison.hpp"
     STRUCTS += [(OMPL, "OmplOptions", sfgmp.OmplOptions2D),
                 (OMPL, "CoarsePathOptions", sfgmp.CoarsePathOptions2D),
                 (COMP, "ComparisonOptions", sfgmp.ComparisonOptions2D),
@@ -91,7 +92,9 @@ def cxx_enums():
     for header in REPO.glob("*/include/sfgmp/**/*.h*"):
         pass
     headers = list((REPO / "core").glob("include/**/*.h*")) + \
-        list((REPO / "io").glob("include/**/*.h*")) + list((REPO / "plugins").glob("*/include/**/*.h*"))
+        list((REPO / "io").glob("include/**/*.h*")) + \
+        list((REPO / "experiments").glob("include/**/*.h*")) + \
+        list((REPO / "plugins").glob("*/include/**/*.h*"))
     for header in headers:
         text = re.sub(r"//[^\n]*", "", header.read_text())
         for m in re.finditer(r"enum class (\w+)[^{;]*\{([^}]*)\}", text):

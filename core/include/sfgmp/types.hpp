@@ -32,6 +32,13 @@ struct Box {
   Vec<D> size() const { return hi - lo; }
 };
 
+/// \brief One planning query: a start and a goal (the rows of a pairs file, sfgmp/io/csv.hpp).
+template <int D>
+struct StartGoal {
+  Vec<D> start = Vec<D>::Zero();  ///< start (m)
+  Vec<D> goal = Vec<D>::Zero();   ///< goal (m)
+};
+
 /// \brief Thrown when an argument, an option or an input is invalid; the message names it.
 class InvalidArgument : public std::invalid_argument {
  public:

@@ -3,6 +3,9 @@
 
 #include "sfgmp/octomap/import.hpp"
 
+#include "sfgmp/io/atomic_file.hpp"
+#include "sfgmp/io/binary.hpp"
+
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
@@ -11,8 +14,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <limits>
@@ -27,23 +28,9 @@ namespace sfgmp::octomap {
 namespace {
 
 constexpr int kTreeDepth = 16;  // OctoMap's fixed maximum depth
-constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 34;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error(path + ": " + what);
-}
-
-std::string readAll(const std::string& path, const char* kind) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) fail(path, std::string("cannot open ") + kind);
-  const std::streamoff size = in.tellg();
-  if (size < 0 || static_cast<std::uint64_t>(size) > kMaxFileBytes)
-    fail(path, std::string("cannot read ") + kind + " (not a regular file, or too large)");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), size);
-  if (in.gcount() != size) fail(path, std::string("read error in ") + kind);
-  return bytes;
 }
 
 // A uniform double in [0, 1) from 53 random bits (portable, unlike std distributions).
@@ -113,7 +100,9 @@ class TreeWalker {
  public:
   TreeWalker(const std::string& bytes, std::size_t offset, const std::string& path,
              std::size_t dataBytes)
-      : bytes_(bytes), pos_(offset), path_(path), dataBytes_(dataBytes) {}
+      : reader_(bytes, path), path_(path), dataBytes_(dataBytes) {
+    reader_.skip(offset, "OctoMap header");
+  }
 
   std::uint64_t binary() {
     nodes_ = 1;
@@ -125,18 +114,10 @@ class TreeWalker {
     fullNode(0);
     return nodes_;
   }
-  std::size_t position() const { return pos_; }
 
  private:
-  unsigned char byte() {
-    if (pos_ >= bytes_.size())
-      fail(path_, "truncated OctoMap tree data (ends at byte " + std::to_string(bytes_.size()) +
-                      " after " + std::to_string(nodes_) + " nodes)");
-    return static_cast<unsigned char>(bytes_[pos_++]);
-  }
-
   void binaryNode(int depth) {
-    const unsigned bits = byte() | (static_cast<unsigned>(byte()) << 8);
+    const unsigned bits = reader_.unsignedLE<2>("OctoMap tree node");
     std::array<bool, 8> inner{};
     for (int i = 0; i < 8; ++i) {
       const unsigned pair = (bits >> (2 * i)) & 3u;  // bit 2i: "free", bit 2i+1: "occupied"
@@ -145,7 +126,7 @@ class TreeWalker {
       if (pair == 3) {
         if (depth + 1 >= kTreeDepth)
           fail(path_, "corrupt OctoMap tree: inner node below the maximum depth at byte " +
-                          std::to_string(pos_));
+                          std::to_string(reader_.offset()));
         inner[static_cast<std::size_t>(i)] = true;
       }
     }
@@ -154,18 +135,16 @@ class TreeWalker {
   }
 
   void fullNode(int depth) {
-    if (pos_ + dataBytes_ > bytes_.size())
-      fail(path_,
-           "truncated OctoMap tree data (ends at byte " + std::to_string(bytes_.size()) + ")");
-    float logOdds;
-    std::memcpy(&logOdds, bytes_.data() + pos_, sizeof logOdds);
+    reader_.need(dataBytes_, "OctoMap tree node data");
+    const std::size_t at = reader_.offset();
+    const float logOdds = reader_.f32("OctoMap node occupancy");
     if (!std::isfinite(logOdds))
-      fail(path_, "corrupt OctoMap tree: non-finite occupancy at byte " + std::to_string(pos_));
-    pos_ += dataBytes_;
-    const unsigned children = byte();
+      fail(path_, "corrupt OctoMap tree: non-finite occupancy at byte " + std::to_string(at));
+    reader_.skip(dataBytes_ - 4, "OctoMap node data");
+    const unsigned children = reader_.u8("OctoMap node children");
     if (children != 0 && depth + 1 > kTreeDepth)
-      fail(path_,
-           "corrupt OctoMap tree: node below the maximum depth at byte " + std::to_string(pos_));
+      fail(path_, "corrupt OctoMap tree: node below the maximum depth at byte " +
+                      std::to_string(reader_.offset()));
     for (int i = 0; i < 8; ++i)
       if (children & (1u << i)) {
         ++nodes_;
@@ -173,8 +152,7 @@ class TreeWalker {
       }
   }
 
-  const std::string& bytes_;
-  std::size_t pos_;
+  io::ByteReader reader_;
   const std::string& path_;
   std::size_t dataBytes_;
   std::uint64_t nodes_ = 0;
@@ -202,7 +180,7 @@ struct LoadedTree {
 };
 
 LoadedTree loadTree(const std::string& path) {
-  const std::string bytes = readAll(path, "OctoMap tree");
+  const std::string bytes = io::readFile(path);
   const TreeHeader h = parseTreeHeader(bytes, path);
   std::size_t nodeData = 0;
   if (h.format == TreeFormat::Binary) {
@@ -401,43 +379,15 @@ void checkCrop(const std::optional<Box<3>>& crop, const char* owner) {
 
 // --- scan graph ---------------------------------------------------------------------------
 
-struct GraphReader {
-  std::string_view bytes;
-  const std::string& path;
-  std::size_t pos = 0;
-
-  void need(std::size_t n, const char* what) const {
-    if (n > bytes.size() - pos)
-      fail(path, std::string("truncated scan graph: ") + what + " needs " + std::to_string(n) +
-                     " bytes at offset " + std::to_string(pos) + ", " +
-                     std::to_string(bytes.size() - pos) + " left");
-  }
-  template <class T>
-  T get(const char* what) {
-    need(sizeof(T), what);
-    T v;
-    std::memcpy(&v, bytes.data() + pos, sizeof(T));
-    pos += sizeof(T);
-    return v;
-  }
-  double finite(const char* what) {
-    const std::size_t at = pos;
-    const double v = get<double>(what);
-    if (!std::isfinite(v))
-      fail(path, std::string("corrupt scan graph: ") + what + " at offset " + std::to_string(at) +
-                     " is not finite");
-    return v;
-  }
-  // OctoMap's Vector3 / Quaternion binary form: an int32 element count, then doubles.
-  void vector(double* out, int n, const char* what) {
-    const std::size_t at = pos;
-    const std::int32_t count = get<std::int32_t>(what);
-    if (count != n)
-      fail(path, std::string("corrupt scan graph: ") + what + " at offset " + std::to_string(at) +
-                     " has " + std::to_string(count) + " elements, expected " + std::to_string(n));
-    for (int i = 0; i < n; ++i) out[i] = finite(what);
-  }
-};
+// OctoMap's Vector3 / Quaternion binary form: an int32 element count, then doubles.
+void readVector(io::ByteReader& r, double* out, int n, const char* what) {
+  const std::size_t at = r.offset();
+  const std::int32_t count = r.i32(what);
+  if (count != n)
+    r.fail(std::string("corrupt scan graph: ") + what + " at offset " + std::to_string(at) +
+           " has " + std::to_string(count) + " elements, expected " + std::to_string(n));
+  for (int i = 0; i < n; ++i) out[i] = r.finite(what);
+}
 
 }  // namespace
 
@@ -483,15 +433,15 @@ OctomapInfo octomapInfo(const std::string& path) {
 LabelledPoints<3> scanGraphToPoints(const std::string& path,
                                     const ScanGraphImportOptions& options) {
   options.validate();
-  const std::string bytes = readAll(path, "scan graph");
-  GraphReader r{bytes, path};
+  const std::string bytes = io::readFile(path);
+  io::ByteReader r(bytes, path);
   constexpr std::size_t kPointBytes = 4 + 3 * 8;
   constexpr std::size_t kPoseBytes = (4 + 3 * 8) + (4 + 4 * 8);
   constexpr std::size_t kNodeMinBytes = 4 + kPoseBytes + 4;
   constexpr std::size_t kEdgeBytes = 4 + 4 + kPoseBytes + 8;
 
-  const std::uint32_t nodes = r.get<std::uint32_t>("node count");
-  if (nodes > (bytes.size() - r.pos) / kNodeMinBytes)
+  const std::uint32_t nodes = r.u32("node count");
+  if (nodes > r.remaining() / kNodeMinBytes)
     fail(path, "corrupt or truncated scan graph: " + std::to_string(nodes) +
                    " nodes cannot fit in " + std::to_string(bytes.size()) + " bytes");
 
@@ -505,16 +455,16 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
     scans.push_back(scan);
   };
   for (std::uint32_t s = 0; s < nodes; ++s) {
-    const std::uint32_t count = r.get<std::uint32_t>("point count");
-    if (count > (bytes.size() - r.pos) / kPointBytes)
+    const std::uint32_t count = r.u32("point count");
+    if (count > r.remaining() / kPointBytes)
       fail(path, "corrupt or truncated scan graph: scan " + std::to_string(s) + " claims " +
                      std::to_string(count) + " points, more than the file holds");
-    const std::size_t pointsAt = r.pos;
-    r.pos += static_cast<std::size_t>(count) * kPointBytes;
+    const std::size_t pointsAt = r.offset();
+    r.skip(static_cast<std::size_t>(count) * kPointBytes, "scan points");
     double t[3], q[4];
-    r.vector(t, 3, "pose translation");
-    r.vector(q, 4, "pose rotation");
-    r.get<std::uint32_t>("node id");
+    readVector(r, t, 3, "pose translation");
+    readVector(r, q, 4, "pose rotation");
+    r.u32("node id");
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (!(norm > 1e-9))
       fail(path,
@@ -523,10 +473,11 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
         Eigen::Quaterniond(q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm).toRotationMatrix();
     const Vec<3> origin(t[0], t[1], t[2]);
 
-    GraphReader pr{bytes, path, pointsAt};
+    io::ByteReader pr(bytes, path);
+    pr.skip(pointsAt, "scan graph");
     for (std::uint32_t i = 0; i < count; ++i) {
       double local[3];
-      pr.vector(local, 3, "scan point");
+      readVector(pr, local, 3, "scan point");
       const Vec<3> ray = rot * Vec<3>(local[0], local[1], local[2]);
       const double d = ray.norm();
       if (options.maxRange > 0 && d > options.maxRange) continue;
@@ -540,8 +491,8 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
         emit(origin + ray * (uniform01(rng) * reach / d), 0, static_cast<int>(s));
     }
   }
-  const std::uint32_t edges = r.get<std::uint32_t>("edge count");
-  const std::size_t left = bytes.size() - r.pos;
+  const std::uint32_t edges = r.u32("edge count");
+  const std::size_t left = r.remaining();
   if (left != static_cast<std::size_t>(edges) * kEdgeBytes)
     fail(path, "corrupt or truncated scan graph: " + std::to_string(edges) + " edges need " +
                    std::to_string(static_cast<std::size_t>(edges) * kEdgeBytes) + " bytes, " +

@@ -30,32 +30,7 @@
 #include <string>
 #include <vector>
 
-namespace sfgmp::ompl {
-
-/// \brief One planning query.
-template <int D>
-struct StartGoal {
-  Vec<D> start = Vec<D>::Zero();  ///< start (m)
-  Vec<D> goal = Vec<D>::Zero();   ///< goal (m)
-};
-
-/// \brief The dimension of a pairs CSV file, from its header: 2 for
-/// `start_x,start_y,goal_x,goal_y`, 3 when `start_z` and `goal_z` are present too.
-/// Throws std::runtime_error naming the file when it cannot be read or the header lacks a
-/// column.
-int pairsDimension(const std::string& path);
-
-/// \brief Reads a pairs CSV file: a header naming the columns (any order; start_x, start_y,
-/// goal_x, goal_y, and start_z, goal_z for D = 3; other columns are ignored), then one pair per
-/// line; blank lines are skipped. Throws std::runtime_error "FILE:LINE: what is wrong" for a
-/// missing column, a wrong number of fields or a non-finite number, and when there are no pairs.
-template <int D>
-std::vector<StartGoal<D>> readPairs(const std::string& path);
-
-/// \brief Writes pairs as CSV (the header readPairs wants; each number the shortest text that
-/// reads back to the same double) atomically. Throws InvalidArgument on a non-finite coordinate.
-template <int D>
-void writePairs(const std::vector<StartGoal<D>>& pairs, const std::string& path);
+namespace sfgmp::experiments {
 
 /// \brief The planner names a comparison knows: "sfgmp", "rrtstar", "prmstar", "rkhs",
 /// "rrtconnect".
@@ -75,10 +50,11 @@ struct ComparisonOptions {
   /// SFGMP's prior mean: a coarse RRT-Connect path (§III-C-2; `coarse` options) or the line.
   SfgmpInit sfgmpInit = SfgmpInit::Coarse;
   /// When the coarse path fails (no path), SFGMP falls back to the straight line.
-  CoarsePathOptions<D> coarse;
+  ::sfgmp::ompl::CoarsePathOptions<D> coarse;
   SfgmpOptions<D> sfgmp;     ///< SFGMP's options (its seed is replaced per run)
   RkhsOptions<D> rkhs;       ///< the RKHS planner's options
-  OmplOptions<D> ompl;       ///< the OMPL planners' options (timeBudget, seed replaced per run)
+  /// The OMPL planners' options (timeBudget, seed replaced per run).
+  ::sfgmp::ompl::OmplOptions<D> ompl;
   PathMetricsOptions metrics;  ///< how every path is measured
 
   /// \brief Throws InvalidArgument naming the first option out of range.
@@ -210,4 +186,4 @@ std::vector<std::string> writeComparisonFigures(const Comparison<2>& comparison,
 extern template struct ComparisonOptions<2>;
 extern template struct ComparisonOptions<3>;
 
-}  // namespace sfgmp::ompl
+}  // namespace sfgmp::experiments

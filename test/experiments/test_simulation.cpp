@@ -1,11 +1,11 @@
 /// \file test_simulation.cpp
 /// \brief The simulation study, reduced: it runs and its report is consistent.
 
-#include "sfgmp/simulation.hpp"
+#include "sfgmp/experiments/simulation.hpp"
 
 #include <gtest/gtest.h>
 
-namespace sfgmp {
+namespace sfgmp::experiments {
 namespace {
 
 TEST(SimulationStudy, ReducedStudyIsConsistent) {
@@ -36,4 +36,4 @@ TEST(SimulationStudy, ReducedStudyIsConsistent) {
 }
 
 }  // namespace
-}  // namespace sfgmp
+}  // namespace sfgmp::experiments

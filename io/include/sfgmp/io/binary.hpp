@@ -1,7 +1,8 @@
 #pragma once
 /// \file binary.hpp
-/// \brief Private helpers of sfgmp::io: little-endian encoding, a bounds-checked reader and the
-/// FNV-1a 64 checksum shared by the map and dataset file formats.
+/// \brief Binary file helpers: little-endian encoding, a bounds-checked reader and the FNV-1a 64
+/// checksum, shared by the map and dataset file formats and by the plugins' readers (OctoMap
+/// scan graphs): every read of a binary file goes through ByteReader.
 
 #include <cmath>
 #include <cstdint>
@@ -10,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-namespace sfgmp::io::detail {
+namespace sfgmp::io {
 
 /// \brief FNV-1a 64-bit hash of `size` bytes, continuing from `hash`.
 inline std::uint64_t fnv1a64(const void* data, std::size_t size,
@@ -88,6 +89,11 @@ class ByteReader {
     std::memcpy(out, bytes_.data() + pos_, size);
     pos_ += size;
   }
+  /// \brief Skips n bytes (they must be there).
+  void skip(std::size_t n, const char* what) {
+    need(n, what);
+    pos_ += n;
+  }
   template <int Bytes>
   std::uint64_t unsignedLE(const char* what) {
     need(Bytes, what);
@@ -106,6 +112,13 @@ class ByteReader {
   double f64(const char* what) {
     const std::uint64_t bits = u64(what);
     double v;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+  /// \brief An IEEE-754 binary32 value (bit pattern, little-endian).
+  float f32(const char* what) {
+    const auto bits = static_cast<std::uint32_t>(unsignedLE<4>(what));
+    float v;
     std::memcpy(&v, &bits, sizeof v);
     return v;
   }
@@ -138,4 +151,4 @@ class ByteReader {
   std::size_t pos_ = 0;
 };
 
-}  // namespace sfgmp::io::detail
+}  // namespace sfgmp::io

@@ -1,6 +1,7 @@
 #pragma once
 /// \file text.hpp
-/// \brief Private helpers of sfgmp::io: strict, locale-independent number parsing and splitting.
+/// \brief Text file helpers: strict, locale-independent number parsing and splitting, shared by
+/// the text formats of io (CARMEN logs, CSV) and by the plugins' readers.
 
 #include <charconv>
 #include <cmath>
@@ -10,7 +11,7 @@
 #include <system_error>
 #include <vector>
 
-namespace sfgmp::io::detail {
+namespace sfgmp::io {
 
 /// \brief Parses the whole of `text` as a finite double ("1", "-2.5e3", "+4"); false otherwise
 /// (empty, trailing characters, nan, inf, out of range).
@@ -80,4 +81,4 @@ inline void appendShortest(std::string& out, double v) {
   out.append(buf, ec == std::errc() ? static_cast<std::size_t>(ptr - buf) : 0);
 }
 
-}  // namespace sfgmp::io::detail
+}  // namespace sfgmp::io

@@ -1,92 +1,28 @@
 /// \file comparison.cpp
 /// \brief SFGMP vs the OMPL baselines over start-goal pairs (see comparison.hpp).
 
-#include "sfgmp/ompl/comparison.hpp"
+#include "sfgmp/experiments/comparison.hpp"
 
-#include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/random.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
-namespace sfgmp::ompl {
+namespace sfgmp::experiments {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string item;
-  std::stringstream ss(line);
-  while (std::getline(ss, item, ',')) out.push_back(trim(item));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-/// Column indices of the coordinates, from the header; -1 when absent.
-struct PairColumns {
-  int start[3] = {-1, -1, -1};
-  int goal[3] = {-1, -1, -1};
-  std::size_t count = 0;
-};
-
-PairColumns parseHeader(const std::string& header, const std::string& path) {
-  PairColumns c;
-  const auto names = splitCsv(header);
-  c.count = names.size();
-  const char* axes = "xyz";
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    for (int a = 0; a < 3; ++a) {
-      if (names[i] == std::string("start_") + axes[a]) c.start[a] = static_cast<int>(i);
-      if (names[i] == std::string("goal_") + axes[a]) c.goal[a] = static_cast<int>(i);
-    }
-  }
-  for (int a = 0; a < 2; ++a) {
-    if (c.start[a] < 0 || c.goal[a] < 0)
-      throw std::runtime_error(path + ":1: the header needs start_x,start_y,goal_x,goal_y (got '" +
-                               trim(header) + "')");
-  }
-  if ((c.start[2] < 0) != (c.goal[2] < 0))
-    throw std::runtime_error(path + ":1: the header has only one of start_z, goal_z");
-  return c;
-}
-
-std::string readHeader(std::ifstream& in, const std::string& path) {
-  std::string header;
-  if (!in || !std::getline(in, header))
-    throw std::runtime_error(path + ": cannot read a pairs file (missing or empty)");
-  // Tolerate a UTF-8 byte-order mark.
-  if (header.size() >= 3 && header.compare(0, 3, "\xEF\xBB\xBF") == 0) header.erase(0, 3);
-  return header;
-}
-
-double parseNumber(const std::string& text, const std::string& where, const char* column) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(v))
-    throw std::runtime_error(where + ": " + column + " '" + text + "' is not a finite number");
-  return v;
-}
 
 std::string pointJsonText(const double* v, int d) {
   std::ostringstream os;
@@ -180,65 +116,6 @@ std::string asciiMeanStd(double mean, double stdev, const char* format) {
 
 }  // namespace
 
-int pairsDimension(const std::string& path) {
-  std::ifstream in(path);
-  const PairColumns c = parseHeader(readHeader(in, path), path);
-  return c.start[2] >= 0 ? 3 : 2;
-}
-
-template <int D>
-std::vector<StartGoal<D>> readPairs(const std::string& path) {
-  std::ifstream in(path);
-  const PairColumns c = parseHeader(readHeader(in, path), path);
-  const int dim = c.start[2] >= 0 ? 3 : 2;
-  if (dim != D)
-    throw std::runtime_error(path + ":1: the pairs are " + std::to_string(dim) +
-                             "D but a " + std::to_string(D) + "D map is used");
-  std::vector<StartGoal<D>> pairs;
-  std::string line;
-  long lineNo = 1;
-  static const char* startNames[3] = {"start_x", "start_y", "start_z"};
-  static const char* goalNames[3] = {"goal_x", "goal_y", "goal_z"};
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (trim(line).empty()) continue;
-    const std::string where = path + ":" + std::to_string(lineNo);
-    const auto fields = splitCsv(line);
-    if (fields.size() != c.count)
-      throw std::runtime_error(where + ": " + std::to_string(fields.size()) +
-                               " fields, the header has " + std::to_string(c.count));
-    StartGoal<D> p;
-    for (int a = 0; a < D; ++a) {
-      p.start[a] = parseNumber(fields[static_cast<std::size_t>(c.start[a])], where, startNames[a]);
-      p.goal[a] = parseNumber(fields[static_cast<std::size_t>(c.goal[a])], where, goalNames[a]);
-    }
-    pairs.push_back(p);
-  }
-  if (in.bad()) throw std::runtime_error(path + ": read error");
-  if (pairs.empty()) throw std::runtime_error(path + ": no pairs after the header");
-  return pairs;
-}
-
-template <int D>
-void writePairs(const std::vector<StartGoal<D>>& pairs, const std::string& path) {
-  std::string text = D == 3 ? "start_x,start_y,start_z,goal_x,goal_y,goal_z\n"
-                            : "start_x,start_y,goal_x,goal_y\n";
-  char buf[64];
-  for (const auto& p : pairs) {
-    for (int half = 0; half < 2; ++half) {
-      const Vec<D>& v = half == 0 ? p.start : p.goal;
-      for (int a = 0; a < D; ++a) {
-        if (!std::isfinite(v[a])) throw InvalidArgument("writePairs: a coordinate is not finite");
-        // Shortest text that reads back to the same double.
-        const auto res = std::to_chars(buf, buf + sizeof buf, v[a]);
-        text.append(buf, res.ptr);
-        text += (half == 1 && a == D - 1) ? "\n" : ",";
-      }
-    }
-  }
-  io::writeFileAtomic(path, text);
-}
-
 const std::vector<std::string>& knownPlanners() {
   static const std::vector<std::string> names = {"sfgmp", "rrtstar", "prmstar", "rkhs",
                                                  "rrtconnect"};
@@ -265,7 +142,7 @@ void ComparisonOptions<D>::validate() const {
   coarse.validate();
   sfgmp.validate();
   rkhs.validate();
-  OmplOptions<D> o = ompl;
+  ::sfgmp::ompl::OmplOptions<D> o = ompl;
   o.timeBudget = budget;
   o.validate();
 }
@@ -343,10 +220,10 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
           SfgmpPlanner<D> planner(field, so);
           SfgmpResult<D> result;
           if (options.sfgmpInit == SfgmpInit::Coarse) {
-            CoarsePathOptions<D> co = options.coarse;
-            co.seed = omplSeed(seed);
-            SfgmpFromCoarse<D> fc = solveFromCoarsePath<D>(planner, q.start, q.goal, co,
-                                                           options.metrics.endpointTolerance);
+            ompl::CoarsePathOptions<D> co = options.coarse;
+            co.seed = ompl::omplSeed(seed);
+            ompl::SfgmpFromCoarse<D> fc = ompl::solveFromCoarsePath<D>(
+                planner, q.start, q.goal, co, options.metrics.endpointTolerance);
             run.coarseSeconds = fc.coarse.planSeconds;
             run.coarseFailed = !fc.coarseUsed;
             result = std::move(fc.result);
@@ -361,10 +238,10 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
           recordPath<D>(run, result, field, q, options.metrics);
           run.seconds = result.planSeconds;
         } else {
-          OmplOptions<D> oo = options.ompl;
+          ompl::OmplOptions<D> oo = options.ompl;
           oo.timeBudget = options.budget;
-          oo.seed = omplSeed(seed);
-          OmplPlanner<D> planner(field, plannerKindFromString(name), oo);
+          oo.seed = ompl::omplSeed(seed);
+          ompl::OmplPlanner<D> planner(field, ompl::plannerKindFromString(name), oo);
           const PlannerResult<D> result = planner.solve(q.start, q.goal);
           recordPath<D>(run, result, field, q, options.metrics);
           run.seconds = result.planSeconds;
@@ -639,8 +516,6 @@ template struct ComparisonOptions<2>;
 template struct ComparisonOptions<3>;
 
 #define SFGMP_INSTANTIATE(D)                                                                   \
-  template std::vector<StartGoal<D>> readPairs<D>(const std::string&);                         \
-  template void writePairs<D>(const std::vector<StartGoal<D>>&, const std::string&);           \
   template PlannerStats summarize<D>(const std::vector<const RunRecord<D>*>&);                 \
   template Comparison<D> runComparison<D>(const OccupancyField<D>&,                            \
                                           const std::vector<StartGoal<D>>&,                    \
@@ -653,4 +528,4 @@ SFGMP_INSTANTIATE(2)
 SFGMP_INSTANTIATE(3)
 #undef SFGMP_INSTANTIATE
 
-}  // namespace sfgmp::ompl
+}  // namespace sfgmp::experiments

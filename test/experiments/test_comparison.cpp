@@ -1,13 +1,14 @@
 /// \file test_comparison.cpp
-/// \brief The Table I comparison on a fixture world: pairs files, statistics against a brute
-/// force recomputation, the JSON layout of the issue, the markdown table, the figures; and the
+/// \brief The Table I comparison on a fixture world: statistics against a brute force
+/// recomputation, the JSON layout of the issue, the markdown table, the figures; and the
 /// `sfgmp compare` command end to end on a Hilbert map fitted to the fixture.
 
 #include "fixture_world.hpp"
 
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/map_file.hpp"
-#include "sfgmp/ompl/comparison.hpp"
+#include "sfgmp/experiments/comparison.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/random.hpp"
 
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@
 #include <set>
 #include <sstream>
 
-namespace sfgmp::ompl {
+namespace sfgmp::experiments {
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 /// A fresh temporary folder per test.
 fs::path tempDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() /
-                       ("sfgmp_ompl_" + name + "_" + std::to_string(::getpid()));
+                       ("sfgmp_experiments_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -48,62 +49,6 @@ std::string readText(const fs::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-TEST(PairsFile, ReadsColumnsByNameAndIgnoresOthers) {
-  const fs::path dir = tempDir("pairs");
-  writeText(dir / "a.csv",
-            "name,goal_y,start_x,goal_x,start_y\nfirst,2.5,1,3,-4\n\nsecond,0,0.125,-7,1e-3\n");
-  EXPECT_EQ(pairsDimension((dir / "a.csv").string()), 2);
-  const auto pairs = readPairs<2>((dir / "a.csv").string());
-  ASSERT_EQ(pairs.size(), 2u);
-  EXPECT_EQ(pairs[0].start, Vec<2>(1, -4));
-  EXPECT_EQ(pairs[0].goal, Vec<2>(3, 2.5));
-  EXPECT_EQ(pairs[1].start, Vec<2>(0.125, 1e-3));
-  EXPECT_EQ(pairs[1].goal, Vec<2>(-7, 0));
-
-  writeText(dir / "b.csv", "start_x,start_y,start_z,goal_x,goal_y,goal_z\n1,2,3,4,5,6\n");
-  EXPECT_EQ(pairsDimension((dir / "b.csv").string()), 3);
-  const auto p3 = readPairs<3>((dir / "b.csv").string());
-  EXPECT_EQ(p3[0].goal, Vec<3>(4, 5, 6));
-  EXPECT_THROW(readPairs<2>((dir / "b.csv").string()), std::runtime_error);
-
-  // Round trip: shortest text that reads back exactly.
-  std::vector<StartGoal<2>> many;
-  Rng rng(4);
-  for (int i = 0; i < 50; ++i)
-    many.push_back({Vec<2>(rng.uniform(-30, 30), rng.uniform(-30, 30)),
-                    Vec<2>(rng.uniform(-30, 30), 0.1 * i)});
-  writePairs<2>(many, (dir / "c.csv").string());
-  const auto back = readPairs<2>((dir / "c.csv").string());
-  ASSERT_EQ(back.size(), many.size());
-  for (std::size_t i = 0; i < many.size(); ++i) {
-    EXPECT_EQ(back[i].start, many[i].start);
-    EXPECT_EQ(back[i].goal, many[i].goal);
-  }
-  EXPECT_EQ(readText(dir / "c.csv").substr(0, 30), "start_x,start_y,goal_x,goal_y\n");
-}
-
-TEST(PairsFile, ErrorsNameFileAndLine) {
-  const fs::path dir = tempDir("pairs_bad");
-  const auto expectError = [&](const std::string& text, const std::string& where) {
-    writeText(dir / "p.csv", text);
-    try {
-      readPairs<2>((dir / "p.csv").string());
-      ADD_FAILURE() << "no error for: " << text;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find((dir / "p.csv").string() + where), std::string::npos)
-          << e.what();
-    }
-  };
-  expectError("start_x,start_y,goal_x\n1,2,3\n", ":1:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,3,4\n1,2,x,4\n", ":3:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,3\n", ":2:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,nan,4\n", ":2:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,3,4,5\n", ":2:");
-  expectError("start_x,start_y,goal_x,goal_y\n", ": no pairs");
-  expectError("", ": cannot read");
-  EXPECT_THROW(readPairs<2>((dir / "missing.csv").string()), std::runtime_error);
 }
 
 /// Every planner on the wall world, two pairs, two repetitions.
@@ -395,9 +340,9 @@ TEST(Comparison, ThreeDimensionalPairs) {
   const nlohmann::json j = nlohmann::json::parse(comparisonJson<3>(c));
   EXPECT_EQ(j["pairs"][0]["goal"].get<std::vector<double>>(), (std::vector<double>{8, 2, 5}));
   const fs::path dir = tempDir("pairs3");
-  writePairs<3>({{Vec<3>(2, 2, 5), Vec<3>(8, 2, 5)}}, (dir / "p.csv").string());
-  EXPECT_EQ(pairsDimension((dir / "p.csv").string()), 3);
-  EXPECT_EQ(readPairs<3>((dir / "p.csv").string())[0].start, Vec<3>(2, 2, 5));
+  io::writePairs<3>({{Vec<3>(2, 2, 5), Vec<3>(8, 2, 5)}}, (dir / "p.csv").string());
+  EXPECT_EQ(io::pairsDimension((dir / "p.csv").string()), 3);
+  EXPECT_EQ(io::readPairs<3>((dir / "p.csv").string())[0].start, Vec<3>(2, 2, 5));
 }
 
 #ifdef SFGMP_CLI
@@ -486,4 +431,4 @@ TEST(CompareCommand, RunsEndToEndAndWritesJsonTableAndFigures) {
 #endif
 
 }  // namespace
-}  // namespace sfgmp::ompl
+}  // namespace sfgmp::experiments

@@ -1,13 +1,13 @@
 /// \file simulation.cpp
 /// \brief The simulation study of §IV-A.
 
-#include "sfgmp/simulation.hpp"
+#include "sfgmp/experiments/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-namespace sfgmp {
+namespace sfgmp::experiments {
 
 WorldOptions<2> SimulationOptions::defaultWorld() {
   WorldOptions<2> w;
@@ -73,6 +73,7 @@ SimulationReport runSimulationStudy(const SimulationOptions& o, const ProgressCa
     if (progress) progress(f, msg);
   };
   SimulationReport r;
+  r.options = o;
   r.world = randomWorld(o.world);
   r.data = sampleTrainingData(r.world, o.sampling);
   report(0.0, "fitting the Hilbert map");
@@ -120,6 +121,7 @@ SimulationReport runSimulationStudy(const SimulationOptions& o, const ProgressCa
     run.support = n;
     run.result = res;
     if (hasPath(res.status)) run.onMap = measure(res.path);
+    r.rkhsMapSuccesses += run.onMap.success ? 1 : 0;
     r.rkhsMap.push_back(std::move(run));
     report(static_cast<double>(++done) / totalRuns, "RKHS on the Hilbert map");
   }
@@ -168,4 +170,4 @@ SimulationReport runSimulationStudy(const SimulationOptions& o, const ProgressCa
   return r;
 }
 
-}  // namespace sfgmp
+}  // namespace sfgmp::experiments

@@ -1,8 +1,9 @@
 #pragma once
 /// \file simulation.hpp
-/// \brief The simulation study of the paper's §IV-A as a library function (no files): a random
-/// world, its Hilbert map, RKHS on the precomputed cost field (Fig. 1), RKHS on the Hilbert map
-/// with several support sizes (Fig. 3) and SFGMP on the Hilbert map over several seeds (Fig. 4).
+/// \brief The simulation study of the paper's §IV-A: a random world, its Hilbert map, RKHS on the
+/// precomputed cost field (Fig. 1), RKHS on the Hilbert map with several support sizes (Fig. 3)
+/// and SFGMP on the Hilbert map over several seeds (Fig. 4); and its report (JSON, a markdown
+/// table, figures), which `sfgmp simulate` and Python write alike.
 
 #include "sfgmp/cost_field.hpp"
 #include "sfgmp/hilbert_map.hpp"
@@ -15,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace sfgmp {
+namespace sfgmp::experiments {
 
 /// \brief Everything the study uses; the defaults reproduce the documented study.
 struct SimulationOptions {
@@ -55,6 +56,7 @@ struct SimulationRun {
 
 /// \brief What runSimulationStudy returns (everything the figures and tables need).
 struct SimulationReport {
+  SimulationOptions options;               ///< the options the study ran with
   World<2> world;                          ///< the world
   LabelledPoints<2> data;                  ///< its training data
   std::shared_ptr<const HilbertMap<2>> map;  ///< the fitted Hilbert map
@@ -70,6 +72,7 @@ struct SimulationReport {
   std::vector<double> sfgmpMeanMaxOccupancy;  ///< mean max occupancy per iteration (Fig. 4b)
   PathMetrics sfgmpMeanPathMetrics;        ///< the mean path measured on the map
   int sfgmpSuccesses = 0;                  ///< SFGMP runs that succeed on the map
+  int rkhsMapSuccesses = 0;                ///< RKHS runs on the map that succeed
 };
 
 /// \brief Runs the whole study (deterministic for given options). Throws InvalidArgument on
@@ -77,4 +80,23 @@ struct SimulationReport {
 SimulationReport runSimulationStudy(const SimulationOptions& options = {},
                                     const ProgressCallback& progress = {});
 
-}  // namespace sfgmp
+/// \brief The report as JSON text (indented): {"world": {"seed", "obstacles", "start", "goal"},
+/// "map": {"training_points", "fit_seconds", "agreement"}, "rkhs_cost_field": RUN,
+/// "rkhs_hilbert_map": [RUN...], "sfgmp": [RUN...], "sfgmp_successes", "sfgmp_seeds",
+/// "sfgmp_mean_path": METRICS, "sfgmp_mean_max_occupancy": [...],
+/// "rkhs_hilbert_map_successes"}; RUN = {"planner", "field", "status", "iterations",
+/// "plan_seconds", "on_planning_field": METRICS, "on_hilbert_map": METRICS, "success",
+/// "support" (RKHS) or "seed" (SFGMP)}; METRICS = {"success", "max_occupancy", "length",
+/// "start_error", "goal_error", "min_clearance" (null when unknown)}.
+std::string simulationJson(const SimulationReport& report);
+
+/// \brief A markdown report: the world and map, one table row per run, the success counts.
+std::string simulationTable(const SimulationReport& report);
+
+/// \brief Writes the study's figures into `dir` (which must exist): fig1_rkhs_cost_field.png,
+/// fig2_hilbert_map.png, fig3_rkhs_hilbert_map.png, fig4a_sfgmp_paths.png,
+/// fig4b_convergence.png. Returns the files written.
+std::vector<std::string> writeSimulationFigures(const SimulationReport& report,
+                                                const std::string& dir);
+
+}  // namespace sfgmp::experiments
