@@ -205,7 +205,9 @@ def test_comparison_end_to_end(two_disc_map, two_disc_world, tmp_path):
     assert files
 
 
-def test_simulation_study_smoke():
+def test_simulation_study_smoke(tmp_path):
+    import json
+
     options = sfgmp.SimulationOptions(seeds=2, rkhs_support=[5, 50])
     assert options.world == sfgmp.SimulationOptions.default_world()
     seen = []
@@ -226,3 +228,17 @@ def test_simulation_study_smoke():
                                   report.world.goal, signed_distance=report.world)
     assert metrics.max_occupancy == pytest.approx(run.on_map.max_occupancy, abs=1e-12)
     assert metrics.min_clearance == pytest.approx(run.on_map.min_clearance, abs=1e-12)
+    # The report of `sfgmp simulate --out`, made from Python.
+    assert report.options == options
+    assert report.rkhs_map_successes == sum(r.success for r in report.rkhs_map)
+    j = json.loads(report.to_json())
+    assert j["sfgmp_successes"] == report.sfgmp_successes
+    assert j["rkhs_hilbert_map_successes"] == report.rkhs_map_successes
+    assert [r["support"] for r in j["rkhs_hilbert_map"]] == [5, 50]
+    assert j["sfgmp"][0]["on_hilbert_map"]["max_occupancy"] == run.on_map.max_occupancy
+    table = report.to_markdown()
+    assert table.startswith("# Simulation study") and table.count("(Fig. 4) |") == 2
+    files = report.write_figures(tmp_path / "figures")
+    assert sorted(f.rsplit("/", 1)[1] for f in files) == [
+        "fig1_rkhs_cost_field.png", "fig2_hilbert_map.png", "fig3_rkhs_hilbert_map.png",
+        "fig4a_sfgmp_paths.png", "fig4b_convergence.png"]
