@@ -1,12 +1,18 @@
 /// \file test_planner.cpp
 /// \brief CSfgmpPathPlanner on a CHilbertMap of a world with known geometry: a collision-free
-/// path from origin to target, PlannerSimple2D's conventions, waypoints for navigation.
+/// path from origin to target, and PlannerSimple2D's conventions checked against
+/// mrpt::nav::PlannerSimple2D itself on a grid of the same world (path contents, robot radius,
+/// the threshold's sense, notFound), waypoints for navigation.
 
 #include "sfgmp/mrpt/CSfgmpPathPlanner.h"
 #include "sfgmp/world.hpp"
 
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/nav/planners/PlannerSimple2D.h>
+
+#include <functional>
 
 #include <cmath>
 #include <deque>
@@ -49,6 +55,84 @@ const Fixture& fixture() {
 
 mrpt::poses::CPose2D pose(const Vec<2>& p, double phi = 0) { return {p.x(), p.y(), phi}; }
 
+// A Hilbert map of `world` (as the fixture's).
+std::unique_ptr<CHilbertMap> fitMap(const sfgmp::World<2>& world) {
+  sfgmp::WorldSamplingOptions so;
+  so.seed = 3;
+  so.occupiedPerMetre = 20;
+  so.freeDensity = 40;  // enough free evidence for a 0.6 m gap to be learnt as free
+  sfgmp::HilbertMapOptions o;
+  o.spacing = 0.1;
+  o.gamma = 60;
+  o.margin = 0.0;
+  o.epochs = 5;
+  return std::make_unique<CHilbertMap>(
+      sfgmp::HilbertMap<2>::fit(sfgmp::sampleTrainingData(world, so), o));
+}
+
+// MRPT's grid over `world`'s bounds (5 cm): each cell holds the probability of being FREE that
+// `pFree` gives at its centre.
+mrpt::maps::COccupancyGridMap2D grid(const sfgmp::World<2>& world,
+                                     const std::function<float(const Vec<2>&)>& pFree) {
+  mrpt::maps::COccupancyGridMap2D g(static_cast<float>(world.bounds.lo.x()),
+                                    static_cast<float>(world.bounds.hi.x()),
+                                    static_cast<float>(world.bounds.lo.y()),
+                                    static_cast<float>(world.bounds.hi.y()), 0.05f);
+  for (unsigned y = 0; y < g.getSizeY(); ++y)
+    for (unsigned x = 0; x < g.getSizeX(); ++x)
+      g.setCell(static_cast<int>(x), static_cast<int>(y),
+                pFree(Vec<2>(g.idx2x(x), g.idx2y(y))));
+  return g;
+}
+
+mrpt::maps::COccupancyGridMap2D grid(const sfgmp::World<2>& world) {
+  return grid(world, [&](const Vec<2>& x) { return world.signedDistance(x) < 0 ? 0.0f : 1.0f; });
+}
+
+// Both planners' answers for one query.
+struct Answers {
+  std::deque<mrpt::math::TPoint2D> ours, theirs;
+  bool oursNotFound = false, theirsNotFound = false;
+  sfgmp::SfgmpResult<2> result;
+};
+
+Answers both(const sfgmp::OccupancyField<2>& field, const mrpt::maps::COccupancyGridMap2D& g,
+             const Vec<2>& a, const Vec<2>& b, const CSfgmpPathPlanner& ours,
+             const mrpt::nav::PlannerSimple2D& theirs, float maxLength = -1) {
+  Answers r;
+  ours.computePath(field, pose(a), pose(b), r.ours, r.oursNotFound, maxLength, &r.result);
+  theirs.computePath(g, pose(a), pose(b), r.theirs, r.theirsNotFound, maxLength);
+  return r;
+}
+
+// Smallest signed distance to the world's obstacles along the polyline origin, path...
+double clearance(const sfgmp::World<2>& w, const Vec<2>& origin,
+                 const std::deque<mrpt::math::TPoint2D>& path) {
+  double c = w.signedDistance(origin);
+  Vec<2> a = origin;
+  for (const auto& q : path) {
+    const Vec<2> b(q.x, q.y);
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
+    for (int k = 1; k <= n; ++k)
+      c = std::min(c, w.signedDistance(Vec<2>(a + (b - a) * (static_cast<double>(k) / n))));
+    a = b;
+  }
+  return c;
+}
+
+// A 10 m x 6 m room (walls 10 cm thick inside the bounds) from (1, 3) to (9, 3).
+sfgmp::World<2> walledRoom() {
+  sfgmp::World<2> w;
+  w.bounds = {Vec<2>(0, 0), Vec<2>(10, 6)};
+  w.boxes.push_back({Vec<2>(5, 0.05), Vec<2>(5, 0.05)});
+  w.boxes.push_back({Vec<2>(5, 5.95), Vec<2>(5, 0.05)});
+  w.boxes.push_back({Vec<2>(0.05, 3), Vec<2>(0.05, 3)});
+  w.boxes.push_back({Vec<2>(9.95, 3), Vec<2>(0.05, 3)});
+  w.start = Vec<2>(1, 3);
+  w.goal = Vec<2>(9, 3);
+  return w;
+}
+
 }  // namespace
 
 TEST(CSfgmpPathPlanner, FindsACollisionFreePathAroundTheObstacle) {
@@ -65,14 +149,18 @@ TEST(CSfgmpPathPlanner, FindsACollisionFreePathAroundTheObstacle) {
   ASSERT_FALSE(notFound) << sfgmp::toString(result.status);
   EXPECT_EQ(result.status, sfgmp::PlannerStatus::ExactSolution);
   ASSERT_GE(path.size(), 3u);
-  EXPECT_NEAR(path.front().x, f.world.start.x(), 1e-3);
-  EXPECT_NEAR(path.front().y, f.world.start.y(), 1e-3);
-  EXPECT_NEAR(path.back().x, f.world.goal.x(), 1e-3);
-  EXPECT_NEAR(path.back().y, f.world.goal.y(), 1e-3);
-  // Every straight step of the returned path is collision-free on the map (p < 0.5, sampled
-  // every centimetre) and clear of the true disc.
-  for (size_t i = 1; i < path.size(); ++i) {
-    const Vec<2> a(path[i - 1].x, path[i - 1].y), b(path[i].x, path[i].y);
+  // As PlannerSimple2D: the origin is not in the path, the target is, exactly.
+  EXPECT_GT(std::hypot(path.front().x - f.world.start.x(), path.front().y - f.world.start.y()),
+            planner.options.minStepInReturnedPath);
+  EXPECT_EQ(path.back().x, f.world.goal.x());
+  EXPECT_EQ(path.back().y, f.world.goal.y());
+  // Every straight step of the returned path, from the origin on, is collision-free on the map
+  // (p < 0.5, sampled every centimetre) and the robot's disc (0.35 m) clears the true disc
+  // (up to the map's blur of about its resolution).
+  EXPECT_GT(clearance(f.world, f.world.start, path), planner.options.robotRadius - 0.1);
+  for (size_t i = 0; i < path.size(); ++i) {
+    const Vec<2> a = i == 0 ? f.world.start : Vec<2>(path[i - 1].x, path[i - 1].y);
+    const Vec<2> b(path[i].x, path[i].y);
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
     for (int k = 0; k <= n; ++k) {
       const Vec<2> x = a + (b - a) * (static_cast<double>(k) / n);
@@ -102,10 +190,10 @@ TEST(CSfgmpPathPlanner, WaypointsForTheNavigator) {
   planner.computePath(*f.map, pose(f.world.start), pose(f.world.goal), path, notFound);
   ASSERT_FALSE(notFound);
   const auto seq = planner.toWaypointSequence(path, 0.5);
-  ASSERT_EQ(seq.waypoints.size(), path.size() - 1);
+  ASSERT_EQ(seq.waypoints.size(), path.size());  // the path holds no origin
   for (size_t i = 0; i < seq.waypoints.size(); ++i) {
-    EXPECT_EQ(seq.waypoints[i].target.x, path[i + 1].x);
-    EXPECT_EQ(seq.waypoints[i].target.y, path[i + 1].y);
+    EXPECT_EQ(seq.waypoints[i].target.x, path[i].x);
+    EXPECT_EQ(seq.waypoints[i].target.y, path[i].y);
     EXPECT_EQ(seq.waypoints[i].allowed_distance, 0.3);
     EXPECT_EQ(seq.waypoints[i].allow_skip, i + 1 < seq.waypoints.size());
   }
@@ -130,10 +218,15 @@ TEST(CSfgmpPathPlanner, NotFoundCasesFollowPlannerSimple2D) {
   EXPECT_TRUE(notFound);
   EXPECT_TRUE(path.empty());
   EXPECT_EQ(result.status, sfgmp::PlannerStatus::InvalidGoal);
-  // Misuse: outside the map, or NaN.
-  EXPECT_THROW(planner.computePath(*f.map, pose(Vec<2>(-50, 0)), pose(f.world.goal), path,
-                                   notFound),
-               sfgmp::InvalidArgument);
+  // Outside the map: notFound, as PlannerSimple2D documents.
+  path = {{1, 1}};
+  notFound = false;
+  planner.computePath(*f.map, pose(Vec<2>(-50, 0)), pose(f.world.goal), path, notFound);
+  EXPECT_TRUE(notFound);
+  EXPECT_TRUE(path.empty());
+  planner.computePath(*f.map, pose(f.world.start), pose(Vec<2>(3, 60)), path, notFound);
+  EXPECT_TRUE(notFound);
+  // Misuse: NaN.
   EXPECT_THROW(planner.computePath(*f.map, pose(Vec<2>(std::nan(""), 1)), pose(f.world.goal),
                                    path, notFound),
                sfgmp::InvalidArgument);
@@ -154,7 +247,8 @@ TEST(CSfgmpPathPlanner, OptionsFromIni) {
   CSfgmpPathPlanner planner(o);
   const auto so =
       planner.sfgmpOptions(mrpt::poses::CPose2D(0, 0, 0), mrpt::poses::CPose2D(3, 4, 1));
-  EXPECT_EQ(so.bodyPoints.size(), 7u);  // six on the rim and the centre
+  EXPECT_EQ(so.bodyPoints.size(), 1u);  // the footprint is applied through the field
+  EXPECT_EQ(planner.footprint(0.1).size(), 7u);  // six on the rim and the centre
   EXPECT_EQ(so.maxIterations, 50);
   ASSERT_TRUE(so.startHeading.has_value());
   EXPECT_NEAR(so.startHeading->x(), 5.0, 1e-12);  // |target - origin| = 5, heading 0
@@ -177,4 +271,151 @@ TEST(CSfgmpPathPlanner, OptionsFromIni) {
   }
   mrpt::config::CConfigFileMemory worse(std::string("[P]\nuseHeadings = maybe\n"));
   EXPECT_THROW(o.loadFromConfigFile(worse, "P"), sfgmp::InvalidArgument);
+}
+
+// ---------- PlannerSimple2D's conventions, against PlannerSimple2D on a grid ----------
+
+TEST(CSfgmpPathPlannerConventions, DefaultsAreThoseOfPlannerSimple2D) {
+  const CSfgmpPathPlanner ours;
+  const mrpt::nav::PlannerSimple2D theirs;
+  EXPECT_FLOAT_EQ(static_cast<float>(ours.options.robotRadius), theirs.robotRadius);
+  EXPECT_FLOAT_EQ(static_cast<float>(ours.options.occupancyThreshold), theirs.occupancyThreshold);
+  EXPECT_FLOAT_EQ(static_cast<float>(ours.options.minStepInReturnedPath),
+                  theirs.minStepInReturnedPath);
+  // The radius is a footprint: the disc's rim at most half the resolution apart, and the centre.
+  const auto body = ours.footprint(0.1);
+  ASSERT_GE(body.size(), 2u);
+  EXPECT_EQ(body[0], Vec<2>::Zero());
+  for (size_t i = 1; i < body.size(); ++i) {
+    EXPECT_NEAR(body[i].norm(), 0.35, 1e-12);
+    EXPECT_LE((body[i] - body[i + 1 < body.size() ? i + 1 : 1]).norm(), 0.05 + 1e-12);
+  }
+}
+
+TEST(CSfgmpPathPlannerConventions, PathContentsAsPlannerSimple2D) {
+  sfgmp::World<2> w = walledRoom();
+  w.discs.push_back({Vec<2>(5, 2.3), 0.8});  // the robot disc on the straight line hits it
+  const auto map = fitMap(w);
+  const auto g = grid(w);
+  const CSfgmpPathPlanner ours;
+  const mrpt::nav::PlannerSimple2D theirs;
+  const Answers r = both(map->occupancyField(), g, w.start, w.goal, ours, theirs);
+  ASSERT_FALSE(r.theirsNotFound);
+  ASSERT_FALSE(r.oursNotFound) << sfgmp::toString(r.result.status) << " max p "
+                               << r.result.metrics.maxOccupancy;
+  for (const auto* path : {&r.ours, &r.theirs}) {
+    ASSERT_GE(path->size(), 2u);
+    // No origin: the first point is more than minStep from it.
+    EXPECT_GT(std::hypot(path->front().x - w.start.x(), path->front().y - w.start.y()),
+              ours.options.minStepInReturnedPath);
+    // The target itself is last.
+    EXPECT_EQ(path->back().x, w.goal.x());
+    EXPECT_EQ(path->back().y, w.goal.y());
+    // The robot's disc clears the obstacles (both maps blur the geometry by about 0.1 m).
+    EXPECT_GT(clearance(w, w.start, *path), ours.options.robotRadius - 0.1);
+  }
+  // A target within minStep of the origin: the path is just the target.
+  const Vec<2> near = w.start + Vec<2>(0.1, 0.1);
+  const Answers s = both(map->occupancyField(), g, w.start, near, ours, theirs);
+  ASSERT_FALSE(s.oursNotFound);
+  ASSERT_FALSE(s.theirsNotFound);
+  ASSERT_EQ(s.ours.size(), 1u);
+  ASSERT_EQ(s.theirs.size(), 1u);
+  EXPECT_EQ(s.ours.front().x, near.x());
+  EXPECT_EQ(s.theirs.front().x, near.x());
+}
+
+TEST(CSfgmpPathPlannerConventions, RobotRadiusIsAFootprintAsInPlannerSimple2D) {
+  // A wall across the room with a 0.6 m gap on the start-goal line: a 0.35 m disc cannot pass
+  // (for either planner), a 0.1 m one can.
+  sfgmp::World<2> w = walledRoom();
+  w.boxes.push_back({Vec<2>(5, 1.375), Vec<2>(0.1, 1.325)});  // y in [0.05, 2.7]
+  w.boxes.push_back({Vec<2>(5, 4.625), Vec<2>(0.1, 1.325)});  // y in [3.3, 5.95]
+  const auto map = fitMap(w);
+  const auto g = grid(w);
+  CSfgmpPathPlanner ours;
+  mrpt::nav::PlannerSimple2D theirs;
+  Answers r = both(map->occupancyField(), g, w.start, w.goal, ours, theirs);
+  EXPECT_TRUE(r.theirsNotFound);
+  EXPECT_TRUE(r.oursNotFound) << sfgmp::toString(r.result.status);
+  EXPECT_TRUE(r.ours.empty());
+  // The point-robot path through the gap exists: the footprint, not the map, blocks it.
+  ours.options.robotRadius = 0.1;
+  theirs.robotRadius = 0.1f;
+  r = both(map->occupancyField(), g, w.start, w.goal, ours, theirs);
+  EXPECT_FALSE(r.theirsNotFound);
+  ASSERT_FALSE(r.oursNotFound) << sfgmp::toString(r.result.status) << " max p "
+                               << r.result.metrics.maxOccupancy;
+  EXPECT_GT(clearance(w, w.start, r.ours), 0.0);
+  EXPECT_GT(clearance(w, w.start, r.theirs), 0.0);
+}
+
+namespace {
+
+// p = 0.4 in a smooth band 4.5 < x < 5.5 across the room (and 0 elsewhere): free at
+// occupancyThreshold 0.5 (P(free) 0.6 > 0.5), an obstacle at 0.7 (0.6 <= 0.7).
+class BandField final : public sfgmp::OccupancyField<2> {
+ public:
+  double occupancy(const Vec<2>& x) const override {
+    const auto s = [](double z) { return 1.0 / (1.0 + std::exp(-z)); };
+    return 0.4 * s(40 * (x.x() - 4.5)) * s(40 * (5.5 - x.x()));
+  }
+  double occupancy(const Vec<2>& x, Vec<2>& g) const override {
+    const double h = 1e-6;
+    g.x() = (occupancy(Vec<2>(x.x() + h, x.y())) - occupancy(Vec<2>(x.x() - h, x.y()))) / (2 * h);
+    g.y() = 0;
+    return occupancy(x);
+  }
+  sfgmp::Box<2> bounds() const override { return {Vec<2>(0, 0), Vec<2>(10, 6)}; }
+  double resolution() const override { return 0.1; }
+};
+
+}  // namespace
+
+TEST(CSfgmpPathPlannerConventions, ThresholdReadAsPlannerSimple2DReadsIt) {
+  const BandField field;
+  sfgmp::World<2> w;
+  w.bounds = field.bounds();
+  const auto g = grid(w, [&](const Vec<2>& x) {
+    return static_cast<float>(1.0 - field.occupancy(x));  // the grid holds P(free)
+  });
+  CSfgmpPathPlanner ours;
+  mrpt::nav::PlannerSimple2D theirs;
+  const Vec<2> a(1, 3), b(9, 3);
+  Answers r = both(field, g, a, b, ours, theirs);
+  EXPECT_FALSE(r.theirsNotFound);
+  EXPECT_FALSE(r.oursNotFound) << sfgmp::toString(r.result.status);
+  ours.options.occupancyThreshold = 0.7;
+  theirs.occupancyThreshold = 0.7f;
+  r = both(field, g, a, b, ours, theirs);
+  EXPECT_TRUE(r.theirsNotFound);
+  EXPECT_TRUE(r.oursNotFound) << sfgmp::toString(r.result.status);
+  EXPECT_TRUE(r.ours.empty());
+}
+
+TEST(CSfgmpPathPlannerConventions, NotFoundAsPlannerSimple2D) {
+  // The goal walled in by a closed box of walls.
+  sfgmp::World<2> w = walledRoom();
+  w.boxes.push_back({Vec<2>(9, 2.0), Vec<2>(0.8, 0.05)});
+  w.boxes.push_back({Vec<2>(9, 4.0), Vec<2>(0.8, 0.05)});
+  w.boxes.push_back({Vec<2>(8.2, 3.0), Vec<2>(0.05, 1.05)});
+  const auto map = fitMap(w);
+  const auto g = grid(w);
+  const CSfgmpPathPlanner ours;
+  const mrpt::nav::PlannerSimple2D theirs;
+  Answers r = both(map->occupancyField(), g, w.start, w.goal, ours, theirs);
+  EXPECT_TRUE(r.theirsNotFound);
+  EXPECT_TRUE(r.oursNotFound) << sfgmp::toString(r.result.status);
+  EXPECT_TRUE(r.ours.empty());
+  // Reachable, but longer than maxSearchPathLength: not found, empty, for both.
+  const Vec<2> reachable(7, 1);
+  r = both(map->occupancyField(), g, w.start, reachable, ours, theirs, 3.0f);
+  EXPECT_TRUE(r.theirsNotFound);
+  EXPECT_TRUE(r.oursNotFound);
+  EXPECT_TRUE(r.ours.empty());
+  EXPECT_TRUE(r.theirs.empty());
+  // The origin outside the map: not found, no exception, for both.
+  r = both(map->occupancyField(), g, Vec<2>(-3, 3), w.goal, ours, theirs);
+  EXPECT_TRUE(r.theirsNotFound);
+  EXPECT_TRUE(r.oursNotFound);
 }

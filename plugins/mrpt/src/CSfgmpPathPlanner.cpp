@@ -4,6 +4,7 @@
 #include "sfgmp/mrpt/CSfgmpPathPlanner.h"
 
 #include "config_parsing.hpp"
+#include "sfgmp/footprint_field.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,16 +16,14 @@ namespace {
 
 using namespace detail;  // strict .ini readers
 
-// True when p < threshold at every body point along the segment a -> b, sampled `spacing` apart.
+// True when p < threshold along the segment a -> b, sampled `spacing` apart.
 bool segmentFree(const OccupancyField<2>& field, const Vec<2>& a, const Vec<2>& b,
-                 const std::vector<Vec<2>>& body, double threshold, double spacing) {
+                 double threshold, double spacing) {
   const double length = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(length / spacing)));
-  for (int i = 0; i <= n; ++i) {
-    const Vec<2> x = a + (b - a) * (static_cast<double>(i) / n);
-    for (const auto& u : body)
-      if (!(field.occupancy(x + u) < threshold)) return false;
-  }
+  for (int i = 0; i <= n; ++i)
+    if (!(field.occupancy(Vec<2>(a + (b - a) * (static_cast<double>(i) / n))) < threshold))
+      return false;
   return true;
 }
 
@@ -66,11 +65,12 @@ void CSfgmpPathPlanner::TOptions::loadFromConfigFile(const mrpt::config::CConfig
 
 void CSfgmpPathPlanner::TOptions::saveToConfigFile(mrpt::config::CConfigFileBase& t,
                                                    const std::string& sec) const {
-  t.write(sec, "occupancyThreshold", occupancyThreshold, -1, -1, "collision-free below this p");
+  t.write(sec, "occupancyThreshold", occupancyThreshold, -1, -1,
+          "free where 1 - p exceeds this (PlannerSimple2D)");
   t.write(sec, "minStepInReturnedPath", minStepInReturnedPath, -1, -1,
           "spacing of returned points (m)");
   t.write(sec, "robotRadius", robotRadius, -1, -1, "disc robot radius (m), 0 = point");
-  t.write(sec, "bodyPoints", bodyPoints, -1, -1, "points on the disc's rim");
+  t.write(sec, "bodyPoints", bodyPoints, -1, -1, "points on the disc rim, 0 = automatic");
   t.write(sec, "batchSize", batchSize, -1, -1, "SFGMP mini-batch size");
   t.write(sec, "sequential", sequential, -1, -1, "condition the GP after each sample");
   t.write(sec, "maxStep", maxStep, -1, -1, "largest move of one sample (m), 0 = any");
@@ -132,16 +132,16 @@ void CSfgmpPathPlanner::TOptions::dumpToTextStream(std::ostream& out) const {
 }
 
 void CSfgmpPathPlanner::TOptions::validate() const {
-  if (!(occupancyThreshold > 0 && occupancyThreshold <= 1))
-    throw InvalidArgument("occupancyThreshold must lie in (0, 1], got " +
+  if (!(occupancyThreshold > 0 && occupancyThreshold < 1))
+    throw InvalidArgument("occupancyThreshold must lie in (0, 1), got " +
                           std::to_string(occupancyThreshold));
   if (!(minStepInReturnedPath >= 0))
     throw InvalidArgument("minStepInReturnedPath must be >= 0, got " +
                           std::to_string(minStepInReturnedPath));
   if (!(robotRadius >= 0))
     throw InvalidArgument("robotRadius must be >= 0, got " + std::to_string(robotRadius));
-  if (robotRadius > 0 && bodyPoints < 3)
-    throw InvalidArgument("bodyPoints must be >= 3 for a disc robot, got " +
+  if (bodyPoints != 0 && bodyPoints < 3)
+    throw InvalidArgument("bodyPoints must be 0 (automatic) or >= 3, got " +
                           std::to_string(bodyPoints));
   if (!(waypointAllowedDistance > 0))
     throw InvalidArgument("waypointAllowedDistance must be > 0, got " +
@@ -181,9 +181,8 @@ SfgmpOptions<2> CSfgmpPathPlanner::sfgmpOptions(const mrpt::poses::CPose2D& orig
   s.observationNoise = options.observationNoise;
   s.path.kernel.lengthScale = options.kernelLengthScale;
   s.path.kernel.variance = options.kernelVariance;
-  s.metrics.successThreshold = options.occupancyThreshold;
-  if (options.robotRadius > 0) s.bodyPoints = discFootprint<2>(options.robotRadius,
-                                                               options.bodyPoints, true);
+  // PlannerSimple2D: free where P(free) = 1 - p > occupancyThreshold.
+  s.metrics.successThreshold = 1.0 - options.occupancyThreshold;
   if (options.useHeadings) {
     const double d = std::hypot(target.x() - origin.x(), target.y() - origin.y());
     s.startHeading = Vec<2>(d * std::cos(origin.phi()), d * std::sin(origin.phi()));
@@ -199,6 +198,12 @@ void CSfgmpPathPlanner::computePath(const CHilbertMap& map, const mrpt::poses::C
   computePath(map.occupancyField(), origin, target, path, notFound, maxSearchPathLength, nullptr);
 }
 
+std::vector<Vec<2>> CSfgmpPathPlanner::footprint(double resolution) const {
+  if (options.robotRadius <= 0) return {Vec<2>::Zero()};
+  if (options.bodyPoints > 0) return discFootprint<2>(options.robotRadius, options.bodyPoints);
+  return discBody<2>(options.robotRadius, 0.5 * resolution);
+}
+
 void CSfgmpPathPlanner::computePath(const OccupancyField<2>& field,
                                     const mrpt::poses::CPose2D& origin,
                                     const mrpt::poses::CPose2D& target,
@@ -210,50 +215,48 @@ void CSfgmpPathPlanner::computePath(const OccupancyField<2>& field,
   if (!start.allFinite() || !goal.allFinite() || !std::isfinite(origin.phi()) ||
       !std::isfinite(target.phi()))
     throw InvalidArgument("CSfgmpPathPlanner::computePath: origin or target is not finite");
+  // PlannerSimple2D: "If either the origin or the target are out of the gridmap extensions,
+  // notFound will be returned as true".
+  const Box<2> bounds = field.bounds();
+  if (!bounds.contains(start) || !bounds.contains(goal)) {
+    if (result != nullptr) *result = SfgmpResult<2>{};
+    return;
+  }
   if (maxSearchPathLength > 0 && (goal - start).norm() > maxSearchPathLength) return;
 
+  // The footprint is applied through the field, so that SFGMP's own success test (and the
+  // occupied start / goal test) covers the whole body.
+  const FootprintField<2> body(field, footprint(field.resolution()));
+  const OccupancyField<2>& planField =
+      body.body().size() == 1 ? field : static_cast<const OccupancyField<2>&>(body);
   const SfgmpOptions<2> so = sfgmpOptions(origin, target);
-  SfgmpPlanner<2> planner(field, so);
-  SfgmpResult<2> r = planner.solve(start, goal);  // throws when outside the field's bounds
+  SfgmpPlanner<2> planner(planField, so);
+  SfgmpResult<2> r = planner.solve(start, goal);
 
   const bool usable = options.requireCollisionFree ? r.status == PlannerStatus::ExactSolution
                                                    : hasPath(r.status);
-  const bool tooLong = maxSearchPathLength > 0 && r.metrics.length > maxSearchPathLength;
-  if (usable && !tooLong && r.path.rows() >= 2) {
-    // Keep points at least minStep apart, but never a straight step that the dense path avoided
-    // crossing: when the step from the last kept point would touch p >= threshold, keep the
-    // previous dense point instead.
+  if (usable && r.path.rows() >= 2) {
+    // PlannerSimple2D's subsampling: from the origin, keep the first dense point more than
+    // minStep from the last kept one, but back off to an earlier dense point where the straight
+    // step to it would not be free (consecutive dense points are: SFGMP checked them densely).
     const double spacing = std::min(0.02, 0.5 * field.resolution());
+    const double threshold = so.metrics.successThreshold;
     const double minStep = options.minStepInReturnedPath;
-    const double threshold = options.occupancyThreshold;
     const Eigen::Index n = r.path.rows();
-    Vec<2> last = r.path.row(0).transpose();
-    path.emplace_back(last.x(), last.y());
-    Eigen::Index lastIndex = 0;
-    for (Eigen::Index i = 1; i < n - 1; ++i) {
-      const Vec<2> p = r.path.row(i).transpose();
-      if ((p - last).norm() < minStep) continue;
-      if (!segmentFree(field, last, p, so.bodyPoints, threshold, spacing) && i - 1 > lastIndex) {
-        last = r.path.row(i - 1).transpose();
-        lastIndex = i - 1;
-        path.emplace_back(last.x(), last.y());
-        --i;  // reconsider p from the new last point
-        continue;
-      }
-      last = p;
-      lastIndex = i;
+    const auto row = [&](Eigen::Index i) { return Vec<2>(r.path.row(i).transpose()); };
+    double length = 0;
+    Eigen::Index i = 0;
+    while (i < n - 1) {
+      Eigen::Index j = i + 1;
+      while (j < n - 1 && (row(j) - row(i)).norm() <= minStep) ++j;
+      while (j > i + 1 && !segmentFree(planField, row(i), row(j), threshold, spacing)) --j;
+      const Vec<2> p = j == n - 1 ? goal : row(j);  // the target itself, as PlannerSimple2D
+      length += (p - row(i)).norm();
       path.emplace_back(p.x(), p.y());
+      i = j;
     }
-    const Vec<2> end = r.path.row(n - 1).transpose();
-    // The final step may also cut a corner: back off through the dense points if it does.
-    while (lastIndex < n - 2 && !segmentFree(field, last, end, so.bodyPoints, threshold, spacing)) {
-      // Add the dense point half way between the last kept one and the end, then retry.
-      lastIndex = (lastIndex + n - 1) / 2;
-      last = r.path.row(lastIndex).transpose();
-      path.emplace_back(last.x(), last.y());
-    }
-    path.emplace_back(end.x(), end.y());
-    notFound = false;
+    notFound = maxSearchPathLength > 0 && length > maxSearchPathLength;
+    if (notFound) path.clear();
   }
   if (result != nullptr) *result = std::move(r);
 }
@@ -261,7 +264,7 @@ void CSfgmpPathPlanner::computePath(const OccupancyField<2>& field,
 mrpt::nav::TWaypointSequence CSfgmpPathPlanner::toWaypointSequence(
     const std::deque<mrpt::math::TPoint2D>& path, const std::optional<double>& finalHeading) const {
   mrpt::nav::TWaypointSequence seq;
-  for (size_t i = 1; i < path.size(); ++i) {
+  for (size_t i = 0; i < path.size(); ++i) {
     const bool last = i + 1 == path.size();
     seq.waypoints.emplace_back(path[i].x, path[i].y, options.waypointAllowedDistance,
                                last ? false : options.waypointAllowSkip,

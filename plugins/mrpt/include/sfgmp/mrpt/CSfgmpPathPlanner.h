@@ -18,15 +18,26 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sfgmp::mrpt {
 
-/// \brief Plans with sfgmp::SfgmpPlanner<2> on the occupancy of a CHilbertMap, shaped like
-/// mrpt::nav::PlannerSimple2D (computePath(map, origin, target, path, notFound)).
+/// \brief Plans with sfgmp::SfgmpPlanner<2> on the occupancy of a CHilbertMap, with
+/// mrpt::nav::PlannerSimple2D's interface and conventions (MRPT 2.5):
 ///
-/// The returned path runs from the origin to the target through points of SFGMP's dense path,
-/// at least minStepInReturnedPath apart (closer where a straight step between kept points would
-/// reach occupancy >= occupancyThreshold); like PlannerSimple2D, it is empty when notFound.
+/// - the robot is a disc of robotRadius (0.35 m by default, as PlannerSimple2D's), applied as a
+///   footprint: SFGMP plans on sfgmp::FootprintField, the largest occupancy under the disc, so
+///   the collision test of the path covers the whole body;
+/// - occupancyThreshold is read as PlannerSimple2D reads it on a grid, on the probability of
+///   being free: a location is free when 1 - p > occupancyThreshold, i.e. p < 1 -
+///   occupancyThreshold (the same at the default 0.5);
+/// - the returned path does not contain the origin: it holds the points of SFGMP's dense path
+///   that are more than minStepInReturnedPath from the point kept before them (the origin for
+///   the first), closer only where the straight step would not be free, and ends with the
+///   target itself; a target within minStepInReturnedPath of the origin gives just the target;
+/// - no path is `notFound` with `path` empty, never an exception: no collision-free path,
+///   origin or target occupied (for the footprint) or outside the map's bounds, or a path
+///   longer than maxSearchPathLength. Misuse still throws (a non-finite origin or target).
 class CSfgmpPathPlanner {
  public:
   /// \brief Planner options, loadable from an .ini section (keys named as the fields).
@@ -49,10 +60,14 @@ class CSfgmpPathPlanner {
     void validate() const;
 
     // --- as mrpt::nav::PlannerSimple2D ---
-    double occupancyThreshold = 0.5;   ///< a path is collision-free when p stays below this
-    double minStepInReturnedPath = 0.4;  ///< spacing of the returned points (m)
-    double robotRadius = 0.0;          ///< disc robot radius (m); 0: a point robot
-    int bodyPoints = 8;                ///< points on the disc's rim when robotRadius > 0
+    /// Free where the probability of being free, 1 - p, exceeds this (PlannerSimple2D's reading
+    /// on a grid); a path is collision-free when p < 1 - occupancyThreshold under the footprint.
+    double occupancyThreshold = 0.5;
+    double minStepInReturnedPath = 0.4;  ///< least spacing of the returned points (m)
+    double robotRadius = 0.35;         ///< disc robot radius (m); 0: a point robot
+    /// Points on the disc's rim (besides its centre); 0: enough to be at most half the field's
+    /// resolution apart.
+    int bodyPoints = 0;
     // --- SFGMP (sfgmp::SfgmpOptions<2>) ---
     // Defaults are SfgmpOptions<2>'s, so the adapter plans exactly like the core planner.
     int batchSize = SfgmpOptions<2>{}.batchSize;        ///< (t*, u*) samples per iteration
@@ -93,16 +108,21 @@ class CSfgmpPathPlanner {
   /// \brief Given options (validated).
   explicit CSfgmpPathPlanner(const TOptions& o);
 
-  /// \brief The SfgmpOptions<2> the options describe, for the origin and target given.
+  /// \brief The SfgmpOptions<2> the options describe, for the origin and target given (the
+  /// footprint is not among them: it is applied through the field, see footprint()).
   SfgmpOptions<2> sfgmpOptions(const mrpt::poses::CPose2D& origin,
                                const mrpt::poses::CPose2D& target) const;
 
-  /// \brief Plans from origin to target on `map` (PlannerSimple2D's signature).
-  ///
-  /// notFound is set when SFGMP gives no collision-free path (see requireCollisionFree), when
-  /// origin or target is occupied, or when maxSearchPathLength > 0 and the path (or the
-  /// straight line, checked first) is longer than it (m); `path` is then empty.
-  /// Throws InvalidArgument when origin or target is not finite or outside the map's bounds.
+  /// \brief The robot's body points for a field of `resolution` (m): {0} for a point robot,
+  /// else the disc's centre and rim (bodyPoints, or enough for resolution / 2 apart).
+  std::vector<Vec<2>> footprint(double resolution) const;
+
+  /// \brief Plans from origin to target on `map` (PlannerSimple2D's signature and conventions,
+  /// see the class). notFound is set when SFGMP gives no collision-free path (see
+  /// requireCollisionFree), when origin or target is occupied under the footprint or outside
+  /// the map's bounds, or when maxSearchPathLength > 0 and the path (or the straight line,
+  /// checked first) is longer than it (m); `path` is then empty.
+  /// Throws InvalidArgument when origin or target is not finite.
   void computePath(const CHilbertMap& map, const mrpt::poses::CPose2D& origin,
                    const mrpt::poses::CPose2D& target, std::deque<mrpt::math::TPoint2D>& path,
                    bool& notFound, float maxSearchPathLength = -1) const;
@@ -113,9 +133,10 @@ class CSfgmpPathPlanner {
                    const mrpt::poses::CPose2D& target, std::deque<mrpt::math::TPoint2D>& path,
                    bool& notFound, float maxSearchPathLength, SfgmpResult<2>* result) const;
 
-  /// \brief The path as waypoints for CWaypointsNavigator::navigateWaypoints: every point but
-  /// the origin, each with waypointAllowedDistance and waypointSpeedRatio; intermediate ones
-  /// skippable when waypointAllowSkip, the last never, with `finalHeading` (rad) when given.
+  /// \brief The path as waypoints for CWaypointsNavigator::navigateWaypoints: every point (the
+  /// path holds no origin), each with waypointAllowedDistance and waypointSpeedRatio;
+  /// intermediate ones skippable when waypointAllowSkip, the last never, with `finalHeading`
+  /// (rad) when given.
   mrpt::nav::TWaypointSequence toWaypointSequence(
       const std::deque<mrpt::math::TPoint2D>& path,
       const std::optional<double>& finalHeading = std::nullopt) const;
