@@ -1,6 +1,7 @@
 # The MRPT plugin: CHilbertMap, rawlog import/export, the occupancy-grid baseline, the planner.
 sfgmp_add_gtest(test_mrpt
   SOURCES test_chilbertmap.cpp test_rawlog.cpp test_grid_baseline.cpp test_planner.cpp
+    test_navigation.cpp
   LIBS sfgmp_mrpt sfgmp_core)
 
 # The plugin loaded at run time, as an MRPT application would: not linked against sfgmp_mrpt.

@@ -5,6 +5,7 @@
 /// the threshold's sense, notFound), waypoints for navigation.
 
 #include "sfgmp/mrpt/CSfgmpPathPlanner.h"
+#include "walled_room.hpp"
 #include "sfgmp/world.hpp"
 
 #include <gtest/gtest.h>
@@ -120,18 +121,7 @@ double clearance(const sfgmp::World<2>& w, const Vec<2>& origin,
   return c;
 }
 
-// A 10 m x 6 m room (walls 10 cm thick inside the bounds) from (1, 3) to (9, 3).
-sfgmp::World<2> walledRoom() {
-  sfgmp::World<2> w;
-  w.bounds = {Vec<2>(0, 0), Vec<2>(10, 6)};
-  w.boxes.push_back({Vec<2>(5, 0.05), Vec<2>(5, 0.05)});
-  w.boxes.push_back({Vec<2>(5, 5.95), Vec<2>(5, 0.05)});
-  w.boxes.push_back({Vec<2>(0.05, 3), Vec<2>(0.05, 3)});
-  w.boxes.push_back({Vec<2>(9.95, 3), Vec<2>(0.05, 3)});
-  w.start = Vec<2>(1, 3);
-  w.goal = Vec<2>(9, 3);
-  return w;
-}
+using sfgmp::test::walledRoom;
 
 }  // namespace
 

@@ -209,6 +209,23 @@ void CSfgmpPathPlanner::computePath(const OccupancyField<2>& field,
                                     const mrpt::poses::CPose2D& target,
                                     std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
                                     float maxSearchPathLength, SfgmpResult<2>* result) const {
+  plan(field, origin, target, nullptr, path, notFound, maxSearchPathLength, result);
+}
+
+void CSfgmpPathPlanner::replan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
+                               const mrpt::poses::CPose2D& target, const PointSet<2>& previous,
+                               std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
+                               SfgmpResult<2>* result) const {
+  if (previous.rows() < 2 || !previous.allFinite())
+    throw InvalidArgument("CSfgmpPathPlanner::replan: the previous path needs at least 2 finite "
+                          "vertices, got " + std::to_string(previous.rows()));
+  plan(field, origin, target, &previous, path, notFound, -1, result);
+}
+
+void CSfgmpPathPlanner::plan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
+                             const mrpt::poses::CPose2D& target, const PointSet<2>* initial,
+                             std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
+                             float maxSearchPathLength, SfgmpResult<2>* result) const {
   path.clear();
   notFound = true;
   const Vec<2> start(origin.x(), origin.y()), goal(target.x(), target.y());
@@ -231,7 +248,7 @@ void CSfgmpPathPlanner::computePath(const OccupancyField<2>& field,
       body.body().size() == 1 ? field : static_cast<const OccupancyField<2>&>(body);
   const SfgmpOptions<2> so = sfgmpOptions(origin, target);
   SfgmpPlanner<2> planner(planField, so);
-  SfgmpResult<2> r = planner.solve(start, goal);
+  SfgmpResult<2> r = initial ? planner.solve(start, goal, *initial) : planner.solve(start, goal);
 
   const bool usable = options.requireCollisionFree ? r.status == PlannerStatus::ExactSolution
                                                    : hasPath(r.status);

@@ -133,6 +133,15 @@ class CSfgmpPathPlanner {
                    const mrpt::poses::CPose2D& target, std::deque<mrpt::math::TPoint2D>& path,
                    bool& notFound, float maxSearchPathLength, SfgmpResult<2>* result) const;
 
+  /// \brief computePath warm-started from `previous` (N x 2, N >= 2, e.g. the rest of an
+  /// earlier path from the robot's position on): SFGMP's prior mean is that polyline, its ends
+  /// moved to origin and target by the boundary conditions, instead of the default
+  /// initialisation. Same conventions and outcome as computePath.
+  void replan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
+              const mrpt::poses::CPose2D& target, const PointSet<2>& previous,
+              std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
+              SfgmpResult<2>* result = nullptr) const;
+
   /// \brief The path as waypoints for CWaypointsNavigator::navigateWaypoints: every point (the
   /// path holds no origin), each with waypointAllowedDistance and waypointSpeedRatio;
   /// intermediate ones skippable when waypointAllowSkip, the last never, with `finalHeading`
@@ -140,6 +149,12 @@ class CSfgmpPathPlanner {
   mrpt::nav::TWaypointSequence toWaypointSequence(
       const std::deque<mrpt::math::TPoint2D>& path,
       const std::optional<double>& finalHeading = std::nullopt) const;
+
+ private:
+  void plan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
+            const mrpt::poses::CPose2D& target, const PointSet<2>* initial,
+            std::deque<mrpt::math::TPoint2D>& path, bool& notFound, float maxSearchPathLength,
+            SfgmpResult<2>* result) const;
 };
 
 }  // namespace sfgmp::mrpt

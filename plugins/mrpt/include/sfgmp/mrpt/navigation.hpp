@@ -1,0 +1,129 @@
+#pragma once
+/// \file navigation.hpp
+/// \brief SFGMP inside MRPT's navigation stack, on a simulated robot: MRPT's reactive navigator
+/// (mrpt::nav::CReactiveNavigationSystem with its PTGs, through CWaypointsNavigator) drives a
+/// simulated differential-drive robot along CSfgmpPathPlanner's waypoints, sensing obstacles
+/// with a 2D laser simulated on the occupancy map by ray casting (sfgmp::castRay); SFGMP
+/// replans from the robot's pose, warm-started from the rest of the previous path, when the
+/// robot stalls or the map changes. Collisions are measured, not assumed: the robot's own
+/// footprint (the navigator's robot shape) against the map at every simulated step.
+
+#include "sfgmp/mrpt/CSfgmpPathPlanner.h"
+#include "sfgmp/mrpt/mrpt_namespace.hpp"
+#include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/raycast.hpp"
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/math/TPose2D.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sfgmp::mrpt {
+
+/// \brief The navigation configuration shipped with sfgmp: MRPT's reactive2d_config.ini
+/// (mrpt-common, navigation-ptgs/) with the same sections and keys, plus a [CSfgmpPathPlanner]
+/// section (CSfgmpPathPlanner::TOptions). Any file in MRPT's format may replace it.
+std::string defaultNavigationConfig();
+
+/// \brief What the simulation measures and when SFGMP replans (the navigator's own parameters
+/// come from the MRPT configuration).
+struct NavigationOptions {
+  double timeStep = 0.1;  ///< simulated time per navigation step (s)
+  /// Simulated-time budget (s); 0: 60 s plus 5 s per metre of the first planned path.
+  double timeout = 0.0;
+  double goalTolerance = 0.35;  ///< reached when the robot's centre is this close to the goal (m)
+  /// Replan when the robot has come no closer than stallDistance to its current waypoint for
+  /// this long (s).
+  double stallSeconds = 10.0;
+  double stallDistance = 0.2;  ///< progress that resets the stall clock (m)
+  int maxReplans = 10;         ///< replans allowed before the run ends without the goal
+  /// A point of the robot's footprint with occupancy at or above this is in collision.
+  double collisionThreshold = 0.5;
+  int laserBeams = 271;                  ///< simulated laser: beams, evenly over the aperture
+  double laserAperture = 4.71238898038;  ///< simulated laser field of view (rad; 270 degrees)
+  double laserRange = 10.0;              ///< simulated laser range (m)
+  double laserThreshold = 0.5;           ///< a beam returns where occupancy first reaches this
+  double laserHeight = 0.4;  ///< z of the laser points (m; within the navigator's obstacle band)
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
+};
+
+/// \brief How a run ended.
+struct NavigationResult {
+  bool reached = false;      ///< the robot's centre ended within goalTolerance of the goal
+  int collisions = 0;        ///< times the footprint went from free into collision
+  double maxOccupancy = 0;   ///< max occupancy under the footprint along the driven trajectory
+  double simSeconds = 0;     ///< simulated time (s)
+  double pathLength = 0;     ///< length driven (m)
+  int replans = 0;           ///< SFGMP replans after the first plan
+  bool planFound = false;    ///< the first plan was collision-free (else the goal is sent alone)
+  /// "reached"; "timeout" (the time budget ran out); with no replan left: "navigation_error"
+  /// (the navigator gave up), "stopped" (it ended away from the goal), "stalled" (no progress
+  /// for stallSeconds).
+  std::string outcome;
+  /// Driven poses (x, y in m, heading in rad), one row per step, the start first.
+  PointSet<3> trajectory;
+  std::vector<PointSet<2>> plans;     ///< SFGMP's dense path of every plan, in order
+  double planSeconds = 0;             ///< wall time spent in SFGMP (s)
+};
+
+/// \brief One simulated robot, its MRPT navigator and SFGMP, on an occupancy map.
+///
+/// Every run() builds a fresh simulator and navigator (PTGs included) from the configuration,
+/// so runs are independent and, with MRPT's clock switched to simulated time for the run
+/// (mrpt::Clock::Simulated, process-wide, restored afterwards), repeatable: same inputs, same
+/// trajectory. The simulator is kinematic: a robot that collides drives on, and the run counts
+/// the collision.
+class SfgmpNavigation {
+ public:
+  /// \brief Navigation on `map` (kept by reference: it must outlive this, or be replaced with
+  /// setMap) configured by `config` (MRPT's navigation format, see defaultNavigationConfig).
+  /// Throws InvalidArgument on bad options, std::exception from MRPT on a bad configuration.
+  SfgmpNavigation(const OccupancyField<2>& map, const ::mrpt::config::CConfigFileBase& config,
+                  const NavigationOptions& options = {});
+  ~SfgmpNavigation();
+  SfgmpNavigation(const SfgmpNavigation&) = delete;
+  SfgmpNavigation& operator=(const SfgmpNavigation&) = delete;
+
+  /// \brief Called after every simulated step with the simulated time (s); it may call setMap.
+  using StepCallback = std::function<void(SfgmpNavigation&, double)>;
+
+  /// \brief Drives from `start` (x, y in m, heading in rad) to `goal`. With `navlog` set, MRPT's
+  /// navigation log of the run (for navlog-viewer) is written there (atomically).
+  /// Throws InvalidArgument when start or goal is not finite or outside the map.
+  NavigationResult run(const ::mrpt::math::TPose2D& start, const Vec<2>& goal,
+                       const std::string& navlog = {}, const StepCallback& onStep = {});
+
+  /// \brief Replaces the map the robot senses, collides with and plans on (from the next
+  /// step; SFGMP replans then). `map` must outlive its use.
+  void setMap(const OccupancyField<2>& map);
+
+  /// \brief The footprint collisions are measured with (robot frame, m): the navigator's robot
+  /// shape, its boundary sampled at most half the map's resolution apart, and its centre.
+  const std::vector<Vec<2>>& footprint() const { return footprint_; }
+  /// \brief The planner (its options come from the configuration's [CSfgmpPathPlanner]).
+  const CSfgmpPathPlanner& planner() const { return planner_; }
+  /// \brief The options.
+  const NavigationOptions& options() const { return options_; }
+
+  /// \brief The simulated laser's returns from `pose`, as points in the robot frame (m).
+  std::vector<Vec<2>> simulateLaser(const ::mrpt::math::TPose2D& pose) const;
+  /// \brief Max occupancy under the footprint at `pose`.
+  double footprintOccupancy(const ::mrpt::math::TPose2D& pose) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<::mrpt::config::CConfigFileMemory> config_;
+  const OccupancyField<2>* map_;
+  NavigationOptions options_;
+  CSfgmpPathPlanner planner_;
+  std::vector<Vec<2>> footprint_;
+  PointSet<2> beamDirections_;  // unit vectors in the robot frame
+};
+
+}  // namespace sfgmp::mrpt

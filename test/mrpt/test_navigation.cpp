@@ -1,0 +1,211 @@
+/// \file test_navigation.cpp
+/// \brief SfgmpNavigation: MRPT's reactive navigator on a simulated robot along SFGMP's
+/// waypoints, in a fixture room with known geometry. It reaches a goal through a door without
+/// collision; with the goal walled in it reports not reached; driven blind into a wall it
+/// reports the collision; the collision figures agree with the footprint on the map.
+
+#include "sfgmp/mrpt/navigation.hpp"
+#include "walled_room.hpp"
+#include "sfgmp/world.hpp"
+
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using sfgmp::Vec;
+using sfgmp::mrpt::NavigationOptions;
+using sfgmp::mrpt::NavigationResult;
+using sfgmp::mrpt::SfgmpNavigation;
+
+namespace {
+
+// A 10 m x 6 m room (10 cm walls) split at x = 5 by a wall with a 1.2 m door at y in [2.6, 3.8].
+sfgmp::World<2> room() {
+  sfgmp::World<2> w = sfgmp::test::walledRoom();
+  w.boxes.push_back({Vec<2>(5, 1.325), Vec<2>(0.1, 1.275)});  // y in [0.05, 2.6]
+  w.boxes.push_back({Vec<2>(5, 4.875), Vec<2>(0.1, 1.075)});  // y in [3.8, 5.95]
+  w.start = Vec<2>(1.5, 3.0);
+  w.goal = Vec<2>(8.5, 3.0);
+  return w;
+}
+
+// The room with the goal walled in (a closed 1.6 m x 1.6 m box of walls around it).
+sfgmp::World<2> walledGoal() {
+  sfgmp::World<2> w = room();
+  w.boxes.push_back({Vec<2>(8.5, 2.2), Vec<2>(0.8, 0.05)});
+  w.boxes.push_back({Vec<2>(8.5, 3.8), Vec<2>(0.8, 0.05)});
+  w.boxes.push_back({Vec<2>(7.7, 3.0), Vec<2>(0.05, 0.85)});
+  w.boxes.push_back({Vec<2>(9.3, 3.0), Vec<2>(0.05, 0.85)});
+  return w;
+}
+
+sfgmp::HilbertMap<2> fit(const sfgmp::World<2>& world) {
+  sfgmp::WorldSamplingOptions so;
+  so.seed = 11;
+  so.occupiedPerMetre = 20;
+  so.freeDensity = 40;
+  sfgmp::HilbertMapOptions o;
+  o.spacing = 0.1;
+  o.gamma = 60;
+  o.margin = 0.0;
+  o.epochs = 5;
+  return sfgmp::HilbertMap<2>::fit(sfgmp::sampleTrainingData(world, so), o);
+}
+
+const sfgmp::HilbertMap<2>& roomMap() {
+  static const sfgmp::HilbertMap<2> m = fit(room());
+  return m;
+}
+
+const sfgmp::HilbertMap<2>& walledMap() {
+  static const sfgmp::HilbertMap<2> m = fit(walledGoal());
+  return m;
+}
+
+mrpt::config::CConfigFileMemory config() {
+  return mrpt::config::CConfigFileMemory(sfgmp::mrpt::defaultNavigationConfig());
+}
+
+mrpt::math::TPose2D pose(const Vec<2>& p, double phi = 0) { return {p.x(), p.y(), phi}; }
+
+// The figures a run reports must be those of its own trajectory: the max occupancy under the
+// footprint at every recorded pose is at most the reported maximum (which also covers the
+// poses between steps), and collisions are counted exactly when that maximum reaches the
+// threshold.
+void expectHonest(const SfgmpNavigation& nav, const NavigationResult& r) {
+  double recomputed = 0;
+  for (Eigen::Index i = 0; i < r.trajectory.rows(); ++i)
+    recomputed = std::max(recomputed, nav.footprintOccupancy(
+                                          {r.trajectory(i, 0), r.trajectory(i, 1), r.trajectory(i, 2)}));
+  EXPECT_LE(recomputed, r.maxOccupancy + 1e-12);
+  EXPECT_EQ(r.collisions > 0, r.maxOccupancy >= nav.options().collisionThreshold)
+      << r.collisions << " collisions, max occupancy " << r.maxOccupancy;
+  double length = 0;
+  for (Eigen::Index i = 1; i < r.trajectory.rows(); ++i)
+    length += (r.trajectory.row(i).head<2>() - r.trajectory.row(i - 1).head<2>()).norm();
+  EXPECT_NEAR(length, r.pathLength, 1e-9);
+  // MRPT's simulator integrates in 0.5 ms firmware periods: its clock is within one per step.
+  EXPECT_NEAR(r.simSeconds, (r.trajectory.rows() - 1) * nav.options().timeStep,
+              5e-4 * r.trajectory.rows());
+}
+
+// The smallest signed distance from the driven positions to the true obstacles.
+double clearance(const sfgmp::World<2>& w, const NavigationResult& r) {
+  double c = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < r.trajectory.rows(); ++i)
+    c = std::min(c, w.signedDistance(Vec<2>(r.trajectory(i, 0), r.trajectory(i, 1))));
+  return c;
+}
+
+}  // namespace
+
+TEST(SfgmpNavigation, FootprintIsTheNavigatorsRobotShape) {
+  const auto cfg = config();
+  const SfgmpNavigation nav(roomMap(), cfg);
+  // reactive2d_config.ini's robot: the polygon x in [-0.2, 0.1], y in [-0.1, 0.1].
+  const auto& body = nav.footprint();
+  ASSERT_GT(body.size(), 4u);
+  for (const auto& u : body) {
+    EXPECT_GE(u.x(), -0.2 - 1e-6);
+    EXPECT_LE(u.x(), 0.1 + 1e-6);
+    EXPECT_LE(std::abs(u.y()), 0.1 + 1e-6);
+  }
+  // Against the wall x = 0.1 (inner face of the left wall): touching it is a collision, 0.5 m
+  // away is not.
+  EXPECT_GE(nav.footprintOccupancy({0.25, 3.0, 0.0}), 0.5);  // the back corner at x = 0.05
+  EXPECT_LT(nav.footprintOccupancy({1.0, 3.0, 0.0}), 0.5);
+  // The simulated laser sees the walls where they are, within the map's blur (a few times its
+  // 0.1 m resolution at worst, near corners; mostly much less).
+  const auto points = nav.simulateLaser({2.0, 3.0, 0.0});
+  ASSERT_GT(points.size(), 200u);
+  const sfgmp::World<2> w = room();
+  std::vector<double> errors;
+  for (const auto& p : points) {
+    const Vec<2> x = Vec<2>(2.0, 3.0) + p;
+    errors.push_back(std::abs(w.signedDistance(x)));
+    EXPECT_LT(errors.back(), 0.3) << x.transpose();
+  }
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.1);
+}
+
+TEST(SfgmpNavigation, ReachesTheGoalThroughTheDoorWithoutCollision) {
+  const auto cfg = config();
+  SfgmpNavigation nav(roomMap(), cfg);
+  const sfgmp::World<2> w = room();
+  const auto navlog = std::filesystem::temp_directory_path() / "sfgmp_test_nav.reactivenavlog";
+  std::filesystem::remove(navlog);
+  const NavigationResult r = nav.run(pose(w.start), w.goal, navlog.string());
+  EXPECT_TRUE(r.planFound);
+  EXPECT_TRUE(r.reached) << r.outcome;
+  EXPECT_EQ(r.outcome, "reached");
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.maxOccupancy, 0.5);
+  EXPECT_LE((Vec<2>(r.trajectory(r.trajectory.rows() - 1, 0),
+                    r.trajectory(r.trajectory.rows() - 1, 1)) - w.goal).norm(),
+            nav.options().goalTolerance);
+  // The robot went through the door (the only way), clear of the true walls.
+  EXPECT_GT(clearance(w, r), 0.05);
+  EXPECT_GT(r.pathLength, (w.goal - w.start).norm() - 0.5);
+  expectHonest(nav, r);
+  // MRPT's navigation log was written (a non-empty MRPT archive).
+  ASSERT_TRUE(std::filesystem::exists(navlog));
+  EXPECT_GT(std::filesystem::file_size(navlog), 1000u);
+  std::filesystem::remove(navlog);
+  // Same inputs, same run.
+  const NavigationResult again = nav.run(pose(w.start), w.goal);
+  EXPECT_EQ(again.reached, r.reached);
+  ASSERT_EQ(again.trajectory.rows(), r.trajectory.rows());
+  EXPECT_EQ(again.trajectory, r.trajectory);
+}
+
+TEST(SfgmpNavigation, WalledInGoalIsReportedNotReached) {
+  const auto cfg = config();
+  NavigationOptions o;
+  o.maxReplans = 2;
+  o.timeout = 60;
+  SfgmpNavigation nav(walledMap(), cfg, o);
+  const sfgmp::World<2> w = walledGoal();
+  const NavigationResult r = nav.run(pose(w.start), w.goal);
+  EXPECT_FALSE(r.planFound);
+  EXPECT_FALSE(r.reached);
+  EXPECT_NE(r.outcome, "reached");
+  const Vec<2> end(r.trajectory(r.trajectory.rows() - 1, 0),
+                   r.trajectory(r.trajectory.rows() - 1, 1));
+  EXPECT_GT((end - w.goal).norm(), 0.6);  // outside the walls around the goal
+  expectHonest(nav, r);
+}
+
+TEST(SfgmpNavigation, ABlindRobotDrivenIntoAWallReportsTheCollision) {
+  // A laser that never returns (the threshold above any occupancy) leaves the navigator blind;
+  // with the goal walled in it drives straight at the walls, and (the simulator being
+  // kinematic) through them. The run must say so.
+  const auto cfg = config();
+  NavigationOptions o;
+  o.laserThreshold = 0.9999;
+  o.maxReplans = 0;
+  o.timeout = 30;
+  SfgmpNavigation nav(walledMap(), cfg, o);
+  const sfgmp::World<2> w = walledGoal();
+  const NavigationResult r = nav.run(pose(Vec<2>(6.0, 3.0)), w.goal);
+  EXPECT_FALSE(r.planFound);
+  EXPECT_GE(r.collisions, 1);
+  EXPECT_GE(r.maxOccupancy, 0.5);
+  expectHonest(nav, r);
+  // And it did touch the true walls: the footprint's centre came within its half-length of one.
+  EXPECT_LT(clearance(w, r), 0.2);
+}
+
+TEST(SfgmpNavigation, BadInput) {
+  const auto cfg = config();
+  SfgmpNavigation nav(roomMap(), cfg);
+  EXPECT_THROW(nav.run(pose(Vec<2>(-5, 3)), Vec<2>(8, 3)), sfgmp::InvalidArgument);
+  EXPECT_THROW(nav.run(pose(Vec<2>(1, 3)), Vec<2>(NAN, 3)), sfgmp::InvalidArgument);
+  NavigationOptions o;
+  o.timeStep = 0;
+  EXPECT_THROW(SfgmpNavigation(roomMap(), cfg, o), sfgmp::InvalidArgument);
+}
