@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -127,6 +128,23 @@ PointSet<2> restOfPath(const PointSet<2>& path, const Vec<2>& from) {
   return out;
 }
 
+// Points of `dense` more than `step` apart from the previous kept one (the first from the
+// first row), then `goal`.
+std::deque<::mrpt::math::TPoint2D> waypointsAlong(const PointSet<2>& dense, const Vec<2>& goal,
+                                                  double step) {
+  const PointSet<2> fine = densify<2>(dense, 0.5 * step);
+  std::deque<::mrpt::math::TPoint2D> out;
+  Vec<2> last = fine.row(0).transpose();
+  for (Eigen::Index i = 1; i + 1 < fine.rows(); ++i) {
+    const Vec<2> p = fine.row(i).transpose();
+    if ((p - last).norm() <= step) continue;
+    out.emplace_back(p.x(), p.y());
+    last = p;
+  }
+  out.emplace_back(goal.x(), goal.y());
+  return out;
+}
+
 }  // namespace
 
 void NavigationOptions::validate() const {
@@ -203,6 +221,10 @@ SfgmpNavigation::SfgmpNavigation(const OccupancyField<2>& map,
   if (probe.nav.getPTG_count() == 0)
     throw InvalidArgument("navigation: the configuration defines no PTG");
   footprint_ = robotFootprint(*probe.nav.getPTG(0), 0.5 * map.resolution());
+  // SFGMP plans for the robot being driven: unless the configuration sets robotRadius, the disc
+  // is the one circumscribing the navigator's robot shape.
+  if (!config.keyExists("CSfgmpPathPlanner", "robotRadius"))
+    planner_.options.robotRadius = probe.nav.getPTG(0)->getMaxRobotRadius();
 
   const int n = options_.laserBeams;
   beamDirections_.resize(n, 2);
@@ -294,7 +316,16 @@ NavigationResult SfgmpNavigation::run(const ::mrpt::math::TPose2D& start, const 
     out.planSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (r.path.rows() >= 2) out.plans.push_back(r.path);
-    if (notFound) path = {{goal.x(), goal.y()}};  // no free path: the navigator alone
+    if (notFound) {
+      // No collision-free plan: the robot still follows SFGMP's best path (or the straight
+      // line) and the reactive navigator avoids what it senses; waypoints within the PTGs'
+      // reach, minStepInReturnedPath apart, as for a found path.
+      PointSet<2> line(2, 2);
+      line.row(0) << from.x, from.y;
+      line.row(1) = goal.transpose();
+      path = waypointsAlong(r.path.rows() >= 2 ? r.path : line, goal,
+                            planner_.options.minStepInReturnedPath);
+    }
     plannedOn = map_;
     havePlan = true;
     nav.navigateWaypoints(planner_.toWaypointSequence(path));

@@ -106,7 +106,9 @@ class SfgmpNavigation {
   /// \brief The footprint collisions are measured with (robot frame, m): the navigator's robot
   /// shape, its boundary sampled at most half the map's resolution apart, and its centre.
   const std::vector<Vec<2>>& footprint() const { return footprint_; }
-  /// \brief The planner (its options come from the configuration's [CSfgmpPathPlanner]).
+  /// \brief The planner: its options come from the configuration's [CSfgmpPathPlanner]
+  /// section; without a robotRadius key there, the disc circumscribing the navigator's robot
+  /// shape (PTG 0's) is planned for.
   const CSfgmpPathPlanner& planner() const { return planner_; }
   /// \brief The options.
   const NavigationOptions& options() const { return options_; }
