@@ -9,7 +9,9 @@
 #include "sfgmp/world.hpp"
 
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/system/os.h>
 
 #include <algorithm>
 #include <cmath>
@@ -198,6 +200,33 @@ TEST(SfgmpNavigation, ABlindRobotDrivenIntoAWallReportsTheCollision) {
   expectHonest(nav, r);
   // And it did touch the true walls: the footprint's centre came within its half-length of one.
   EXPECT_LT(clearance(w, r), 0.2);
+}
+
+TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {
+  // Every key of MRPT's own file (mrpt-common) holds the same value in ours; ours only adds the
+  // [CSfgmpPathPlanner] section.
+  const std::string mrptFile = mrpt::system::find_mrpt_shared_dir() +
+                               "config_files/navigation-ptgs/reactive2d_config.ini";
+  if (!std::filesystem::exists(mrptFile)) GTEST_SKIP() << "mrpt-common not installed";
+  const mrpt::config::CConfigFile theirs(mrptFile);
+  const auto ours = config();
+  std::vector<std::string> sections, keys, ourSections;
+  theirs.getAllSections(sections);
+  ours.getAllSections(ourSections);
+  ASSERT_GT(sections.size(), 5u);
+  int compared = 0;
+  for (const auto& s : sections) {
+    theirs.getAllKeys(s, keys);
+    for (const auto& k : keys) {
+      EXPECT_EQ(ours.read_string(s, k, "<missing>"), theirs.read_string(s, k, "")) << s << "/" << k;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 50);
+  for (const auto& s : ourSections)
+    EXPECT_TRUE(s == "CSfgmpPathPlanner" ||
+                std::find(sections.begin(), sections.end(), s) != sections.end())
+        << s;
 }
 
 TEST(SfgmpNavigation, BadInput) {

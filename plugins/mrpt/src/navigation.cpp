@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <stdlib.h>  // mkdtemp
 #include <deque>
 #include <filesystem>
 #include <limits>
@@ -186,8 +187,11 @@ struct SfgmpNavigation::Impl {
   ::mrpt::nav::CReactiveNavigationSystem nav;
 
   Impl(const SfgmpNavigation& owner, const ::mrpt::config::CConfigFileBase& config,
-       double laserHeight)
+       double laserHeight, const std::string& scratchDir)
       : robot(sim, owner, laserHeight), nav(robot, false, false) {
+    // MRPT caches the PTGs' collision grids (ReacNavGrid_*.dat.gz) in its log directory: a
+    // scratch directory of ours, never the working directory.
+    nav.setLogFileDirectory(scratchDir);
     nav.setMinLoggingLevel(::mrpt::system::LVL_ERROR);
     nav.enableTimeLog(false);
     nav.loadConfigFile(config);
@@ -217,14 +221,24 @@ SfgmpNavigation::SfgmpNavigation(const OccupancyField<2>& map,
 
   config_ = std::make_unique<::mrpt::config::CConfigFileMemory>(copyConfig(config));
   // A navigator built now checks the configuration up front and gives the robot's shape.
-  const Impl probe(*this, *config_, options_.laserHeight);
-  if (probe.nav.getPTG_count() == 0)
-    throw InvalidArgument("navigation: the configuration defines no PTG");
-  footprint_ = robotFootprint(*probe.nav.getPTG(0), 0.5 * map.resolution());
-  // SFGMP plans for the robot being driven: unless the configuration sets robotRadius, the disc
-  // is the one circumscribing the navigator's robot shape.
-  if (!config.keyExists("CSfgmpPathPlanner", "robotRadius"))
-    planner_.options.robotRadius = probe.nav.getPTG(0)->getMaxRobotRadius();
+  char scratch[] = "/tmp/sfgmp-navigation-XXXXXX";
+  if (::mkdtemp(scratch) == nullptr)
+    throw std::runtime_error("navigation: cannot create a scratch directory under /tmp");
+  scratchDir_ = scratch;
+  try {
+    const Impl probe(*this, *config_, options_.laserHeight, scratchDir_);
+    if (probe.nav.getPTG_count() == 0)
+      throw InvalidArgument("navigation: the configuration defines no PTG");
+    footprint_ = robotFootprint(*probe.nav.getPTG(0), 0.5 * map.resolution());
+    // SFGMP plans for the robot being driven: unless the configuration sets robotRadius, the disc
+    // is the one circumscribing the navigator's robot shape.
+    if (!config.keyExists("CSfgmpPathPlanner", "robotRadius"))
+      planner_.options.robotRadius = probe.nav.getPTG(0)->getMaxRobotRadius();
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove_all(scratchDir_, ignored);
+    throw;
+  }
 
   const int n = options_.laserBeams;
   beamDirections_.resize(n, 2);
@@ -234,7 +248,10 @@ SfgmpNavigation::SfgmpNavigation(const OccupancyField<2>& map,
   }
 }
 
-SfgmpNavigation::~SfgmpNavigation() = default;
+SfgmpNavigation::~SfgmpNavigation() {
+  std::error_code ignored;
+  if (!scratchDir_.empty()) std::filesystem::remove_all(scratchDir_, ignored);
+}
 
 void SfgmpNavigation::setMap(const OccupancyField<2>& map) { map_ = &map; }
 
@@ -277,7 +294,7 @@ NavigationResult SfgmpNavigation::run(const ::mrpt::math::TPose2D& start, const 
     throw InvalidArgument("navigate: start or goal is outside the map's bounds");
 
   const SimulatedClock clock;
-  Impl impl(*this, *config_, options_.laserHeight);
+  Impl impl(*this, *config_, options_.laserHeight, scratchDir_);
   auto& nav = impl.nav;
   auto& sim = impl.sim;
   sim.setCurrentGTPose(start);

@@ -121,6 +121,7 @@ class SfgmpNavigation {
  private:
   struct Impl;
   std::unique_ptr<::mrpt::config::CConfigFileMemory> config_;
+  std::string scratchDir_;  // MRPT's PTG caches, removed with this object
   const OccupancyField<2>* map_;
   NavigationOptions options_;
   CSfgmpPathPlanner planner_;
