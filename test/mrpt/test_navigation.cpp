@@ -202,6 +202,33 @@ TEST(SfgmpNavigation, ABlindRobotDrivenIntoAWallReportsTheCollision) {
   EXPECT_LT(clearance(w, r), 0.2);
 }
 
+TEST(SfgmpNavigation, ReplansWhenTheMapChanges) {
+  // Two seconds in, an obstacle appears on the second half of the planned path: SFGMP replans
+  // on the new map from the robot's pose and the robot still reaches the goal without touching
+  // it.
+  sfgmp::World<2> changed = room();
+  changed.discs.push_back({Vec<2>(7.0, 2.7), 0.4});
+  const sfgmp::HilbertMap<2> newMap = fit(changed);
+  const auto cfg = config();
+  SfgmpNavigation nav(roomMap(), cfg);
+  const sfgmp::World<2> w = room();
+  bool switched = false;
+  const NavigationResult r =
+      nav.run(pose(w.start), w.goal, {}, [&](SfgmpNavigation& n, double t) {
+        if (!switched && t >= 2.0) {
+          n.setMap(newMap);
+          switched = true;
+        }
+      });
+  ASSERT_TRUE(switched);
+  EXPECT_TRUE(r.reached) << r.outcome;
+  EXPECT_GE(r.replans, 1);
+  EXPECT_GE(r.plans.size(), 2u);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GT(clearance(changed, r), 0.05);  // clear of the new obstacle and the walls
+  expectHonest(nav, r);
+}
+
 TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {
   // Every key of MRPT's own file (mrpt-common) holds the same value in ours; ours only adds the
   // [CSfgmpPathPlanner] section.
