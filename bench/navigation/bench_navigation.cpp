@@ -17,11 +17,11 @@
 #include "sfgmp/footprint_field.hpp"
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/carmen.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/mrpt/CSfgmpPathPlanner.h"
 #include "sfgmp/mrpt/grid_baseline.hpp"
 #include "sfgmp/mrpt/navigation.hpp"
-#include "sfgmp/ompl/comparison.hpp"  // readPairs
 
 #include <CLI/CLI.hpp>
 #include <mrpt/config/CConfigFileMemory.h>
@@ -93,7 +93,7 @@ double maxAlong(const sfgmp::OccupancyField<2>& field, const std::vector<Vec<2>>
 // what any planner can reach at that footprint (up to the lattice's resolution).
 std::vector<bool> connectedPairs(const sfgmp::OccupancyField<2>& field,
                                  const std::vector<Vec<2>>& body,
-                                 const std::vector<sfgmp::ompl::StartGoal<2>>& pairs, double h) {
+                                 const std::vector<sfgmp::StartGoal<2>>& pairs, double h) {
   const sfgmp::FootprintField<2> f(field, body);
   const sfgmp::Box<2> b = field.bounds();
   const int nx = static_cast<int>((b.hi.x() - b.lo.x()) / h) + 1;
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
                                         : std::string(SFGMP_SOURCE_DIR) + "/../shared/datasets";
 
   try {
-    const auto pairs = sfgmp::ompl::readPairs<2>(pairsPath);
+    const auto pairs = sfgmp::io::readPairs<2>(pairsPath);
     const sfgmp::io::CarmenLog log = sfgmp::io::readCarmenLog(dataDir + "/intel/intel.gfs.log");
     std::unique_ptr<sfgmp::HilbertMap<2>> map;
     if (!mapPath.empty()) {
