@@ -7,8 +7,7 @@ add_executable(sfgmp_cli ${SFGMP_APP_SOURCES})
 set_target_properties(sfgmp_cli PROPERTIES OUTPUT_NAME sfgmp)
 target_link_libraries(sfgmp_cli PRIVATE sfgmp_core sfgmp_io sfgmp_experiments CLI11::CLI11
   nlohmann_json::nlohmann_json sfgmp_warnings)
-target_compile_definitions(sfgmp_cli PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SFGMP_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(sfgmp_cli PRIVATE SFGMP_VERSION="${PROJECT_VERSION}")
 foreach(plugin mrpt octomap ompl)
   if(TARGET sfgmp_${plugin})
     string(TOUPPER ${plugin} PLUGIN)

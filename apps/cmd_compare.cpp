@@ -14,31 +14,19 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace sfgmp::cli {
 namespace {
 
 struct CompareOptions {
   CommonOptions common;
-  std::string map, pairs, start, goal, planners = "sfgmp,rrtstar,prmstar", out;
+  std::string map, pairs, start, goal, out;
+  std::vector<std::string> planners = {"sfgmp", "rrtstar", "prmstar"};
   std::string init = "coarse", figures = "first";
   int reps = 10;
   double budget = 1.0;
   std::uint64_t seed = 1;
 };
-
-std::vector<std::string> splitNames(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
-  }
-  return out;
-}
 
 template <int D>
 std::vector<StartGoal<D>> queries(const CompareOptions& o) {
@@ -60,7 +48,7 @@ template <int D>
 void compare(const CompareOptions& o, const OccupancyField<D>& field) {
   const std::vector<StartGoal<D>> pairs = queries<D>(o);
   experiments::ComparisonOptions<D> options;
-  options.planners = splitNames(o.planners);
+  options.planners = o.planners;
   options.repetitions = o.reps;
   options.budget = o.budget;
   options.seed = o.seed;
@@ -133,7 +121,9 @@ const Register reg("compare", [](CLI::App& app) {
   cmd->add_option("--goal", o->goal, "Goal x,y[,z] (instead of --pairs)");
   cmd->add_option("--planners", o->planners,
                   "Comma-separated planners: sfgmp, rrtstar, prmstar, rkhs, rrtconnect")
-      ->default_val("sfgmp,rrtstar,prmstar");
+      ->delimiter(',')
+      ->default_str("sfgmp,rrtstar,prmstar")
+      ->check(CLI::IsMember(experiments::availablePlanners()));
   cmd->add_option("--reps", o->reps, "Repetitions per planner and pair")
       ->default_val(10)
       ->check(CLI::PositiveNumber);

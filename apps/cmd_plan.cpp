@@ -1,16 +1,13 @@
 /// \file cmd_plan.cpp
-/// \brief `sfgmp plan`: one planning query on a map with SFGMP (or the RKHS baseline).
+/// \brief `sfgmp plan`: one planning query on a map with SFGMP (or a baseline: RKHS, and with
+/// the OMPL plugin RRT*, PRM*, RRT-Connect), the planner chosen by name (experiments/planners.hpp).
 
 #include "command.hpp"
 
 #include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/io/render.hpp"
-#include "sfgmp/rkhs_planner.hpp"
-#include "sfgmp/sfgmp_planner.hpp"
-#ifdef SFGMP_HAVE_OMPL
-#include "sfgmp/ompl/baselines.hpp"  // --init coarse (OMPL plugin)
-#endif
+#include "sfgmp/experiments/planners.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -76,66 +73,53 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   if (!o.png.empty() && D != 2)
     throw CLI::ValidationError("--png", "figures are drawn for 2D maps only");
 
-  PlannerResult<D> result;
-  nlohmann::json extra;
-  try {
-    if (o.planner == "sfgmp") {
-      SfgmpOptions<D> so;
-      so.seed = o.seed;
-      so.timeBudget = o.budget;
-      if (o.maxIterations) so.maxIterations = *o.maxIterations;
-      if (o.radius > 0) so.bodyPoints = discFootprint<D>(o.radius, 8, true);
-      SfgmpPlanner<D> planner(map, so);
-      SfgmpResult<D> r;
-      std::string coarseStatus;  // --init coarse: the coarse planner's outcome
-      double coarseSeconds = 0;
-      bool coarseComplete = false;
-      if (o.init == "straight") {
-        r = planner.solve(start, goal);
-      } else if (o.init == "coarse") {
-#ifdef SFGMP_HAVE_OMPL
-        // --init coarse (OMPL plugin): a short simplified RRT-Connect path as the prior mean
-        // (§III-C-2); its time is part of plan_seconds. Without a complete coarse path SFGMP
-        // starts from the straight line.
-        ompl::CoarsePathOptions<D> co;
-        co.seed = ompl::omplSeed(o.seed);
-        co.bodyPoints = so.bodyPoints;
-        ompl::SfgmpFromCoarse<D> fc = ompl::solveFromCoarsePath<D>(planner, start, goal, co);
-        r = std::move(fc.result);
-        coarseComplete = fc.coarseUsed;
-        coarseSeconds = fc.coarse.planSeconds;
-        r.planSeconds += coarseSeconds;
-        coarseStatus = toString(fc.coarse.status);
-#else
-        throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
+  if (o.init != "straight" && o.planner != "sfgmp")
+    throw CLI::ValidationError("--init", "the " + o.planner +
+                                             " planner starts from the straight line");
+#ifndef SFGMP_HAVE_OMPL
+  if (o.init == "coarse")
+    throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
 #endif
-      } else {
-        r = planner.solve(start, goal, io::readPolyline<D>(resolveInput(o.init, o.common)));
-      }
-      extra = {{"converged", r.converged},
-               {"mean_query_seconds", r.meanQuerySeconds},
-               {"mean_update_seconds", r.meanUpdateSeconds},
-               {"gp_terms", r.gp.numTerms()}};
-      if (!coarseStatus.empty())  // --init coarse
-        extra.update({{"coarse_seconds", coarseSeconds},
-                      {"coarse_status", coarseStatus},
-                      {"coarse_used", coarseComplete}});
-      result = std::move(r);
-    } else {
-      if (o.init != "straight")
-        throw CLI::ValidationError("--init", "the rkhs planner starts from the straight line");
-      RkhsOptions<D> ro;
-      ro.supportPoints = o.support;
-      ro.timeBudget = o.budget;
-      if (o.maxIterations) ro.maxIterations = *o.maxIterations;
-      if (o.radius > 0) ro.bodyPoints = discFootprint<D>(o.radius, 8, true);
-      RkhsPlanner<D> planner(map, ro);
-      RkhsResult<D> r = planner.solve(start, goal);
-      extra = {{"converged", r.converged}, {"support", o.support}};
-      result = std::move(r);
-    }
+  experiments::PlannerOptions<D> po;
+  po.sfgmp.seed = o.seed;
+  po.sfgmp.timeBudget = o.budget;
+  po.rkhs.supportPoints = o.support;
+  po.rkhs.timeBudget = o.budget;
+  if (o.maxIterations) po.sfgmp.maxIterations = po.rkhs.maxIterations = *o.maxIterations;
+  if (o.radius > 0)
+    po.sfgmp.bodyPoints = po.rkhs.bodyPoints = discFootprint<D>(o.radius, 8, true);
+#ifdef SFGMP_HAVE_OMPL
+  // --init coarse: a short simplified RRT-Connect path as SFGMP's prior mean (§III-C-2); its
+  // time is part of plan_seconds. Without a complete coarse path SFGMP starts from the line.
+  po.coarse.seed = po.ompl.seed = ompl::omplSeed(o.seed);
+  po.coarse.bodyPoints = po.ompl.bodyPoints = po.sfgmp.bodyPoints;
+  if (o.budget > 0) po.ompl.timeBudget = o.budget;
+  if (o.maxIterations) po.ompl.maxIterations = *o.maxIterations;
+#endif
+  if (o.init == "coarse")
+    po.sfgmpInit = experiments::SfgmpInit::Coarse;
+  else if (o.init != "straight")
+    po.initialPath = io::readPolyline<D>(resolveInput(o.init, o.common));
+
+  experiments::PlanOutcome<D> outcome;
+  try {
+    outcome = experiments::plan<D>(experiments::plannerFromName(o.planner), map, start, goal, po);
   } catch (const InvalidArgument& e) {
     throw std::runtime_error(e.what());  // start / goal outside the map: an input error
+  }
+  const PlannerResult<D>& result = outcome.result;
+  nlohmann::json extra = nlohmann::json::object();
+  if (const auto& r = outcome.sfgmp) {
+    extra = {{"converged", r->converged},
+             {"mean_query_seconds", r->meanQuerySeconds},
+             {"mean_update_seconds", r->meanUpdateSeconds},
+             {"gp_terms", r->gp.numTerms()}};
+    if (outcome.coarse)  // --init coarse
+      extra.update({{"coarse_seconds", outcome.coarse->planSeconds},
+                    {"coarse_status", toString(outcome.coarse->status)},
+                    {"coarse_used", outcome.coarseUsed}});
+  } else if (const auto& r = outcome.rkhs) {
+    extra = {{"converged", r->converged}, {"support", o.support}};
   }
 
   auto text = [](const Vec<D>& p) {
@@ -211,25 +195,28 @@ const Register reg("plan", [](CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   auto* cmd = app.add_subcommand(
       "plan",
-      "Plan a path on a map with SFGMP (Algorithm 1; default) or the RKHS baseline.\n"
+      "Plan a path on a map with SFGMP (Algorithm 1; default) or a baseline (rkhs; with the\n"
+      "OMPL plugin rrtstar, prmstar, rrtconnect).\n"
       "Exit codes: 0 collision-free path; 3 path computed but not collision-free (the JSON is\n"
       "still printed); 1 start/goal outside the map, inside an obstacle or not finite, or an\n"
       "unreadable file.");
   cmd->add_option("MAP", o->map, "Map file (.hmap)")->required();
   cmd->add_option("--start", o->start, "Start x,y[,z] (m)")->required();
   cmd->add_option("--goal", o->goal, "Goal x,y[,z] (m)")->required();
-  cmd->add_option("--planner", o->planner, "sfgmp or rkhs")
-      ->default_val("sfgmp")->check(CLI::IsMember({"sfgmp", "rkhs"}));
+  cmd->add_option("--planner", o->planner,
+                  "sfgmp, rkhs (or, with the OMPL plugin, rrtstar, prmstar, rrtconnect)")
+      ->default_val("sfgmp")->check(CLI::IsMember(experiments::availablePlanners()));
   cmd->add_option("--init", o->init,
                   "Initial path: 'straight' (default), 'coarse' (a simplified RRT-Connect path;\n"
                   "OMPL plugin) or a CSV file of vertices x,y[,z]")
       ->default_val("straight");
-  cmd->add_option("--seed", o->seed, "Seed of SFGMP's sampler")->default_val(0);
+  cmd->add_option("--seed", o->seed, "Seed of SFGMP's sampler (and of the OMPL planners)")
+      ->default_val(0);
   cmd->add_option("--radius", o->radius, "Disc robot of this radius (m; 0: a point robot)")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
   cmd->add_option("--support", o->support, "rkhs: number of support points N")
       ->default_val(50)->check(CLI::PositiveNumber);
-  cmd->add_option("--budget", o->budget, "Time budget (s; 0: none)")
+  cmd->add_option("--budget", o->budget, "Time budget (s; 0: none, for OMPL planners 1 s)")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-iterations", o->maxIterations, "Iteration cap (default: the planner's)")
       ->check(CLI::NonNegativeNumber);

@@ -3,6 +3,8 @@
 
 #include "command.hpp"
 
+#include "sfgmp/io/paths.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,10 +15,6 @@
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
-
-#ifndef SFGMP_SOURCE_DIR
-#define SFGMP_SOURCE_DIR "."
-#endif
 
 namespace sfgmp::cli {
 namespace fs = std::filesystem;
@@ -36,13 +34,7 @@ void addCommonOptions(CLI::App& app, CommonOptions& options) {
   app.add_flag("-q,--quiet", options.quiet, "No progress output on stderr");
 }
 
-std::string dataDir(const CommonOptions& options) {
-  if (!options.dataDir.empty()) return options.dataDir;
-  if (const char* env = std::getenv("SFGMP_DATA"); env != nullptr && *env != '\0') return env;
-  const fs::path besideSource = fs::path(SFGMP_SOURCE_DIR) / ".." / "shared" / "datasets";
-  if (fs::is_directory(besideSource)) return fs::weakly_canonical(besideSource).string();
-  return (fs::current_path() / ".." / "shared" / "datasets").lexically_normal().string();
-}
+std::string dataDir(const CommonOptions& options) { return io::dataDir(options.dataDir); }
 
 std::string resolveInput(const std::string& path, const CommonOptions& options) {
   if (fs::exists(path)) return path;

@@ -1,9 +1,10 @@
 # sfgmp::experiments — the paper's two studies as library functions, so the CLI, Python and the
 # benchmarks run and report them alike: the §IV-A simulation study (runner, JSON, markdown,
 # figures) and, with the OMPL plugin, the Table I comparison against RRT*/PRM* (runner,
-# statistics, PASS/FAIL criteria, JSON, markdown with the paper's numbers, figures).
+# statistics, PASS/FAIL criteria, JSON, markdown with the paper's numbers, figures); and every
+# planner selected by name (planners.hpp), for the CLI, Python and the comparison.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(sfgmp_experiments src/simulation.cpp src/simulation_report.cpp)
+add_library(sfgmp_experiments src/planners.cpp src/simulation.cpp src/simulation_report.cpp)
 add_library(sfgmp::experiments ALIAS sfgmp_experiments)
 set_target_properties(sfgmp_experiments PROPERTIES EXPORT_NAME experiments
   OUTPUT_NAME sfgmp_experiments)
@@ -16,6 +17,8 @@ set(_sfgmp_experiments_skip "")
 if(TARGET sfgmp_ompl)
   target_sources(sfgmp_experiments PRIVATE src/comparison.cpp)
   target_link_libraries(sfgmp_experiments PUBLIC sfgmp_ompl)
+  # planners.hpp offers the OMPL planners (and their options) only then.
+  target_compile_definitions(sfgmp_experiments PUBLIC SFGMP_EXPERIMENTS_WITH_OMPL=1)
 else()
   set(_sfgmp_experiments_skip PATTERN comparison.hpp EXCLUDE)
 endif()

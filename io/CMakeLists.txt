@@ -12,6 +12,10 @@ target_include_directories(sfgmp_io PUBLIC
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(sfgmp_io PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(sfgmp_io PUBLIC sfgmp_core PRIVATE $<BUILD_INTERFACE:sfgmp_warnings>)
+# dataDir()'s default folder sits beside the source tree; only paths.cpp needs to know where it
+# is (other sources stay independent of the checkout, so the compiler cache serves them all).
+set_source_files_properties(src/paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 install(TARGETS sfgmp_io EXPORT sfgmpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,14 +1,13 @@
 # SFGMP against OMPL's RRT* and PRM* on the Intel-Lab map (issue 4, the paper's Table I), and the
 # tool that picked datasets/intel_pairs.csv.
 add_executable(sfgmp_pick_pairs pick_pairs.cpp)
-target_link_libraries(sfgmp_pick_pairs PRIVATE sfgmp_io sfgmp_core sfgmp_warnings)
-target_compile_definitions(sfgmp_pick_pairs PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(sfgmp_pick_pairs PRIVATE sfgmp_bench_common sfgmp_io sfgmp_core
+  sfgmp_warnings)
 
 if(NOT TARGET sfgmp_ompl)
   return()
 endif()
-find_package(nlohmann_json 3 REQUIRED)
 add_executable(bench_compare bench_compare.cpp)
-target_link_libraries(bench_compare PRIVATE sfgmp_experiments sfgmp_io sfgmp_core
-  nlohmann_json::nlohmann_json sfgmp_warnings)
+target_link_libraries(bench_compare PRIVATE sfgmp_bench_common sfgmp_experiments sfgmp_io
+  sfgmp_core sfgmp_warnings)
 target_compile_definitions(bench_compare PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,8 +3,8 @@
 /// datasets/intel_pairs.csv (the paper's Table I), every planner measured in the same run by
 /// the same sfgmp::evaluatePath.
 ///
-///   bench_compare [--map intel.hmap] [--pairs datasets/intel_pairs.csv] [--reps 10]
-///                 [--budget 1.0] [--seed 1] [--out DIR] [--quick]
+///   bench_compare [--data-dir DIR] [--map intel.hmap] [--pairs datasets/intel_pairs.csv]
+///                 [--reps 10] [--budget 1.0] [--seed 1] [--out DIR] [--quick]   (--help)
 ///
 /// Without --map the map is fitted here exactly as `sfgmp convert` + `sfgmp fit` do with their
 /// defaults (all scans of intel/intel.gfs.log from $SFGMP_DATA, else ../shared/datasets).
@@ -12,6 +12,8 @@
 /// max occupancy mean ± std, length mean ± std, mean time; then the three targets with
 /// PASS/FAIL, the pairs that miss, and one JSON line (the comparison plus the targets).
 /// With --out, also the comparison's JSON, markdown table and figures.
+
+#include "bench_common.hpp"
 
 #include "sfgmp/experiments/comparison.hpp"
 #include "sfgmp/hilbert_map.hpp"
@@ -26,8 +28,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <exception>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -42,6 +42,7 @@ namespace {
 using namespace sfgmp;
 
 struct Args {
+  std::string dataDir;
   std::string map;
   std::string pairs = SFGMP_SOURCE_DIR "/datasets/intel_pairs.csv";
   std::string out;
@@ -51,58 +52,9 @@ struct Args {
   bool quick = false;
 };
 
-[[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr,
-               "bench_compare: %s\nusage: bench_compare [--map MAP.hmap] [--pairs CSV] "
-               "[--reps N] [--budget S] [--seed S] [--out DIR] [--quick]\n",
-               why.c_str());
-  std::exit(2);
-}
-
-Args parse(int argc, char** argv) {
-  Args a;
-  bool repsGiven = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--quick") {
-      a.quick = true;
-      continue;
-    }
-    if (i + 1 >= argc) usage("missing value after " + k);
-    const std::string v = argv[++i];
-    char* end = nullptr;
-    if (k == "--map") {
-      a.map = v;
-    } else if (k == "--pairs") {
-      a.pairs = v;
-    } else if (k == "--out") {
-      a.out = v;
-    } else if (k == "--reps") {
-      a.reps = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-      if (*end != '\0' || a.reps < 1) usage("--reps needs a positive integer");
-      repsGiven = true;
-    } else if (k == "--budget") {
-      a.budget = std::strtod(v.c_str(), &end);
-      if (*end != '\0' || !(a.budget > 0)) usage("--budget needs a positive number");
-    } else if (k == "--seed") {
-      a.seed = std::strtoull(v.c_str(), &end, 10);
-      if (*end != '\0') usage("--seed needs an integer");
-    } else {
-      usage("unknown option " + k);
-    }
-  }
-  if (a.quick && !repsGiven) a.reps = 3;
-  return a;
-}
-
-std::string dataDir() {
-  if (const char* env = std::getenv("SFGMP_DATA"); env && *env) return env;
-  return SFGMP_SOURCE_DIR "/../shared/datasets";
-}
-
 HilbertMap<2> intelMap(const Args& a) {
   if (!a.map.empty()) return io::loadMapAs<2>(a.map);
-  const std::string log = dataDir() + "/intel/intel.gfs.log";
+  const std::string log = a.dataDir + "/intel/intel.gfs.log";
   std::fprintf(stderr, "bench_compare: fitting the Intel map from %s (sfgmp fit defaults)\n",
                log.c_str());
   const auto scans = io::readCarmenLog(log).scans;
@@ -117,11 +69,8 @@ std::string cell(double mean, double stdev, const char* f) {
   return buf;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  try {
-    const Args args = parse(argc, argv);
+void benchmark(const Args& args) {
+  {
     const HilbertMap<2> map = intelMap(args);
     std::vector<StartGoal<2>> pairs = io::readPairs<2>(args.pairs);
     std::vector<std::size_t> ids(pairs.size());
@@ -239,9 +188,31 @@ int main(int argc, char** argv) {
                           experiments::comparisonTable<2>(c));
       experiments::writeComparisonFigures(c, map, args.out);
     }
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_compare: error: %s\n", e.what());
-    return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"SFGMP against OMPL's RRT* and PRM* on the Intel-Lab map over start-goal pairs "
+               "(the paper's Table I), every figure beside its baselines from the same run.",
+               "bench_compare"};
+  bench::addDataDir(app, args.dataDir);
+  app.add_option("--map", args.map,
+                 "Hilbert map (.hmap); default: fitted from intel/intel.gfs.log as `sfgmp convert` "
+                 "+ `sfgmp fit` do with their defaults");
+  app.add_option("--pairs", args.pairs, "Pairs CSV")->capture_default_str();
+  app.add_option("--reps", args.reps, "Repetitions per planner and pair (--quick: 3)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--budget", args.budget, "Time budget of RRT* and PRM* (s)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", args.seed, "Base seed")->capture_default_str();
+  app.add_option("--out", args.out, "Folder for comparison.json, table.md and the figures");
+  app.add_flag("--quick", args.quick, "Every 4th pair, 3 repetitions (unless --reps is given)");
+  return bench::run(app, argc, argv, [&] {
+    if (args.quick && app.count("--reps") == 0) args.reps = 3;
+    benchmark(args);
+  });
 }

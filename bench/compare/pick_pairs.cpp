@@ -2,7 +2,7 @@
 /// \brief Picks the start-goal pairs of datasets/intel_pairs.csv from the robot poses of the
 /// Intel-Lab log, deterministically (the procedure is documented in datasets/pairs.md).
 ///
-///   sfgmp_pick_pairs --map intel.hmap [--log LOG] [--out pairs.csv] [--per-bin 8]
+///   sfgmp_pick_pairs --map intel.hmap [--log LOG] [--out pairs.csv] [--per-bin 8]   (--help)
 ///
 /// 1. Candidates: the laser poses of the log's FLASER scans, in log order, that are clear on
 ///    the map — occupancy below --clear-threshold (0.3) at the pose and at 16 points on a
@@ -19,6 +19,8 @@
 ///    the longer pair, then log order); an endpoint is used at most once.
 /// Prints one markdown row per pair (for datasets/pairs.md) and writes the CSV atomically.
 
+#include "bench_common.hpp"
+
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
@@ -26,20 +28,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <exception>
 #include <limits>
-#include <queue>
 #include <string>
 #include <vector>
 
-#ifndef SFGMP_SOURCE_DIR
-#define SFGMP_SOURCE_DIR "."
-#endif
-
 namespace {
 
+namespace bench = sfgmp::bench;
 using sfgmp::Vec;
 
 struct Args {
@@ -53,46 +48,6 @@ struct Args {
   int perBin = 8;
 };
 
-[[noreturn]] void usage(const char* why) {
-  std::fprintf(stderr,
-               "sfgmp_pick_pairs: %s\nusage: sfgmp_pick_pairs --map MAP.hmap [--log LOG] "
-               "[--out CSV] [--per-bin N] [--clear-radius M] [--clear-threshold P] "
-               "[--spacing M] [--cell M]\n",
-               why);
-  std::exit(2);
-}
-
-double number(const char* text, const char* name) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v) || v <= 0)
-    usage((std::string(name) + " needs a positive number, got '" + text + "'").c_str());
-  return v;
-}
-
-Args parse(int argc, char** argv) {
-  Args a;
-  const char* data = std::getenv("SFGMP_DATA");
-  a.log = std::string(data && *data ? data : SFGMP_SOURCE_DIR "/../shared/datasets") +
-          "/intel/intel.gfs.log";
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (i + 1 >= argc) usage(("missing value after " + k).c_str());
-    const char* v = argv[++i];
-    if (k == "--map") a.map = v;
-    else if (k == "--log") a.log = v;
-    else if (k == "--out") a.out = v;
-    else if (k == "--per-bin") a.perBin = static_cast<int>(number(v, "--per-bin"));
-    else if (k == "--clear-radius") a.clearRadius = number(v, "--clear-radius");
-    else if (k == "--clear-threshold") a.clearThreshold = number(v, "--clear-threshold");
-    else if (k == "--spacing") a.spacing = number(v, "--spacing");
-    else if (k == "--cell") a.cell = number(v, "--cell");
-    else usage(("unknown option " + k).c_str());
-  }
-  if (a.map.empty()) usage("--map is required");
-  return a;
-}
-
 struct Candidate {
   int scan;          // index of the scan in the log
   long line;         // its line in the log
@@ -100,12 +55,10 @@ struct Candidate {
   double clearance;  // max occupancy on the clearance circle
 };
 
-/// Occupancy grid of the map's bounds for the distance transform.
-struct Grid {
-  int nx = 0, ny = 0;
-  double cell = 0.1;
+/// Occupancy grid of the map's bounds for the distance transform: cells free when the
+/// occupancy at their centre is below 0.5.
+struct Grid : sfgmp::bench::Grid {
   Vec<2> origin = Vec<2>::Zero();
-  std::vector<char> free;
   int index(const Vec<2>& p) const {
     const int ix = static_cast<int>(std::floor((p.x() - origin.x()) / cell));
     const int iy = static_cast<int>(std::floor((p.y() - origin.y()) / cell));
@@ -114,52 +67,14 @@ struct Grid {
   }
 };
 
-/// Dijkstra over the 8-connected free cells from `source`; metres.
-std::vector<double> distancesFrom(const Grid& g, int source) {
-  std::vector<double> dist(g.free.size(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  dist[static_cast<std::size_t>(source)] = 0;
-  open.push({0.0, source});
-  const double diag = std::sqrt(2.0) * g.cell;
-  while (!open.empty()) {
-    const auto [d, c] = open.top();
-    open.pop();
-    if (d > dist[static_cast<std::size_t>(c)]) continue;
-    const int cx = c % g.nx, cy = c / g.nx;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int x = cx + dx, y = cy + dy;
-        if (x < 0 || y < 0 || x >= g.nx || y >= g.ny) continue;
-        const int n = y * g.nx + x;
-        if (!g.free[static_cast<std::size_t>(n)]) continue;
-        // No corner cutting: a diagonal step needs both side cells free.
-        if (dx != 0 && dy != 0 &&
-            (!g.free[static_cast<std::size_t>(cy * g.nx + x)] ||
-             !g.free[static_cast<std::size_t>(y * g.nx + cx)]))
-          continue;
-        const double nd = d + (dx != 0 && dy != 0 ? diag : g.cell);
-        if (nd < dist[static_cast<std::size_t>(n)]) {
-          dist[static_cast<std::size_t>(n)] = nd;
-          open.push({nd, n});
-        }
-      }
-  }
-  return dist;
-}
-
 struct PairChoice {
   int a, b;         // candidate indices
   double geodesic;  // grid path length (m)
   double straight;  // straight-line distance (m)
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  try {
-    const Args args = parse(argc, argv);
+void pick(const Args& args) {
+  {
     const sfgmp::HilbertMap<2> map = sfgmp::io::loadMapAs<2>(args.map);
     const sfgmp::io::CarmenLog log = sfgmp::io::readCarmenLog(args.log);
     const sfgmp::Box<2> bounds = map.bounds();
@@ -206,7 +121,7 @@ int main(int argc, char** argv) {
     std::vector<std::vector<double>> geo(n, std::vector<double>(n, INFINITY));
     for (std::size_t i = 0; i < n; ++i) {
       if (cellOf[i] < 0 || !g.free[static_cast<std::size_t>(cellOf[i])]) continue;
-      const auto dist = distancesFrom(g, cellOf[i]);
+      const auto dist = sfgmp::bench::gridDistances(g, cellOf[i], /*cornerCutting=*/false);
       for (std::size_t j = 0; j < n; ++j)
         if (cellOf[j] >= 0) geo[i][j] = dist[static_cast<std::size_t>(cellOf[j])];
     }
@@ -282,9 +197,39 @@ int main(int argc, char** argv) {
     }
     sfgmp::io::writePairs<2>(pairs, args.out);
     std::fprintf(stderr, "pick_pairs: wrote %zu pairs to %s\n", pairs.size(), args.out.c_str());
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sfgmp_pick_pairs: error: %s\n", e.what());
-    return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  std::string dataDir;
+  CLI::App app{"Picks the start-goal pairs of datasets/intel_pairs.csv from the robot poses of "
+               "the Intel-Lab log, deterministically (datasets/pairs.md).",
+               "sfgmp_pick_pairs"};
+  bench::addDataDir(app, dataDir);
+  app.add_option("--map", args.map, "Hilbert map (.hmap) the pairs are picked on")->required();
+  app.add_option("--log", args.log, "CARMEN log (default: DATA_DIR/intel/intel.gfs.log)");
+  app.add_option("--out", args.out, "Pairs CSV to write")->capture_default_str();
+  app.add_option("--per-bin", args.perBin, "Pairs per length bin")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--clear-radius", args.clearRadius, "Radius of the clearance circle (m)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--clear-threshold", args.clearThreshold,
+                 "Occupancy below which a pose and its circle are clear")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--spacing", args.spacing, "Minimum distance between candidates (m)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--cell", args.cell, "Grid cell of the shortest paths (m)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  return bench::run(app, argc, argv, [&] {
+    if (args.log.empty()) args.log = dataDir + "/intel/intel.gfs.log";
+    pick(args);
+  });
 }

@@ -7,10 +7,13 @@
 /// Test points are sampled the reference's way: each return plus max(1, floor(d / 2)) free points
 /// per beam, ranges <= 40 m; scan i is held out when floor(i / 10) mod 10 = 9.
 
+#include "bench_common.hpp"
+
 #include "sfgmp/classification_metrics.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/io/dataset_file.hpp"
+#include "sfgmp/statistics.hpp"
 
 #ifdef SFGMP_HAVE_MRPT
 #include "sfgmp/mrpt/grid_baseline.hpp"
@@ -22,9 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -35,11 +36,6 @@ namespace {
 
 double seconds(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 // Occupancy + gradient throughput (points/s) on `threads` threads: median of `repeats` passes.
@@ -57,31 +53,15 @@ double queriesPerSecond(const HilbertMap<2>& map, const PointSet<2>& x, int thre
   return median(rates);
 }
 
-std::string dataDir(int argc, char** argv) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--data-dir") return argv[i + 1];
-  if (const char* env = std::getenv("SFGMP_DATA")) return env;
-  return std::string(SFGMP_SOURCE_DIR) + "/../shared/datasets";
-}
+struct Args {
+  std::string dataDir, out, jsonPath;
+  int reps = 3;
+};
 
-std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (argv[i] == name) return argv[i + 1];
-  return fallback;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) try {
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::cout << "usage: bench_hilbert [--data-dir DIR] [--out DIR] [--reps N] [--json FILE]\n";
-      return 0;
-    }
-  const std::string log = dataDir(argc, argv) + "/intel/intel.gfs.log";
-  const std::string out = option(argc, argv, "--out", "");
-  const std::string jsonPath = option(argc, argv, "--json", "");
-  const int reps = std::stoi(option(argc, argv, "--reps", "3"));
+void benchmark(const Args& args) {
+  const std::string log = args.dataDir + "/intel/intel.gfs.log";
+  const std::string& out = args.out;
+  const int reps = args.reps;
 
   const io::CarmenLog carmen = io::readCarmenLog(log);
   ScanSamplingOptions sampling;  // the reference scheme
@@ -186,14 +166,22 @@ int main(int argc, char** argv) try {
   std::printf("\n");
   j["targets"]["auc_ge_0_95"] = auc >= 0.95;
   j["targets"]["fit_le_3s"] = fit <= 3.0;
-  if (!jsonPath.empty()) {
-    std::FILE* f = std::fopen(jsonPath.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + jsonPath);
-    std::fputs(j.dump(2).c_str(), f);
-    std::fclose(f);
-  }
-  return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "bench_hilbert: %s\n", e.what());
-  return 1;
+  bench::writeJson(args.jsonPath, j);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"Hilbert maps on one Intel-Lab split: fit time and held-out AUC of each feature "
+               "type beside MRPT's occupancy grid (5 and 10 cm), and query throughput beside "
+               "grid look-ups.",
+               "bench_hilbert"};
+  bench::addDataDir(app, args.dataDir);
+  app.add_option("--out", args.out, "Also write the split as train.csv / test.csv here");
+  app.add_option("--reps", args.reps, "Timed fits of the sparse map (the median is reported)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--json", args.jsonPath, "Write every figure as JSON to this file");
+  return bench::run(app, argc, argv, [&] { benchmark(args); });
 }

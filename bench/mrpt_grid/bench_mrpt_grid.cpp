@@ -6,7 +6,9 @@
 /// insertion time and look-up throughput; and the log written as a rawlog and read back
 /// (scans, poses and ranges compared, grid AUC recomputed from the rawlog's scans).
 ///
-/// usage: bench_mrpt_grid [--data-dir DIR] [--json FILE]
+/// usage: bench_mrpt_grid [--data-dir DIR] [--json FILE]   (--help)
+
+#include "bench_common.hpp"
 
 #include "sfgmp/classification_metrics.hpp"
 #include "sfgmp/dataset.hpp"
@@ -21,7 +23,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -29,18 +30,7 @@
 
 namespace {
 
-std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (argv[i] == name) return argv[i + 1];
-  return fallback;
-}
-
-std::string dataDir(int argc, char** argv) {
-  const std::string d = option(argc, argv, "--data-dir", "");
-  if (!d.empty()) return d;
-  if (const char* env = std::getenv("SFGMP_DATA")) return env;
-  return std::string(SFGMP_SOURCE_DIR) + "/../shared/datasets";
-}
+namespace bench = sfgmp::bench;
 
 struct GridFigures {
   double insertSeconds = 0, lookups1 = 0, lookups2 = 0;
@@ -66,11 +56,12 @@ GridFigures measureGrid(const std::vector<sfgmp::LaserScan>& train,
   return f;
 }
 
-}  // namespace
+struct Args {
+  std::string dataDir, jsonPath;
+};
 
-int main(int argc, char** argv) try {
-  const std::string log = dataDir(argc, argv) + "/intel/intel.gfs.log";
-  const std::string jsonPath = option(argc, argv, "--json", "");
+void benchmark(const Args& args) {
+  const std::string log = args.dataDir + "/intel/intel.gfs.log";
   const auto carmen = sfgmp::io::readCarmenLog(log);
 
   sfgmp::ScanSamplingOptions sampling;  // the reference scheme
@@ -139,14 +130,19 @@ int main(int argc, char** argv) try {
               headingError, rangeError, noReturnMismatch, viaRawlog.report.auc);
   std::filesystem::remove_all(dir);
 
-  if (!jsonPath.empty()) {
-    sfgmp::io::AtomicFileWriter f(jsonPath);
-    f.write(j.dump(2) + "\n");
-    f.commit();
-  }
+  bench::writeJson(args.jsonPath, j);
   std::cout << j.dump() << "\n";
-  return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "bench_mrpt_grid: %s\n", e.what());
-  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"MRPT's COccupancyGridMap2D on the Intel-Lab split (5 and 10 cm, MRPT's beam "
+               "layout and the exact beam angles): held-out AUC, accuracy, NLL, insertion time, "
+               "look-up throughput; and the log through a rawlog and back.",
+               "bench_mrpt_grid"};
+  bench::addDataDir(app, args.dataDir);
+  app.add_option("--json", args.jsonPath, "Write every figure as JSON to this file");
+  return bench::run(app, argc, argv, [&] { benchmark(args); });
 }

@@ -7,6 +7,6 @@ endif()
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(bench_navigation bench_navigation.cpp)
-target_link_libraries(bench_navigation PRIVATE sfgmp_mrpt sfgmp_io sfgmp_core
+target_link_libraries(bench_navigation PRIVATE sfgmp_bench_common sfgmp_mrpt sfgmp_io sfgmp_core
   CLI11::CLI11 nlohmann_json::nlohmann_json sfgmp_warnings)
 target_compile_definitions(bench_navigation PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

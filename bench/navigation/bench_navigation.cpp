@@ -14,6 +14,8 @@
 /// The map is the one the pairs were picked on (datasets/pairs.md: `sfgmp convert` and
 /// `sfgmp fit` defaults on all 910 scans), unless --map is given.
 
+#include "bench_common.hpp"
+
 #include "sfgmp/footprint_field.hpp"
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/carmen.hpp"
@@ -142,11 +144,12 @@ std::vector<bool> connectedPairs(const sfgmp::OccupancyField<2>& field,
 
 int main(int argc, char** argv) {
   CLI::App app{"CSfgmpPathPlanner beside PlannerSimple2D on the Intel pairs, and `navigate` "
-               "(MRPT's reactive navigator on a simulated robot) on the short and medium pairs."};
+               "(MRPT's reactive navigator on a simulated robot) on the short and medium pairs.",
+               "bench_navigation"};
   std::string dataDir, mapPath, pairsPath, jsonPath;
   bool skipNavigate = false;
   int firstNavigatePair = 8;
-  app.add_option("--data-dir", dataDir, "Dataset directory (else $SFGMP_DATA, else ../shared/datasets)");
+  sfgmp::bench::addDataDir(app, dataDir);
   app.add_option("--map", mapPath, "Hilbert map (.hmap); default: fitted as in datasets/pairs.md");
   app.add_option("--pairs", pairsPath, "Pairs CSV")
       ->default_val(std::string(SFGMP_SOURCE_DIR) + "/datasets/intel_pairs.csv");
@@ -156,9 +159,6 @@ int main(int argc, char** argv) {
                  "navigate on pairs from this index on (8: medium and short)")
       ->default_val(8);
   CLI11_PARSE(app, argc, argv);
-  if (dataDir.empty())
-    dataDir = std::getenv("SFGMP_DATA") ? std::getenv("SFGMP_DATA")
-                                        : std::string(SFGMP_SOURCE_DIR) + "/../shared/datasets";
 
   try {
     const auto pairs = sfgmp::io::readPairs<2>(pairsPath);

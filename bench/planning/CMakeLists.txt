@@ -1,9 +1,7 @@
 # Planning figures of issue 3: the simulation study (SFGMP vs RKHS) and SFGMP on the Intel map.
-find_package(nlohmann_json 3 REQUIRED)
 add_executable(bench_planning bench_planning.cpp)
-target_link_libraries(bench_planning PRIVATE sfgmp_experiments sfgmp_core sfgmp_io
-  nlohmann_json::nlohmann_json sfgmp_warnings)
-target_compile_definitions(bench_planning PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_planning PRIVATE sfgmp_bench_common sfgmp_experiments sfgmp_core
+  sfgmp_io sfgmp_warnings)
 # With the OMPL plugin: SFGMP from a coarse RRT-Connect path too (§III-C-2, `--init coarse`).
 if(TARGET sfgmp_ompl)
   target_link_libraries(bench_planning PRIVATE sfgmp_ompl)

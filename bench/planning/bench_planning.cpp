@@ -11,6 +11,7 @@
 ///     timed with the coarse path included.
 ///
 ///   bench_planning [--data-dir DIR] [--map intel.hmap] [--reps N] [--worlds N] [--json FILE]
+///                  (--help)
 ///
 /// Intel pairs (deterministic): laser poses of the log that are clear on the map (p < 0.3 at
 /// the pose and p < 0.5 on a 0.3 m circle around it), thinned to >= 2 m apart; pairs 15-25 m
@@ -21,6 +22,8 @@
 /// Without --map, the Intel map is fitted here as scripts/reproduce.sh does (convert with the
 /// default sampling and the 10 x 10 block hold-out, fit with the sparse defaults).
 
+#include "bench_common.hpp"
+
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/experiments/simulation.hpp"
 #include "sfgmp/hilbert_map.hpp"
@@ -28,6 +31,7 @@
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
+#include "sfgmp/statistics.hpp"
 #if SFGMP_BENCH_WITH_OMPL
 #include "sfgmp/ompl/baselines.hpp"
 #endif
@@ -38,17 +42,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iostream>
 #include <limits>
-#include <queue>
 #include <string>
 #include <vector>
-
-#ifndef SFGMP_SOURCE_DIR
-#define SFGMP_SOURCE_DIR "."
-#endif
 
 using namespace sfgmp;
 using experiments::runSimulationStudy;
@@ -56,26 +52,6 @@ using experiments::SimulationOptions;
 using experiments::SimulationReport;
 
 namespace {
-
-std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (argv[i] == name) return argv[i + 1];
-  return fallback;
-}
-
-std::string dataDir(int argc, char** argv) {
-  std::string d = option(argc, argv, "--data-dir", "");
-  if (!d.empty()) return d;
-  if (const char* e = std::getenv("SFGMP_DATA"); e && *e) return e;
-  return std::string(SFGMP_SOURCE_DIR) + "/../shared/datasets";
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 struct Pair {
   Vec<2> start, goal;
@@ -102,45 +78,22 @@ std::vector<Pair> pickPairs(const HilbertMap<2>& map, const std::vector<LaserSca
   const Box<2> b = map.bounds();
   const int nx = static_cast<int>((b.hi[0] - b.lo[0]) / cell) + 1;
   const int ny = static_cast<int>((b.hi[1] - b.lo[1]) / cell) + 1;
-  std::vector<char> freeCell(static_cast<std::size_t>(nx) * ny);
+  bench::Grid grid;
+  grid.nx = nx;
+  grid.ny = ny;
+  grid.cell = cell;
+  grid.free.resize(static_cast<std::size_t>(nx) * ny);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      freeCell[static_cast<std::size_t>(j) * nx + i] =
+      grid.free[static_cast<std::size_t>(j) * nx + i] =
           map.occupancy(Vec<2>(b.lo[0] + i * cell, b.lo[1] + j * cell)) < 0.4;
   auto index = [&](const Vec<2>& x) {
     const int i = std::clamp(static_cast<int>(std::lround((x[0] - b.lo[0]) / cell)), 0, nx - 1);
     const int j = std::clamp(static_cast<int>(std::lround((x[1] - b.lo[1]) / cell)), 0, ny - 1);
     return j * nx + i;
   };
-  auto dijkstra = [&](int src) {
-    std::vector<double> d(freeCell.size(), std::numeric_limits<double>::infinity());
-    using Q = std::pair<double, int>;
-    std::priority_queue<Q, std::vector<Q>, std::greater<Q>> q;
-    d[static_cast<std::size_t>(src)] = 0;
-    q.push({0.0, src});
-    while (!q.empty()) {
-      const auto [du, u] = q.top();
-      q.pop();
-      if (du > d[static_cast<std::size_t>(u)]) continue;
-      const int ui = u % nx, uj = u / nx;
-      for (int di = -1; di <= 1; ++di)
-        for (int dj = -1; dj <= 1; ++dj) {
-          if (di == 0 && dj == 0) continue;
-          const int vi = ui + di, vj = uj + dj;
-          if (vi < 0 || vj < 0 || vi >= nx || vj >= ny) continue;
-          const int v = vj * nx + vi;
-          if (!freeCell[static_cast<std::size_t>(v)]) continue;
-          const double w = cell * std::sqrt(static_cast<double>(di * di + dj * dj));
-          if (du + w < d[static_cast<std::size_t>(v)]) {
-            d[static_cast<std::size_t>(v)] = du + w;
-            q.push({du + w, v});
-          }
-        }
-    }
-    return d;
-  };
   std::vector<std::vector<double>> dist;
-  for (const auto& c : cand) dist.push_back(dijkstra(index(c)));
+  for (const auto& c : cand) dist.push_back(bench::gridDistances(grid, index(c), true));
   std::vector<Pair> pairs;
   for (std::size_t i = 0; i < cand.size(); ++i)
     for (std::size_t j = i + 1; j < cand.size(); ++j) {
@@ -176,18 +129,16 @@ std::vector<Pair> pickPairs(const HilbertMap<2>& map, const std::vector<LaserSca
   return chosen;
 }
 
-}  // namespace
+struct Args {
+  std::string dataDir, mapPath, jsonPath;
+  int reps = 5;
+  int worlds = 10;
+};
 
-int main(int argc, char** argv) try {
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::cout << "usage: bench_planning [--data-dir DIR] [--map intel.hmap] [--reps N] "
-                   "[--worlds N] [--json FILE]\n";
-      return 0;
-    }
-  const int reps = std::stoi(option(argc, argv, "--reps", "5"));
-  const int worlds = std::stoi(option(argc, argv, "--worlds", "10"));
-  const std::string jsonPath = option(argc, argv, "--json", "");
+void benchmark(const Args& args) {
+  const int reps = args.reps;
+  const int worlds = args.worlds;
+  const std::string& jsonPath = args.jsonPath;
   nlohmann::json j;
 
   // --- 1. Simulation study -------------------------------------------------------------------
@@ -240,9 +191,9 @@ int main(int argc, char** argv) try {
   j["worlds"]["rkhs50_cost_field_success_on_map"] = rkhsCostOnMapOk;
 
   // --- 2. Intel-Lab -------------------------------------------------------------------------
-  const std::string log = dataDir(argc, argv) + "/intel/intel.gfs.log";
+  const std::string log = args.dataDir + "/intel/intel.gfs.log";
   const io::CarmenLog carmen = io::readCarmenLog(log);
-  const std::string mapPath = option(argc, argv, "--map", "");
+  const std::string& mapPath = args.mapPath;
   std::unique_ptr<HilbertMap<2>> map;
   if (!mapPath.empty()) {
     map = std::make_unique<HilbertMap<2>>(io::loadMapAs<2>(mapPath));
@@ -401,12 +352,29 @@ int main(int argc, char** argv) try {
               "trace's %d grid points) | %.1f us / %.1f us | — |\n",
               SfgmpOptions<2>{}.convergenceSamples, median(queryUs), median(updateUs));
   if (!jsonPath.empty()) {
-    std::ofstream(jsonPath) << j.dump(2) << "\n";
+    bench::writeJson(jsonPath, j);
   } else {
     std::printf("\n```json\n%s\n```\n", j["intel"]["summary"].dump().c_str());
   }
-  return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "bench_planning: %s\n", e.what());
-  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"The planning figures in one run, each beside its baseline: the simulation study "
+               "(SFGMP vs RKHS) on its world and on random worlds, and SFGMP on the Intel-Lab "
+               "map against the straight line and RKHS.",
+               "bench_planning"};
+  bench::addDataDir(app, args.dataDir);
+  app.add_option("--map", args.mapPath,
+                 "Intel-Lab Hilbert map (.hmap); default: fitted as scripts/reproduce.sh does");
+  app.add_option("--reps", args.reps, "SFGMP seeds per Intel pair")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--worlds", args.worlds, "Random worlds of the robustness study")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--json", args.jsonPath, "Write every figure as JSON to this file");
+  return bench::run(app, argc, argv, [&] { benchmark(args); });
 }

@@ -1,6 +1,6 @@
 #pragma once
 /// \file planner_common.hpp
-/// \brief Private helpers shared by the planners in core/src (validation, seeded sampling).
+/// \brief Private helpers shared by the planners in core/src (validation).
 
 #include "sfgmp/occupancy_field.hpp"
 #include "sfgmp/path_metrics.hpp"
@@ -11,23 +11,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace sfgmp::detail {
-
-/// \brief Uniform double in [0, 1) from the top 53 bits (portable, unlike std distributions).
-inline double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
-}
-
-/// \brief Uniform integer in [0, n).
-inline int uniformIndex(std::mt19937_64& rng, int n) {
-  const int i = static_cast<int>(uniform01(rng) * n);
-  return std::min(i, n - 1);
-}
 
 /// \brief Throws InvalidArgument unless m is finite, symmetric and positive definite.
 template <int D>

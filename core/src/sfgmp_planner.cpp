@@ -5,6 +5,8 @@
 
 #include <optional>
 
+#include "sfgmp/random.hpp"
+
 #include "planner_common.hpp"
 
 #include <Eigen/Cholesky>
@@ -13,7 +15,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <random>
 #include <sstream>
 #include <utility>
 
@@ -137,7 +138,7 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
   }
 
   const Eigen::Matrix<double, D, D> aInv = o.preconditioner.inverse();
-  std::mt19937_64 rng(o.seed);
+  Rng rng = Rng::unmixed(o.seed);
   const int bodies = static_cast<int>(o.bodyPoints.size());
 
   // Convergence / trace grid, kept up to date incrementally.
@@ -202,9 +203,8 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
     priors.clear();
     double queryTime = 0;
     for (int b = 0; b < o.batchSize; ++b) {
-      const double t = detail::uniform01(rng);
-      const Vec<D>& u = o.bodyPoints[static_cast<std::size_t>(
-          bodies == 1 ? 0 : detail::uniformIndex(rng, bodies))];
+      const double t = rng.uniform();
+      const Vec<D>& u = o.bodyPoints[static_cast<std::size_t>(bodies == 1 ? 0 : rng.index(bodies))];
       Vec<D> xi, d2;
       path.evaluate(t, &xi, nullptr, &d2);
       const Vec<D> x = xi + u;  // x(xi, u) = xi + u, so J = I

@@ -3,13 +3,14 @@
 
 #include "sfgmp/world.hpp"
 
+#include "sfgmp/random.hpp"
+
 #include "planner_common.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
-#include <random>
 #include <stdexcept>
 
 namespace sfgmp {
@@ -51,18 +52,6 @@ double boxDistance(const AlignedBox<D>& b, const Vec<D>& x, Vec<D>* gradient) {
     (*gradient)[k] = v[k] < 0 ? -1.0 : 1.0;
   }
   return in;
-}
-
-template <int D>
-double uniformIn(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * detail::uniform01(rng);
-}
-
-// Standard normal by Box-Muller on our own uniforms (portable across standard libraries).
-double normal(std::mt19937_64& rng) {
-  const double u1 = 1.0 - detail::uniform01(rng);  // (0, 1]
-  const double u2 = detail::uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
 }  // namespace
@@ -149,7 +138,7 @@ void WorldOptions<D>::validate() const {
 template <int D>
 World<D> randomWorld(const WorldOptions<D>& o) {
   o.validate();
-  std::mt19937_64 rng(o.seed);
+  Rng rng = Rng::unmixed(o.seed);
   World<D> w;
   w.bounds = o.bounds;
   const Vec<D> size = o.bounds.size();
@@ -170,9 +159,9 @@ World<D> randomWorld(const WorldOptions<D>& o) {
     bool placed = false;
     for (int attempt = 0; attempt < o.maxAttempts && !placed; ++attempt) {
       Disc<D> c;
-      c.radius = uniformIn<D>(rng, o.minRadius, o.maxRadius);
+      c.radius = rng.uniform(o.minRadius, o.maxRadius);
       if (i == 0 && o.blockStraightLine) {
-        const double f = uniformIn<D>(rng, 0.35, 0.65);
+        const double f = rng.uniform(0.35, 0.65);
         Vec<D> dir = w.goal - w.start;
         Vec<D> side = Vec<D>::Zero();
         side[0] = -dir[1];
@@ -180,11 +169,12 @@ World<D> randomWorld(const WorldOptions<D>& o) {
         if (side.norm() > 0) side.normalize();
         // Sideways offset of 0.3-0.7 radii to a random side: blocked, but not dead centre (a
         // gradient method cannot break that symmetry).
-        const double offset = uniformIn<D>(rng, 0.3, 0.7) * (detail::uniform01(rng) < 0.5 ? -1 : 1);
+        const double magnitude = rng.uniform(0.3, 0.7);
+        const double offset = magnitude * (rng.uniform() < 0.5 ? -1 : 1);
         c.centre = w.start + f * dir + offset * c.radius * side;
       } else {
         for (int k = 0; k < D; ++k)
-          c.centre[k] = uniformIn<D>(rng, o.bounds.lo[k] + o.boundaryMargin + c.radius,
+          c.centre[k] = rng.uniform(o.bounds.lo[k] + o.boundaryMargin + c.radius,
                                      o.bounds.hi[k] - o.boundaryMargin - c.radius);
       }
       if (keepsEndpoints([&](const Vec<D>& x) { return discDistance<D>(c, x, nullptr); }) &&
@@ -202,9 +192,9 @@ World<D> randomWorld(const WorldOptions<D>& o) {
     bool placed = false;
     for (int attempt = 0; attempt < o.maxAttempts && !placed; ++attempt) {
       AlignedBox<D> b;
-      for (int k = 0; k < D; ++k) b.halfSize[k] = uniformIn<D>(rng, o.minHalfSize, o.maxHalfSize);
+      for (int k = 0; k < D; ++k) b.halfSize[k] = rng.uniform(o.minHalfSize, o.maxHalfSize);
       for (int k = 0; k < D; ++k)
-        b.centre[k] = uniformIn<D>(rng, o.bounds.lo[k] + o.boundaryMargin + b.halfSize[k],
+        b.centre[k] = rng.uniform(o.bounds.lo[k] + o.boundaryMargin + b.halfSize[k],
                                    o.bounds.hi[k] - o.boundaryMargin - b.halfSize[k]);
       if (keepsEndpoints([&](const Vec<D>& x) { return boxDistance<D>(b, x, nullptr); }) &&
           keepsGap(b.centre, b.halfSize.norm())) {
@@ -226,7 +216,7 @@ LabelledPoints<D> sampleTrainingData(const World<D>& world, const WorldSamplingO
   if (!(o.occupiedPerMetre >= 0) || !(o.freeDensity >= 0) || !(o.freeMargin >= 0) ||
       !std::isfinite(o.occupiedPerMetre) || !std::isfinite(o.freeDensity))
     throw InvalidArgument("WorldSamplingOptions: densities and margin must be finite and >= 0");
-  std::mt19937_64 rng(o.seed);
+  Rng rng = Rng::unmixed(o.seed);
   std::vector<Vec<D>> occupied, free;
   auto keepOccupied = [&](const Vec<D>& x) {
     if (!world.bounds.contains(x)) return;
@@ -240,7 +230,7 @@ LabelledPoints<D> sampleTrainingData(const World<D>& world, const WorldSamplingO
     for (int i = 0; i < n; ++i) {
       Vec<D> dir;
       do {
-        for (int k = 0; k < D; ++k) dir[k] = normal(rng);
+        for (int k = 0; k < D; ++k) dir[k] = rng.normal();
       } while (dir.norm() < 1e-12);
       keepOccupied(c.centre + c.radius * dir.normalized());
     }
@@ -258,14 +248,14 @@ LabelledPoints<D> sampleTrainingData(const World<D>& world, const WorldSamplingO
     }
     const int n = static_cast<int>(std::lround(o.occupiedPerMetre * total));
     for (int i = 0; i < n; ++i) {
-      double pick = detail::uniform01(rng) * total;
+      double pick = rng.uniform() * total;
       int f = 0;
       while (f < 2 * D - 1 && pick >= faces[f]) pick -= faces[f++];
       const int axis = f / 2;
       Vec<D> x;
       for (int k = 0; k < D; ++k)
         x[k] = b.centre[k] + (k == axis ? (f % 2 ? 1.0 : -1.0) * b.halfSize[k]
-                                        : uniformIn<D>(rng, -b.halfSize[k], b.halfSize[k]));
+                                        : rng.uniform(-b.halfSize[k], b.halfSize[k]));
       keepOccupied(x);
     }
   }
@@ -274,7 +264,7 @@ LabelledPoints<D> sampleTrainingData(const World<D>& world, const WorldSamplingO
   const long draws = std::lround(o.freeDensity * volume);
   for (long i = 0; i < draws; ++i) {
     Vec<D> x;
-    for (int k = 0; k < D; ++k) x[k] = uniformIn<D>(rng, world.bounds.lo[k], world.bounds.hi[k]);
+    for (int k = 0; k < D; ++k) x[k] = rng.uniform(world.bounds.lo[k], world.bounds.hi[k]);
     if (world.signedDistance(x) > o.freeMargin) free.push_back(x);
   }
   LabelledPoints<D> data;

@@ -5,6 +5,7 @@
 
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/random.hpp"
+#include "sfgmp/statistics.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -33,12 +34,7 @@ std::string pointJsonText(const double* v, int d) {
 }
 
 std::string displayName(const std::string& planner) {
-  if (planner == "sfgmp") return "SFGMP";
-  if (planner == "rrtstar") return "RRT*";
-  if (planner == "prmstar") return "PRM*";
-  if (planner == "rkhs") return "RKHS";
-  if (planner == "rrtconnect") return "RRT-Connect";
-  return planner;
+  return experiments::displayName(plannerFromName(planner));
 }
 
 io::Rgb plannerColour(const std::string& planner) {
@@ -62,29 +58,6 @@ void recordPath(RunRecord<D>& run, const PlannerResult<D>& result, const Occupan
   }
   run.maxOccupancyTrace.clear();
   for (const auto& it : result.trace) run.maxOccupancyTrace.push_back(it.maxOccupancy);
-}
-
-double meanOf(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double sampleStd(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  if (v.size() == 1) return 0;
-  const double m = meanOf(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-double medianOf(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 nlohmann::json statsJson(const PlannerStats& s) {
@@ -116,21 +89,12 @@ std::string asciiMeanStd(double mean, double stdev, const char* format) {
 
 }  // namespace
 
-const std::vector<std::string>& knownPlanners() {
-  static const std::vector<std::string> names = {"sfgmp", "rrtstar", "prmstar", "rkhs",
-                                                 "rrtconnect"};
-  return names;
-}
-
 template <int D>
 void ComparisonOptions<D>::validate() const {
   if (planners.empty()) throw InvalidArgument("ComparisonOptions::planners is empty");
   std::set<std::string> seen;
   for (const auto& p : planners) {
-    const auto& known = knownPlanners();
-    if (std::find(known.begin(), known.end(), p) == known.end())
-      throw InvalidArgument("unknown planner '" + p +
-                            "' (expected sfgmp, rrtstar, prmstar, rkhs or rrtconnect)");
+    plannerFromName(p);  // throws for an unknown name
     if (!seen.insert(p).second) throw InvalidArgument("planner '" + p + "' listed twice");
   }
   if (repetitions < 1)
@@ -163,12 +127,12 @@ PlannerStats summarize(const std::vector<const RunRecord<D>*>& runs) {
   }
   s.completeRuns = static_cast<int>(occ.size());
   s.successRate = runs.empty() ? kNaN : static_cast<double>(successes) / s.runs;
-  s.maxOccupancyMean = meanOf(occ);
+  s.maxOccupancyMean = mean(occ);
   s.maxOccupancyStd = sampleStd(occ);
-  s.lengthMean = meanOf(len);
+  s.lengthMean = mean(len);
   s.lengthStd = sampleStd(len);
-  s.timeMean = meanOf(time);
-  s.timeMedian = medianOf(time);
+  s.timeMean = mean(time);
+  s.timeMedian = median(time);
   return s;
 }
 
@@ -214,38 +178,25 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
       for (const std::string& name : options.planners) {
         RunRecord<D> run;
         run.seed = seed;
-        if (name == "sfgmp") {
-          SfgmpOptions<D> so = options.sfgmp;
-          so.seed = seed;
-          SfgmpPlanner<D> planner(field, so);
-          SfgmpResult<D> result;
-          if (options.sfgmpInit == SfgmpInit::Coarse) {
-            ompl::CoarsePathOptions<D> co = options.coarse;
-            co.seed = ompl::omplSeed(seed);
-            ompl::SfgmpFromCoarse<D> fc = ompl::solveFromCoarsePath<D>(
-                planner, q.start, q.goal, co, options.metrics.endpointTolerance);
-            run.coarseSeconds = fc.coarse.planSeconds;
-            run.coarseFailed = !fc.coarseUsed;
-            result = std::move(fc.result);
-          } else {
-            result = planner.solve(q.start, q.goal);
-          }
-          recordPath<D>(run, result, field, q, options.metrics);
-          run.seconds = run.coarseSeconds + result.planSeconds;
-        } else if (name == "rkhs") {
-          RkhsPlanner<D> planner(field, options.rkhs);
-          const RkhsResult<D> result = planner.solve(q.start, q.goal);
-          recordPath<D>(run, result, field, q, options.metrics);
-          run.seconds = result.planSeconds;
-        } else {
-          ompl::OmplOptions<D> oo = options.ompl;
-          oo.timeBudget = options.budget;
-          oo.seed = ompl::omplSeed(seed);
-          ompl::OmplPlanner<D> planner(field, ompl::plannerKindFromString(name), oo);
-          const PlannerResult<D> result = planner.solve(q.start, q.goal);
-          recordPath<D>(run, result, field, q, options.metrics);
-          run.seconds = result.planSeconds;
+        // Every planner gets this repetition's seed (OMPL's reduced to its range).
+        PlannerOptions<D> po;
+        po.sfgmp = options.sfgmp;
+        po.sfgmp.seed = seed;
+        po.rkhs = options.rkhs;
+        po.sfgmpInit = options.sfgmpInit;
+        po.endpointTolerance = options.metrics.endpointTolerance;
+        po.coarse = options.coarse;
+        po.coarse.seed = ompl::omplSeed(seed);
+        po.ompl = options.ompl;
+        po.ompl.timeBudget = options.budget;
+        po.ompl.seed = ompl::omplSeed(seed);
+        const PlanOutcome<D> outcome = plan<D>(plannerFromName(name), field, q.start, q.goal, po);
+        if (outcome.coarse) {
+          run.coarseSeconds = outcome.coarse->planSeconds;
+          run.coarseFailed = !outcome.coarseUsed;
         }
+        recordPath<D>(run, outcome.result, field, q, options.metrics);
+        run.seconds = outcome.result.planSeconds;
         pr.runs[name].push_back(std::move(run));
         done += 1;
         if (progress) {
@@ -321,9 +272,7 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
                                     static_cast<double>(comparison.pairs.size());
   if (!times.empty()) {
     v.sfgmpMeanCoarseSeconds = coarse / static_cast<double>(times.size());
-    std::sort(times.begin(), times.end());
-    const std::size_t n = times.size();
-    v.sfgmpMedianSeconds = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+    v.sfgmpMedianSeconds = median(times);
   }
   return v;
 }

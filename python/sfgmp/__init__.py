@@ -93,18 +93,10 @@ def plan(field, start, goal, options=None, *, planner=None, initial=None, callba
     PlannerResultND (SfgmpResultND / RkhsResultND)
         ``.status``, ``.path`` (N, D), ``.metrics``, ``.trace``, ...
     """
-    d = field.dimension
-    suffix = f"{d}D"
+    suffix = f"{field.dimension}D"
     if planner is None:
-        if options is None or type(options).__name__.startswith("SfgmpOptions"):
-            planner = "sfgmp"
-        elif type(options).__name__.startswith("RkhsOptions"):
-            planner = "rkhs"
-        elif type(options).__name__.startswith("OmplOptions"):
-            raise ValueError("OMPL options need planner='rrtstar', 'prmstar' or 'rrtconnect'")
-        else:
-            raise ValueError(f"options of type {type(options).__name__} select no planner")
-    planner = str(planner).lower()
+        planner = "sfgmp" if options is None else _core.planner_for_options(options)
+    planner = _core.planner_name(str(planner).lower())  # ValueError unless a known, built planner
     if planner == "sfgmp":
         return getattr(_core, "SfgmpPlanner" + suffix)(field, options).solve(
             start, goal, initial=initial, callback=callback)
@@ -113,13 +105,8 @@ def plan(field, start, goal, options=None, *, planner=None, initial=None, callba
     if planner == "rkhs":
         return getattr(_core, "RkhsPlanner" + suffix)(field, options).solve(
             start, goal, callback=callback)
-    if planner in ("rrtstar", "prmstar", "rrtconnect"):
-        if not HAVE_OMPL:
-            raise ValueError(f"planner {planner!r} needs the OMPL plugin, which was not built")
-        if callback is not None:
-            raise ValueError(f"planner {planner!r} takes no callback")
-        ompl_planner = getattr(_core, "OmplPlanner" + suffix)(
-            field, _core.PlannerKind(planner), options)
-        return ompl_planner.solve(start, goal)
-    raise ValueError(
-        f"unknown planner {planner!r} (expected sfgmp, rkhs, rrtstar, prmstar or rrtconnect)")
+    if callback is not None:
+        raise ValueError(f"planner {planner!r} takes no callback")
+    ompl_planner = getattr(_core, "OmplPlanner" + suffix)(
+        field, _core.PlannerKind(planner), options)
+    return ompl_planner.solve(start, goal)

@@ -6,6 +6,7 @@
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
 
+#include "sfgmp/experiments/planners.hpp"
 #include "sfgmp/io/csv.hpp"
 #ifdef SFGMP_HAVE_OMPL
 #include "sfgmp/experiments/comparison.hpp"
@@ -85,6 +86,41 @@ void bindPairs(py::module_& m) {
       },
       py::arg("pairs"), py::arg("path"),
       "Writes pairs (K, 4) or (K, 6) as the CSV read_pairs reads, atomically.");
+}
+
+// Planner names (experiments/planners.hpp): the one table sfgmp.plan selects from.
+void bindPlanners(py::module_& m) {
+  m.def("planner_names", &experiments::availablePlanners,
+        "The planners sfgmp.plan and run_comparison accept, as built: 'sfgmp', 'rkhs' and, with "
+        "the OMPL plugin, 'rrtstar', 'prmstar', 'rrtconnect'.");
+  m.def(
+      "planner_name",
+      [](const std::string& name) {
+        return experiments::toString(experiments::plannerFromName(name));
+      },
+      py::arg("name"),
+      "The planner `name` if it is one of planner_names(); ValueError naming it otherwise.");
+  // The planner an options object belongs to (sfgmp.plan without planner=...).
+  const auto named = [&m](auto tag, const char* name) {
+    using O = typename decltype(tag)::type;
+    m.def("planner_for_options", [name](const O&) { return std::string(name); },
+          py::arg("options"));
+  };
+  named(std::common_type<SfgmpOptions<2>>{}, "sfgmp");
+  named(std::common_type<SfgmpOptions<3>>{}, "sfgmp");
+  named(std::common_type<RkhsOptions<2>>{}, "rkhs");
+  named(std::common_type<RkhsOptions<3>>{}, "rkhs");
+  m.def(
+      "planner_for_options",
+      [](py::handle options) -> std::string {
+        throw py::value_error("options of type " +
+                              py::cast<std::string>(py::type::of(options).attr("__name__")) +
+                              " select no planner (OMPL options need planner='rrtstar', "
+                              "'prmstar' or 'rrtconnect')");
+      },
+      py::arg("options"),
+      "The planner an options object configures: 'sfgmp' for SfgmpOptionsND, 'rkhs' for "
+      "RkhsOptionsND; ValueError for any other.");
 }
 
 #ifdef SFGMP_HAVE_OMPL
@@ -271,6 +307,7 @@ void bindComparisonAll(py::module_& m) {
 
 void bindComparison(py::module_& m) {
   bindPairs(m);
+  bindPlanners(m);
 #ifdef SFGMP_HAVE_OMPL
   bindComparisonAll(m);
 #endif

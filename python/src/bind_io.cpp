@@ -9,6 +9,7 @@
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/io/dataset_file.hpp"
 #include "sfgmp/io/map_file.hpp"
+#include "sfgmp/io/paths.hpp"
 
 namespace sfgmp::python {
 
@@ -101,6 +102,16 @@ void bindIo(py::module_& m) {
       (std::string("Reads a map file written by HilbertMapND.save: a HilbertMap2D or HilbertMap3D, "
                    "as the file says.\n") + kFileErrors).c_str());
 
+  m.def(
+      "data_dir",
+      [](const std::optional<PathLike>& explicitDir) {
+        return io::dataDir(explicitDir ? toPath(*explicitDir, "explicit_dir") : std::string());
+      },
+      py::arg("explicit_dir") = py::none(),
+      R"doc(The dataset directory, found as every sfgmp tool finds it: `explicit_dir` when given,
+else $SFGMP_DATA when set, else ../shared/datasets beside the source tree sfgmp was built from
+(when it exists), else ../shared/datasets relative to the working directory (a str; the folder
+need not exist).)doc");
   m.def(
       "dataset_dimension",
       [](PathLike path) {

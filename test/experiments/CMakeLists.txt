@@ -1,6 +1,8 @@
 # The studies of sfgmp::experiments: the §IV-A simulation study; with the OMPL plugin, the
 # Table I comparison (and `sfgmp compare` end to end).
-sfgmp_add_gtest(test_experiments_simulation SOURCES test_simulation.cpp LIBS sfgmp_experiments)
+sfgmp_add_gtest(test_experiments SOURCES test_planners.cpp test_simulation.cpp
+  LIBS sfgmp_experiments)
+target_include_directories(test_experiments PRIVATE ${PROJECT_SOURCE_DIR}/test/ompl)
 
 if(NOT TARGET sfgmp_ompl)
   return()

@@ -3,6 +3,8 @@
 /// \brief Helpers shared by the io and octomap test suites: temporary folders, the dataset
 /// folder, byte-level file manipulation.
 
+#include "sfgmp/io/paths.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -40,15 +42,11 @@ class TempDir {
   fs::path path_;
 };
 
-/// \brief The shared dataset folder: $SFGMP_DATA, else SFGMP_SOURCE_DIR/../shared/datasets;
-/// empty when neither exists.
+/// \brief The shared dataset folder as every tool finds it (io::dataDir); empty when it does not
+/// exist.
 inline std::string datasetDir() {
-  if (const char* env = std::getenv("SFGMP_DATA");
-      env != nullptr && *env != '\0' && fs::is_directory(env))
-    return env;
-  const fs::path beside = fs::path(SFGMP_SOURCE_DIR) / ".." / "shared" / "datasets";
-  if (fs::is_directory(beside)) return beside.lexically_normal().string();
-  return {};
+  const std::string dir = io::dataDir();
+  return fs::is_directory(dir) ? dir : std::string();
 }
 
 /// \brief A file of the dataset folder, or empty when it is absent.

@@ -1,6 +1,6 @@
 # sfgmp::octomap: tree and scan-graph import, checked against liboctomap's own readers.
 if(TARGET sfgmp_octomap)
   sfgmp_add_gtest(test_octomap_import SOURCES test_octomap_import.cpp
-    LIBS sfgmp_octomap sfgmp_core octomap octomath)
+    LIBS sfgmp_octomap sfgmp_io sfgmp_core octomap octomath)
   target_include_directories(test_octomap_import SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 endif()

@@ -5,7 +5,6 @@ Run with warnings as errors, against the build tree or an installed package:
     PYTHONPATH=build/python python -m pytest -W error test/python
 """
 
-import os
 import pathlib
 
 import numpy as np
@@ -17,8 +16,8 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 
 
 def data_dir():
-    """The shared datasets folder: $SFGMP_DATA, else ../shared/datasets beside the repository."""
-    return pathlib.Path(os.environ.get("SFGMP_DATA", REPO.parent / "shared" / "datasets"))
+    """The shared datasets folder, found as every sfgmp tool finds it (sfgmp.data_dir)."""
+    return pathlib.Path(sfgmp.data_dir())
 
 
 def ring_world(n_wall=400, n_free=1600, seed=0):

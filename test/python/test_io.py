@@ -199,3 +199,15 @@ def test_render_occupancy_and_png(ring_map, tmp_path):
     sfgmp.write_png(image, tmp_path / "raw.png")
     with pytest.raises(ValueError, match="uint8"):
         sfgmp.write_png(image.astype(float), tmp_path / "bad.png")
+
+
+def test_data_dir_follows_the_one_rule(monkeypatch, tmp_path):
+    assert sfgmp.data_dir(tmp_path / "given") == str(tmp_path / "given")
+    monkeypatch.setenv("SFGMP_DATA", str(tmp_path / "env"))
+    assert sfgmp.data_dir() == str(tmp_path / "env")
+    assert sfgmp.data_dir(tmp_path / "given") == str(tmp_path / "given")
+    monkeypatch.setenv("SFGMP_DATA", "")  # empty: as if unset
+    default = sfgmp.data_dir()
+    assert default.endswith(os.path.join("shared", "datasets"))
+    monkeypatch.delenv("SFGMP_DATA")
+    assert sfgmp.data_dir() == default

@@ -153,6 +153,26 @@ def test_random_world_and_training_data():
     assert g.shape == (1, 2)
 
 
+def test_plan_selects_the_planner_by_name(two_disc_map, two_disc_world):
+    names = sfgmp.planner_names()
+    assert names[:2] == ["sfgmp", "rkhs"]
+    assert ("rrtstar" in names) == sfgmp.HAVE_OMPL
+    s, g = two_disc_world.start, two_disc_world.goal
+    rkhs = sfgmp.plan(two_disc_map, s, g, sfgmp.RkhsOptions2D(max_iterations=20))
+    assert isinstance(rkhs, sfgmp.RkhsResult2D)  # chosen by the options' type
+    sf = sfgmp.plan(two_disc_map, s, g, planner="SFGMP")  # names are case-insensitive
+    assert isinstance(sf, sfgmp.SfgmpResult2D)
+    with pytest.raises(ValueError, match=r"unknown planner 'astar' \(expected sfgmp, rkhs"):
+        sfgmp.plan(two_disc_map, s, g, planner="astar")
+    with pytest.raises(ValueError, match="select no planner"):
+        sfgmp.plan(two_disc_map, s, g, sfgmp.PathMetricsOptions())
+    with pytest.raises(ValueError, match="takes none"):
+        sfgmp.plan(two_disc_map, s, g, planner="rkhs", initial=[s, g])
+    if not sfgmp.HAVE_OMPL:
+        with pytest.raises(ValueError, match="needs the OMPL plugin"):
+            sfgmp.plan(two_disc_map, s, g, planner="rrtstar")
+
+
 @pytest.mark.skipif(not sfgmp.HAVE_OMPL, reason="built without the OMPL plugin")
 def test_ompl_baselines(two_disc_map, two_disc_world):
     options = sfgmp.OmplOptions2D(time_budget=2.0, seed=5)

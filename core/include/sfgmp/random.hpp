@@ -3,6 +3,7 @@
 /// \brief A seeded, portable random source: the same seed gives the same numbers on every
 /// platform and standard library (std::*_distribution are not portable, so none is used).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -22,10 +23,21 @@ class Rng {
  public:
   /// \brief Generator seeded with mixSeed(seed).
   explicit Rng(std::uint64_t seed = 0) : engine_(mixSeed(seed)) {}
+  /// \brief Generator whose engine is seeded with `seed` itself (no mixSeed). SfgmpPlanner's
+  /// sampler, the random worlds and the OctoMap import draw from such a stream: their seeds
+  /// were defined that way, and every published figure depends on it.
+  static Rng unmixed(std::uint64_t seed) {
+    Rng r;
+    r.engine_.seed(seed);
+    return r;
+  }
   /// \brief Uniform in [0, 1) with 53 random bits.
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   /// \brief Uniform in [a, b).
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
+  /// \brief floor(uniform() * n) for n > 0: one draw, a bias below n 2^-53 (cheaper than below()
+  /// where that is negligible, e.g. picking one of a few robot body points).
+  int index(int n) { return std::min(static_cast<int>(uniform() * n), n - 1); }
   /// \brief Uniform integer in [0, n) (n > 0), unbiased by rejection.
   std::uint64_t below(std::uint64_t n) {
     const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;

@@ -4,6 +4,7 @@
 #include "sfgmp/mrpt/grid_baseline.hpp"
 
 #include "sfgmp/mrpt/scan_conversion.hpp"
+#include "sfgmp/statistics.hpp"
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
@@ -117,11 +118,10 @@ double OccupancyGridBaseline::lookupsPerSecond(const Eigen::Ref<const PointSet<2
     }
     times.push_back(seconds(t0, Clock::now()));
   }
-  std::sort(times.begin(), times.end());
-  const double median = times[times.size() / 2];
+  const double typical = median(times);
   volatile double sink = 0;
   for (double s : sums) sink = sink + s;
-  return median > 0 ? static_cast<double>(n) / median : 0.0;
+  return typical > 0 ? static_cast<double>(n) / typical : 0.0;
 }
 
 }  // namespace sfgmp::mrpt

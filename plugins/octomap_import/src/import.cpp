@@ -5,6 +5,7 @@
 
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/binary.hpp"
+#include "sfgmp/random.hpp"
 
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
@@ -18,7 +19,6 @@
 #include <iterator>
 #include <limits>
 #include <memory>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -32,9 +32,6 @@ constexpr int kTreeDepth = 16;  // OctoMap's fixed maximum depth
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error(path + ": " + what);
 }
-
-// A uniform double in [0, 1) from 53 random bits (portable, unlike std distributions).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // --- tree file validation -----------------------------------------------------------------
 
@@ -313,7 +310,7 @@ LabelledPoints<3> treeToPoints(const Tree& tree, const OctomapImportOptions& o,
   out.points.resize(n, 3);
   out.labels.resize(n);
   out.scan.setConstant(n, -1);
-  std::mt19937_64 rng(o.seed);
+  Rng rng = Rng::unmixed(o.seed);
   std::array<std::uint64_t, 2> seen{0, 0}, chosen{0, 0};
   Eigen::Index row = 0;
   forEachLeafBlock(
@@ -326,7 +323,7 @@ LabelledPoints<3> treeToPoints(const Tree& tree, const OctomapImportOptions& o,
               const std::uint64_t need = keep[c] - chosen[c];
               ++seen[c];
               if (need == 0) continue;
-              const bool take = need == left || uniform01(rng) * static_cast<double>(left) <
+              const bool take = need == left || rng.uniform() * static_cast<double>(left) <
                                                     static_cast<double>(need);
               if (!take) continue;
               ++chosen[c];
@@ -447,7 +444,7 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
 
   std::vector<double> coords;
   std::vector<int> labels, scans;
-  std::mt19937_64 rng(options.seed);
+  Rng rng = Rng::unmixed(options.seed);
   auto emit = [&](const Vec<3>& p, int label, int scan) {
     if (options.crop && !options.crop->contains(p)) return;
     coords.insert(coords.end(), {p[0], p[1], p[2]});
@@ -488,7 +485,7 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
       const auto nFree = std::max<std::int64_t>(
           1, static_cast<std::int64_t>(std::floor(d * options.freePerMetre)));
       for (std::int64_t k = 0; k < nFree; ++k)
-        emit(origin + ray * (uniform01(rng) * reach / d), 0, static_cast<int>(s));
+        emit(origin + ray * (rng.uniform() * reach / d), 0, static_cast<int>(s));
     }
   }
   const std::uint32_t edges = r.u32("edge count");

@@ -18,6 +18,7 @@
 /// (OMPL gets it reduced to [1, 2^31 - 1]); the same options give the same SFGMP / RKHS paths.
 /// OMPL runs end on their time budget, so they are reproducible only in distribution.
 
+#include "sfgmp/experiments/planners.hpp"
 #include "sfgmp/ompl/baselines.hpp"
 #include "sfgmp/planner_status.hpp"
 #include "sfgmp/rkhs_planner.hpp"
@@ -32,17 +33,10 @@
 
 namespace sfgmp::experiments {
 
-/// \brief The planner names a comparison knows: "sfgmp", "rrtstar", "prmstar", "rkhs",
-/// "rrtconnect".
-const std::vector<std::string>& knownPlanners();
-
-/// \brief How SFGMP's prior mean is chosen in a comparison.
-enum class SfgmpInit { Coarse, Straight };
-
 /// \brief Everything that configures a comparison.
 template <int D>
 struct ComparisonOptions {
-  /// Planners, in report order (names from knownPlanners(), no duplicates).
+  /// Planners, in report order (names from plannerNames(), no duplicates).
   std::vector<std::string> planners = {"sfgmp", "rrtstar", "prmstar"};
   int repetitions = 10;      ///< runs per planner and pair
   double budget = 1.0;       ///< time budget of RRT*, PRM* and RRT-Connect (s)

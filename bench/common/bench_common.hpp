@@ -1,0 +1,40 @@
+#pragma once
+/// \file bench_common.hpp
+/// \brief What the benchmark programs share: the command line (CLI11: every benchmark answers
+/// --help without running), the dataset folder (io::dataDir), JSON output, and the grid
+/// shortest paths their start-goal pair pickers use.
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sfgmp::bench {
+
+/// \brief Adds `--data-dir DIR` to `app`; after parsing, `dir` holds the folder every tool uses
+/// (the option, else $SFGMP_DATA, else ../shared/datasets; io::dataDir).
+void addDataDir(CLI::App& app, std::string& dir);
+
+/// \brief A benchmark's main: parses argv (--help prints the options and returns 0 without
+/// running; a bad option prints CLI11's message and returns 2), then runs `body`; an exception
+/// from it is printed as "NAME: error: WHAT" on stderr and returns 1.
+int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
+
+/// \brief Writes `j` (indented) to `path` atomically; nothing when `path` is empty.
+void writeJson(const std::string& path, const nlohmann::json& j);
+
+/// \brief A grid of cells for shortest paths: row-major, nx x ny cells of `cell` metres.
+struct Grid {
+  int nx = 0, ny = 0;       ///< cells per row, rows
+  double cell = 0.1;        ///< cell edge (m)
+  std::vector<char> free;   ///< nx * ny flags, cell (i, j) at j * nx + i
+};
+
+/// \brief Dijkstra over the 8-connected free cells of `grid` from cell `source`: the path
+/// length (m) to every cell, infinity where unreachable. With `cornerCutting` false a diagonal
+/// step needs both cells beside it free.
+std::vector<double> gridDistances(const Grid& grid, int source, bool cornerCutting);
+
+}  // namespace sfgmp::bench
