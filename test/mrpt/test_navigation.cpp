@@ -230,8 +230,15 @@ TEST(SfgmpNavigation, ReplansWhenTheMapChanges) {
 }
 
 TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {
-  // Every key of MRPT's own file (mrpt-common) holds the same value in ours; ours only adds the
-  // [CSfgmpPathPlanner] section.
+  // Every key of MRPT's own file (mrpt-common) holds the same value in ours, with PTG0 and PTG1
+  // swapped (see the note in navigation.ini); ours only adds the [CSfgmpPathPlanner] section.
+  const auto ourKey = [](std::string k) {
+    if (k.rfind("PTG0_", 0) == 0)
+      k[3] = '1';
+    else if (k.rfind("PTG1_", 0) == 0)
+      k[3] = '0';
+    return k;
+  };
   const std::string mrptFile = mrpt::system::find_mrpt_shared_dir() +
                                "config_files/navigation-ptgs/reactive2d_config.ini";
   if (!std::filesystem::exists(mrptFile)) GTEST_SKIP() << "mrpt-common not installed";
@@ -245,7 +252,8 @@ TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {
   for (const auto& s : sections) {
     theirs.getAllKeys(s, keys);
     for (const auto& k : keys) {
-      EXPECT_EQ(ours.read_string(s, k, "<missing>"), theirs.read_string(s, k, "")) << s << "/" << k;
+      EXPECT_EQ(ours.read_string(s, ourKey(k), "<missing>"), theirs.read_string(s, k, ""))
+          << s << "/" << k;
       ++compared;
     }
   }
