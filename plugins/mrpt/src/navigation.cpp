@@ -189,12 +189,10 @@ struct SfgmpNavigation::Impl {
   Impl(const SfgmpNavigation& owner, const ::mrpt::config::CConfigFileBase& config,
        double laserHeight, const std::string& scratchDir)
       : robot(sim, owner, laserHeight), nav(robot, false, false) {
-    // MRPT caches the PTGs' collision grids (ReacNavGrid_*.dat.gz) in its log directory: a
-    // scratch directory of ours, never the working directory.
-    nav.setLogFileDirectory(scratchDir);
     nav.setMinLoggingLevel(::mrpt::system::LVL_ERROR);
     nav.enableTimeLog(false);
     nav.loadConfigFile(config);
+    nav.setLogFileDirectory(scratchDir);  // no navlog unless run() asks for one
     nav.initialize();
   }
   ~Impl() {
@@ -225,6 +223,11 @@ SfgmpNavigation::SfgmpNavigation(const OccupancyField<2>& map,
   if (::mkdtemp(scratch) == nullptr)
     throw std::runtime_error("navigation: cannot create a scratch directory under /tmp");
   scratchDir_ = scratch;
+  // MRPT caches the PTGs' collision grids (ReacNavGrid_*.dat.gz): MRPT 2.5.8 in the working
+  // directory, later versions in [CAbstractPTGBasedReactive] ptg_cache_files_directory ("." by
+  // default), which is pointed at the scratch directory unless the configuration names one.
+  if (!config.keyExists("CAbstractPTGBasedReactive", "ptg_cache_files_directory"))
+    config_->write("CAbstractPTGBasedReactive", "ptg_cache_files_directory", scratchDir_);
   try {
     const Impl probe(*this, *config_, options_.laserHeight, scratchDir_);
     if (probe.nav.getPTG_count() == 0)

@@ -78,7 +78,9 @@ struct NavigationResult {
 /// so runs are independent and, with MRPT's clock switched to simulated time for the run
 /// (mrpt::Clock::Simulated, process-wide, restored afterwards), repeatable: same inputs, same
 /// trajectory. The simulator is kinematic: a robot that collides drives on, and the run counts
-/// the collision.
+/// the collision. MRPT 2.5.8 caches the PTGs' collision grids as ReacNavGrid_*.dat.gz in the
+/// working directory, as its own applications do (later MRPT versions: in a scratch directory
+/// of this object, removed with it).
 class SfgmpNavigation {
  public:
   /// \brief Navigation on `map` (kept by reference: it must outlive this, or be replaced with
