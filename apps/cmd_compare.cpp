@@ -74,20 +74,24 @@ void compare(const CompareOptions& o, const OccupancyField<D>& field) {
     const std::filesystem::path dir(o.out);
     io::writeFileAtomic((dir / "comparison.json").string(), json + "\n");
     io::writeFileAtomic((dir / "table.md").string(), table);
-    std::size_t figures = 0;
+    bool figureData = false;
     if constexpr (D == 2) {
       if (o.figures != "none") {
         experiments::FigureOptions fo;
         fo.allPairs = o.figures == "all";
-        if (!o.common.quiet) std::cerr << "compare: drawing figures\n";
-        figures = experiments::writeComparisonFigures(result, field, o.out, fo).size();
+        experiments::writeComparisonFigureData(result, field, o.out, fo);
+        figureData = true;
       }
     } else if (!o.common.quiet && o.figures != "none") {
       std::cerr << "compare: no figures for 3D maps\n";
     }
     if (!o.common.quiet)
-      std::cerr << "compare: wrote " << (dir / "comparison.json").string() << ", "
-                << (dir / "table.md").string() << " and " << figures << " figure(s)\n";
+      std::cerr << "compare: wrote " << (dir / "comparison.json").string() << " and "
+                << (dir / "table.md").string()
+                << (figureData ? " and the figure data (map.png, figures.json); figures: "
+                                 "python3 -m sfgmp.plot compare " + o.out
+                               : std::string())
+                << "\n";
   }
   if (o.common.json)
     std::cout << json << std::endl;
@@ -113,7 +117,8 @@ const Register reg("compare", [](CLI::App& app) {
       "compare",
       "Compare SFGMP with OMPL's RRT* and PRM* (and rkhs, rrtconnect) over start-goal pairs:\n"
       "success rate, max occupancy and length (mean +- std), planning time per planner and pair\n"
-      "(the paper's Table I); with --out, also the JSON, the table and PNG figures (Fig. 6).");
+      "(the paper's Table I); with --out, also the JSON, the table and the data of the Fig. 6\n"
+      "figures (python3 -m sfgmp.plot compare DIR draws them).");
   cmd->add_option("MAP", o->map, "Map file (.hmap)")->required();
   cmd->add_option("--pairs", o->pairs,
                   "CSV of pairs with header start_x,start_y,goal_x,goal_y (3D: +start_z,goal_z)");
@@ -136,9 +141,9 @@ const Register reg("compare", [](CLI::App& app) {
       ->default_val("coarse")
       ->check(CLI::IsMember({"coarse", "straight"}));
   cmd->add_option("--out", o->out,
-                  "Folder for comparison.json, table.md and the PNG figures (none: stdout only)");
+                  "Folder for comparison.json, table.md and the figure data (none: stdout only)");
   cmd->add_option("--figures", o->figures,
-                  "Figures with --out: for the first pair (as in the paper), all pairs, or none")
+                  "Figure data with --out: for the first pair (as in the paper), all pairs, or none")
       ->default_val("first")
       ->check(CLI::IsMember({"all", "first", "none"}));
   cmd->add_flag("--json", o->common.json, "Print the comparison as one JSON object on stdout");

@@ -60,12 +60,6 @@ void writeFigure(const OccupancyField<2>& map, const mrpt::NavigationResult& r,
   w.hi = (w.hi.array() + 2.0).matrix().cwiseMin(map.bounds().hi);
   io::RenderOptions ro;
   ro.pixelSize = std::max(0.02, std::max(w.size()[0], w.size()[1]) / 1200.0);
-  char title[200];
-  std::snprintf(title, sizeof title,
-                "navigate: %s, %d collisions, max occupancy %.3f, %.1f s, %.2f m, %d replans",
-                r.outcome.c_str(), r.collisions, r.maxOccupancy, r.simSeconds, r.pathLength,
-                r.replans);
-  ro.title = title;
   io::MapImage image = io::renderOccupancy(map, w, ro);
   for (const auto& plan : r.plans) io::drawPolyline(image, plan, {0, 255, 255}, 1.5, 0.8);
   io::drawPolyline(image, PointSet<2>(r.trajectory.leftCols<2>()), {255, 40, 40}, 2.5);

@@ -48,8 +48,9 @@ Vec<D> point(const std::string& text, const std::string& what) {
   return p;
 }
 
-void writeFigure(const OccupancyField<2>& map, const PointSet<2>& path, const Vec<2>& start,
-                 const Vec<2>& goal, const std::string& title, const std::string& file) {
+// The map raster around the path with the path and the start (star) and goal (pentagon).
+void writeImage(const OccupancyField<2>& map, const PointSet<2>& path, const Vec<2>& start,
+                const Vec<2>& goal, const std::string& file) {
   // The window around the path, start and goal (2 m margin), clipped to the map.
   Box<2> w;
   w.lo = path.colwise().minCoeff().transpose().cwiseMin(start).cwiseMin(goal).array() - 2.0;
@@ -58,7 +59,6 @@ void writeFigure(const OccupancyField<2>& map, const PointSet<2>& path, const Ve
   w.hi = w.hi.cwiseMin(map.bounds().hi);
   io::RenderOptions ro;
   ro.pixelSize = std::max(0.02, std::max(w.size()[0], w.size()[1]) / 1200.0);
-  ro.title = title;
   io::MapImage image = io::renderOccupancy(map, w, ro);
   io::drawPolyline(image, path, {0, 255, 255}, 2.5);
   io::drawMarker(image, start, io::Marker::Star, {255, 0, 0}, 13);
@@ -137,14 +137,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   }
   if (!o.output.empty()) io::writePolyline<D>(result.path, o.output);
   if (!o.png.empty()) {
-    if constexpr (D == 2)
-    {
-      char title[160];
-      std::snprintf(title, sizeof title, "%s: %s, max occupancy %.3f, length %.2f m",
-                    o.planner.c_str(), toString(result.status).c_str(),
-                    result.metrics.maxOccupancy, result.metrics.length);
-      writeFigure(map, result.path, start, goal, title, o.png);
-    }
+    if constexpr (D == 2) writeImage(map, result.path, start, goal, o.png);
   }
   const PathMetrics& m = result.metrics;
   if (o.common.json) {
@@ -221,7 +214,7 @@ const Register reg("plan", [](CLI::App& app) {
   cmd->add_option("--max-iterations", o->maxIterations, "Iteration cap (default: the planner's)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("-o,--output", o->output, "Write the path as CSV (x,y[,z])");
-  cmd->add_option("--png", o->png, "Write a figure of the map with the path (2D maps)");
+  cmd->add_option("--png", o->png, "Write the map image around the path with the path (2D maps)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
   cmd->callback([o] { run(*o); });

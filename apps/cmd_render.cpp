@@ -1,5 +1,5 @@
 /// \file cmd_render.cpp
-/// \brief `sfgmp render`: the occupancy image of a map, with a colour scale and optionally points.
+/// \brief `sfgmp render`: the occupancy raster of a map, optionally with points over it.
 
 #include "command.hpp"
 
@@ -16,7 +16,7 @@ namespace {
 
 struct RenderCmdOptions {
   CommonOptions common;
-  std::string map, output, points, window, title;
+  std::string map, output, points, window;
   double pixelSize = 0.05;
   double z = 0;
   int maxPoints = 200000;
@@ -70,7 +70,6 @@ void run(const RenderCmdOptions& o) {
                                                    std::to_string(pixels) + " pixels (max 1e8)");
   io::RenderOptions ro;
   ro.pixelSize = o.pixelSize;
-  ro.title = o.title.empty() ? o.map : o.title;
   Progress progress("render", !o.common.quiet);
   progress.update(0.1, "querying the map");
   io::MapImage image = io::renderOccupancy(*field, window, ro);
@@ -104,7 +103,11 @@ void run(const RenderCmdOptions& o) {
   io::writePng(image.image, o.output);
   progress.finish();
   if (o.common.json)
-    printJson({{"output", o.output}, {"width", image.image.width}, {"height", image.image.height}});
+    printJson({{"output", o.output},
+               {"width", image.image.width},
+               {"height", image.image.height},
+               {"pixel_size", o.pixelSize},
+               {"window", {window.lo[0], window.lo[1], window.hi[0], window.hi[1]}}});
   else
     std::cout << "wrote " << o.output << " (" << image.image.width << " x " << image.image.height
               << ")\n";
@@ -113,7 +116,10 @@ void run(const RenderCmdOptions& o) {
 const Register reg("render", [](CLI::App& app) {
   auto o = std::make_shared<RenderCmdOptions>();
   auto* cmd = app.add_subcommand(
-      "render", "Render a map's occupancy as a PNG with a colour scale (3D maps: a slice at --z).");
+      "render",
+      "Render a map's occupancy as a PNG raster, one pixel per cell of the window (viridis; 3D\n"
+      "maps: a slice at --z). A figure with axes, colour bar and title: python3 -m sfgmp.plot\n"
+      "map PNG --window=xmin,ymin,xmax,ymax (the --json output names both).");
   cmd->add_option("MAP", o->map, "Map file (.hmap)")->required();
   cmd->add_option("-o,--output", o->output, "PNG file to write")->required();
   cmd->add_option("--pixel-size", o->pixelSize, "Metres per pixel")
@@ -123,7 +129,6 @@ const Register reg("render", [](CLI::App& app) {
       ->default_val(200000);
   cmd->add_option("--window", o->window, "World window xmin,ymin,xmax,ymax (m); default: the map");
   cmd->add_option("--z", o->z, "3D maps: height of the slice (m)")->default_val(0.0);
-  cmd->add_option("--title", o->title, "Title above the map (default: the map's file name)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
   cmd->callback([o] { run(*o); });

@@ -1,6 +1,6 @@
 /// \file cmd_simulate.cpp
 /// \brief `sfgmp simulate`: the simulation study of the paper's §IV-A (Figs. 1-4), written as
-/// JSON, a markdown table and PNG figures (all made by sfgmp::experiments).
+/// JSON, a markdown table and the map images (sfgmp::experiments; figures: sfgmp.plot).
 
 #include "command.hpp"
 
@@ -44,7 +44,7 @@ void run(const SimulateOptions& c) {
     std::filesystem::create_directories(c.out);
     io::writeFileAtomic(c.out + "/simulation.json", experiments::simulationJson(r));
     io::writeFileAtomic(c.out + "/simulation.md", table);
-    experiments::writeSimulationFigures(r, c.out);
+    experiments::writeSimulationImages(r, c.out);
   }
   if (c.common.json) {
     nlohmann::json s = {{"sfgmp_successes", r.sfgmpSuccesses},
@@ -58,7 +58,9 @@ void run(const SimulateOptions& c) {
     printJson(s);
   } else {
     std::cout << table;
-    if (!c.out.empty()) std::cout << "\nwrote " << c.out << "/simulation.{json,md} and fig*.png\n";
+    if (!c.out.empty())
+      std::cout << "\nwrote " << c.out << "/simulation.{json,md} and the map images; figures: "
+                << "python3 -m sfgmp.plot simulation " << c.out << "\n";
   }
 }
 
@@ -69,12 +71,13 @@ const Register reg("simulate", [](CLI::App& app) {
       "The simulation study of §IV-A: a random world and its Hilbert map; RKHS (Marinho et al.\n"
       "2016) on the precomputed cost field (Fig. 1) and on the Hilbert map with N = 5, 50, 100,\n"
       "200 (Fig. 3); SFGMP on the Hilbert map over --seeds seeds (Fig. 4). With --out: JSON, a\n"
-      "markdown table and PNG figures.");
+      "markdown table and the map images (figures: python3 -m sfgmp.plot simulation DIR).");
   cmd->add_option("--seeds", o->seeds, "SFGMP repetitions")->default_val(10)->check(
       CLI::Range(1, 1000));
   cmd->add_option("--world-seed", o->worldSeed, "Seed of the random world")
       ->default_val(SimulationOptions::defaultWorld().seed);
-  cmd->add_option("--out", o->out, "Directory for simulation.json, simulation.md and figures");
+  cmd->add_option("--out", o->out,
+                  "Directory for simulation.json, simulation.md and the map images");
   cmd->add_flag("--json", o->common.json, "Print one JSON summary object on stdout");
   addCommonOptions(*cmd, o->common);
   cmd->callback([o] { run(*o); });

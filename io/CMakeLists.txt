@@ -8,7 +8,7 @@ set_target_properties(sfgmp_io PROPERTIES EXPORT_NAME io OUTPUT_NAME sfgmp_io)
 target_include_directories(sfgmp_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# stb (PNG writing, bitmap font) is header-only and private to the implementation.
+# stb (PNG writing) is header-only and private to the implementation.
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(sfgmp_io PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(sfgmp_io PUBLIC sfgmp_core PRIVATE $<BUILD_INTERFACE:sfgmp_warnings>)

@@ -25,6 +25,10 @@ done
 bash scripts/setup.sh
 bash scripts/build.sh
 SFGMP="$ROOT/$BUILD_DIR/apps/sfgmp"
+PYTHON="${PYTHON:-python3}"
+# The figures (axes, legends, text) are sfgmp.plot's, drawn from the JSON and rasters the tools
+# write; the package is the one just built.
+plot() { PYTHONPATH="$ROOT/$BUILD_DIR/python${PYTHONPATH:+:$PYTHONPATH}" "$PYTHON" -m sfgmp.plot "$@"; }
 mkdir -p "$RESULTS/intel"
 step() { echo; echo "== $*" >&2; }
 
@@ -39,14 +43,19 @@ step "Intel-Lab: evaluate on the held-out scans"
 "$SFGMP" eval "$RESULTS/intel/intel.hmap" "$RESULTS/intel/test.hds" --json \
   > "$RESULTS/intel/eval.json"
 step "Intel-Lab: render"
-"$SFGMP" render "$RESULTS/intel/intel.hmap" -o "$RESULTS/intel/map.png" \
-  --title "Intel-Lab Hilbert map (sparse features)" --json > "$RESULTS/intel/render.json"
+"$SFGMP" render "$RESULTS/intel/intel.hmap" -o "$RESULTS/intel/map.png" --json \
+  > "$RESULTS/intel/render.json"
+window=$("$PYTHON" -c 'import json, sys; print(",".join(map(str, json.load(open(sys.argv[1]))["window"])))' \
+  "$RESULTS/intel/render.json")
+plot map "$RESULTS/intel/map.png" --window="$window" \
+  --title "Intel-Lab Hilbert map (sparse features)" -o "$RESULTS/intel/map_figure.png"
 
 if "$SFGMP" simulate --help >/dev/null 2>&1; then
   step "Simulation study (§IV-A)"
   seeds=10; [ "$QUICK" -eq 1 ] && seeds=3
   "$SFGMP" simulate --seeds "$seeds" --out "$RESULTS/simulation" --json \
     > "$RESULTS/simulation.json"
+  plot simulation "$RESULTS/simulation"
 fi
 if "$SFGMP" compare --help >/dev/null 2>&1; then
   step "SFGMP vs RRT* vs PRM* on the Intel map (Table I)"
@@ -54,8 +63,9 @@ if "$SFGMP" compare --help >/dev/null 2>&1; then
   "$SFGMP" compare "$RESULTS/intel/intel.hmap" --pairs datasets/intel_pairs.csv \
     --planners sfgmp,rrtstar,prmstar --reps "$reps" --budget 1.0 --out "$RESULTS/compare" --json \
     > "$RESULTS/compare.json"
+  plot compare "$RESULTS/compare"
 fi
 
 step "Summary"
-"${PYTHON:-python3}" scripts/summarize.py "$RESULTS" > "$RESULTS/README.md"
+"$PYTHON" scripts/summarize.py "$RESULTS" > "$RESULTS/README.md"
 cat "$RESULTS/README.md"

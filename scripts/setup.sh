@@ -10,11 +10,11 @@ DEBIAN_PACKAGES=(
   mrpt-common
   liboctomap-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev
   pybind11-dev libcli11-dev nlohmann-json3-dev libstb-dev
   python3 python3-pip python3-venv
 )
-PYTHON_PACKAGES=(numpy scikit-learn pytest pybind11 scikit-build-core)
+PYTHON_PACKAGES=(numpy scikit-learn pytest pybind11 scikit-build-core matplotlib)
 
 missing=()
 for p in "${DEBIAN_PACKAGES[@]}"; do

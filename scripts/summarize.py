@@ -30,7 +30,7 @@ def main(results):
             f"| {fit['features']} | {fit['n_features']} | {fit['train_seconds']:.2f} | "
             f"{ev['auc']:.4f} | {ev['accuracy']:.4f} | {ev['nll']:.4f} |",
             "",
-            "![Intel-Lab map](intel/map.png)",
+            "![Intel-Lab map](intel/map_figure.png)",
             "",
         ]
     sections = (

@@ -11,7 +11,8 @@
 /// --quick: every 4th pair, 3 repetitions. Prints, per pair and overall, side by side: success,
 /// max occupancy mean ± std, length mean ± std, mean time; then the three targets with
 /// PASS/FAIL, the pairs that miss, and one JSON line (the comparison plus the targets).
-/// With --out, also the comparison's JSON, markdown table and figures.
+/// With --out, also the comparison's JSON, markdown table and figure data (sfgmp.plot draws
+/// the figures).
 
 #include "bench_common.hpp"
 
@@ -186,7 +187,7 @@ void benchmark(const Args& args) {
                           j.dump() + "\n");
       io::writeFileAtomic((std::filesystem::path(args.out) / "table.md").string(),
                           experiments::comparisonTable<2>(c));
-      experiments::writeComparisonFigures(c, map, args.out);
+      experiments::writeComparisonFigureData(c, map, args.out);
     }
   }
 }

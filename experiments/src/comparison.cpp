@@ -3,6 +3,7 @@
 
 #include "sfgmp/experiments/comparison.hpp"
 
+#include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/random.hpp"
 #include "sfgmp/statistics.hpp"
@@ -35,14 +36,6 @@ std::string pointJsonText(const double* v, int d) {
 
 std::string displayName(const std::string& planner) {
   return experiments::displayName(plannerFromName(planner));
-}
-
-io::Rgb plannerColour(const std::string& planner) {
-  if (planner == "sfgmp") return {0, 230, 255};       // cyan, as in the paper
-  if (planner == "rrtstar") return {230, 40, 40};     // red
-  if (planner == "prmstar") return {40, 200, 60};     // green
-  if (planner == "rkhs") return {230, 60, 230};       // magenta
-  return {255, 150, 0};                               // orange (RRT-Connect)
 }
 
 template <int D>
@@ -80,11 +73,6 @@ std::string fmt(const char* format, double v) {
 std::string meanStd(double mean, double stdev, const char* format) {
   if (!std::isfinite(mean)) return "—";
   return fmt(format, mean) + " ± " + fmt(format, stdev);
-}
-
-std::string asciiMeanStd(double mean, double stdev, const char* format) {
-  if (!std::isfinite(mean)) return "-";
-  return fmt(format, mean) + " +- " + fmt(format, stdev);
 }
 
 }  // namespace
@@ -346,10 +334,10 @@ std::string comparisonTable(const Comparison<D>& comparison) {
   return os.str();
 }
 
-std::vector<std::string> writeComparisonFigures(const Comparison<2>& comparison,
-                                                const OccupancyField<2>& field,
-                                                const std::string& dir,
-                                                const FigureOptions& options) {
+std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparison,
+                                                   const OccupancyField<2>& field,
+                                                   const std::string& dir,
+                                                   const FigureOptions& options) {
   if (options.overlayRuns < 1)
     throw InvalidArgument("FigureOptions::overlayRuns = " + std::to_string(options.overlayRuns) +
                           " must be >= 1");
@@ -360,105 +348,53 @@ std::vector<std::string> writeComparisonFigures(const Comparison<2>& comparison,
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the folder " + dir + ": " + ec.message());
 
-  std::vector<std::string> written;
-  if (comparison.pairs.empty()) return written;
-  io::RenderOptions ro;
-  ro.pixelSize = options.pixelSize;
-  ro.title = " ";  // reserves the title band; each figure writes its own title into it
-  const io::MapImage base = io::renderOccupancy(field, field.bounds(), ro);
-
-  const std::size_t nPairs = options.allPairs ? comparison.pairs.size() : 1;
+  const auto points = [](const PointSet<2>& path) {
+    nlohmann::json out = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < path.rows(); ++i) out.push_back({path(i, 0), path(i, 1)});
+    return out;
+  };
+  const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
+  const Box<2> bounds = field.bounds();
+  nlohmann::json j = {{"image", "map.png"},
+                      {"bounds", {bounds.lo[0], bounds.lo[1], bounds.hi[0], bounds.hi[1]}},
+                      {"pixel_size", options.pixelSize},
+                      {"planners", comparison.planners},
+                      {"overlay_runs", options.overlayRuns}};
+  j["display_names"] = nlohmann::json::object();
+  for (const auto& name : comparison.planners) j["display_names"][name] = displayName(name);
+  j["pairs"] = nlohmann::json::array();
+  const std::size_t nPairs = options.allPairs ? comparison.pairs.size()
+                                              : std::min<std::size_t>(1, comparison.pairs.size());
   for (std::size_t i = 0; i < nPairs; ++i) {
     const auto& pr = comparison.pairs[i];
-    char index[32];
-    std::snprintf(index, sizeof index, "%02zu", i);
+    nlohmann::json pair = {{"index", i},
+                           {"start", {pr.pair.start[0], pr.pair.start[1]}},
+                           {"goal", {pr.pair.goal[0], pr.pair.goal[1]}}};
     for (const auto& name : comparison.planners) {
-      io::MapImage img = base;
-      const auto& runs = pr.runs.at(name);
-      int drawn = 0;
-      for (const auto& run : runs) {
-        if (drawn >= options.overlayRuns) break;
-        if (run.path.rows() < 2) continue;
-        io::drawPolyline(img, run.path, plannerColour(name), 2.0, 0.85);
-        ++drawn;
+      nlohmann::json paths = nlohmann::json::array(), traces = nlohmann::json::array();
+      for (const auto& run : pr.runs.at(name)) {
+        if (run.path.rows() >= 2 && static_cast<int>(paths.size()) < options.overlayRuns)
+          paths.push_back(points(run.path));
+        traces.push_back(run.maxOccupancyTrace);
       }
-      io::drawMarker(img, pr.pair.start, io::Marker::Star, {255, 255, 255}, 13);
-      io::drawMarker(img, pr.pair.goal, io::Marker::Pentagon, {255, 255, 255}, 13);
-      const PlannerStats& s = pr.stats.at(name);
-      // stb_easy_font is ASCII only: "+-" for the plus-minus sign.
-      const std::string title = "pair " + std::string(index) + ": " + displayName(name) + ", " +
-                                std::to_string(drawn) + " runs, max occupancy " +
-                                asciiMeanStd(s.maxOccupancyMean, s.maxOccupancyStd, "%.2f") +
-                                ", length " + asciiMeanStd(s.lengthMean, s.lengthStd, "%.2f") +
-                                " m";
-      const int scale = static_cast<int>(title.size()) * 12 < img.image.width - 80 ? 2 : 1;
-      io::drawText(img.image, 60, 12, title, {0, 0, 0}, scale);
-      const std::string file =
-          (std::filesystem::path(dir) / ("pair_" + std::string(index) + "_" + name + ".png"))
-              .string();
-      io::writePng(img.image, file);
-      written.push_back(file);
+      const PlannerStats& st = pr.stats.at(name);
+      pair["planners"][name] = {{"paths", paths},
+                                {"max_occupancy_traces", traces},
+                                {"runs", st.runs},
+                                {"max_occupancy_mean", num(st.maxOccupancyMean)},
+                                {"max_occupancy_std", num(st.maxOccupancyStd)},
+                                {"length_mean", num(st.lengthMean)},
+                                {"length_std", num(st.lengthStd)}};
     }
-
-    if (pr.runs.count("sfgmp")) {
-      // Mean over runs of SFGMP's max occupancy per iteration; a run that stopped early holds
-      // its last value.
-      std::size_t longest = 0;
-      for (const auto& run : pr.runs.at("sfgmp"))
-        longest = std::max(longest, run.maxOccupancyTrace.size());
-      io::LinePlot plot;
-      plot.title = "pair " + std::string(index) + ": SFGMP convergence (mean of " +
-                   std::to_string(pr.runs.at("sfgmp").size()) + " runs)";
-      plot.xLabel = "iteration";
-      plot.yLabel = "max occupancy along the path";
-      plot.fixYRange = true;
-      plot.yMin = 0;
-      plot.yMax = 1;
-      if (longest > 0) {
-        io::Series mean;
-        mean.label = "SFGMP";
-        mean.colour = {31, 119, 180};
-        for (std::size_t k = 0; k < longest; ++k) {
-          double sum = 0;
-          int n = 0;
-          for (const auto& run : pr.runs.at("sfgmp")) {
-            if (run.maxOccupancyTrace.empty()) continue;
-            sum += run.maxOccupancyTrace[std::min(k, run.maxOccupancyTrace.size() - 1)];
-            ++n;
-          }
-          mean.x.push_back(static_cast<double>(k));
-          mean.y.push_back(sum / n);
-        }
-        plot.series.push_back(mean);
-      }
-      const double xEnd = std::max<double>(1.0, static_cast<double>(longest) - 1);
-      for (const auto& name : comparison.planners) {
-        if (name == "sfgmp") continue;
-        const double v = pr.stats.at(name).maxOccupancyMean;
-        if (!std::isfinite(v)) continue;
-        io::Series line;
-        line.label = displayName(name) + " (mean)";
-        line.colour = plannerColour(name);
-        line.dashed = true;
-        line.x = {0.0, xEnd};
-        line.y = {v, v};
-        plot.series.push_back(line);
-      }
-      io::Series threshold;
-      threshold.label = "P = 0.5";
-      threshold.colour = {120, 120, 120};
-      threshold.dashed = true;
-      threshold.x = {0.0, xEnd};
-      threshold.y = {0.5, 0.5};
-      plot.series.push_back(threshold);
-      const std::string file =
-          (std::filesystem::path(dir) / ("pair_" + std::string(index) + "_convergence.png"))
-              .string();
-      io::writePng(io::renderPlot(plot), file);
-      written.push_back(file);
-    }
+    j["pairs"].push_back(pair);
   }
-  return written;
+  io::RenderOptions ro;
+  ro.pixelSize = options.pixelSize;
+  const std::filesystem::path folder(dir);
+  const std::string image = (folder / "map.png").string(), data = (folder / "figures.json").string();
+  io::writePng(io::renderOccupancy(field, bounds, ro).image, image);
+  io::writeFileAtomic(data, j.dump() + "\n");
+  return {image, data};
 }
 
 template struct ComparisonOptions<2>;

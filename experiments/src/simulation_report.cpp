@@ -1,6 +1,6 @@
 /// \file simulation_report.cpp
-/// \brief The simulation study's report: JSON, the markdown table and the figures (see
-/// simulation.hpp).
+/// \brief The simulation study's report: JSON (with what the figures draw), the markdown table
+/// and the raster map images (see simulation.hpp; the figures are sfgmp.plot's).
 
 #include "sfgmp/experiments/simulation.hpp"
 
@@ -15,6 +15,15 @@
 
 namespace sfgmp::experiments {
 namespace {
+
+constexpr double kImagePixel = 0.02;  // m per pixel of the map images
+
+// A polyline as [[x, y], ...].
+nlohmann::json pointsJson(const PointSet<2>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < points.rows(); ++i) out.push_back({points(i, 0), points(i, 1)});
+  return out;
+}
 
 nlohmann::json metricsJson(const PathMetrics& m) {
   nlohmann::json j = {{"success", m.success},
@@ -38,6 +47,14 @@ nlohmann::json runJson(const SimulationRun& r) {
                       {"success", r.success()}};
   if (r.planner == "rkhs") j["support"] = r.support;
   if (r.planner == "sfgmp") j["seed"] = r.seed;
+  // What the figures draw: the path and the max occupancy after each iteration.
+  j["path"] = pointsJson(hasPath(r.result.status) ? r.result.path : PointSet<2>(0, 2));
+  nlohmann::json iterations = nlohmann::json::array(), occupancy = nlohmann::json::array();
+  for (const auto& rec : r.result.trace) {
+    iterations.push_back(rec.iteration);
+    occupancy.push_back(rec.maxOccupancy);
+  }
+  j["trace"] = {{"iteration", iterations}, {"max_occupancy", occupancy}};
   return j;
 }
 
@@ -45,46 +62,6 @@ std::string fixed(double v, int digits = 3) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
-}
-
-// Obstacle outlines (dashed white) over a map image.
-void drawWorld(io::MapImage& image, const World<2>& w) {
-  const double pi = 3.14159265358979323846;
-  auto dashed = [&](const PointSet<2>& loop) {
-    for (Eigen::Index i = 0; i + 1 < loop.rows(); i += 2) {
-      PointSet<2> seg(2, 2);
-      seg.row(0) = loop.row(i);
-      seg.row(1) = loop.row(i + 1);
-      io::drawPolyline(image, seg, {255, 255, 255}, 1.0, 0.8);
-    }
-  };
-  for (const auto& d : w.discs) {
-    const int n = 72;
-    PointSet<2> loop(n + 1, 2);
-    for (int i = 0; i <= n; ++i)
-      loop.row(i) =
-          (d.centre + d.radius * Vec<2>(std::cos(2 * pi * i / n), std::sin(2 * pi * i / n)))
-              .transpose();
-    dashed(loop);
-  }
-  for (const auto& b : w.boxes) {
-    const Vec<2> c[4] = {b.centre + Vec<2>(-b.halfSize[0], -b.halfSize[1]),
-                         b.centre + Vec<2>(b.halfSize[0], -b.halfSize[1]),
-                         b.centre + Vec<2>(b.halfSize[0], b.halfSize[1]),
-                         b.centre + Vec<2>(-b.halfSize[0], b.halfSize[1])};
-    const int per = 12;
-    PointSet<2> loop(4 * per + 1, 2);
-    for (int k = 0; k < 4; ++k)
-      for (int i = 0; i < per; ++i)
-        loop.row(k * per + i) = (c[k] + (c[(k + 1) % 4] - c[k]) * (double(i) / per)).transpose();
-    loop.row(4 * per) = c[0].transpose();
-    dashed(loop);
-  }
-}
-
-void markers(io::MapImage& image, const World<2>& w, io::Rgb colour = {255, 0, 0}) {
-  io::drawMarker(image, w.start, io::Marker::Star, colour, 13);
-  io::drawMarker(image, w.goal, io::Marker::Pentagon, colour, 13);
 }
 
 }  // namespace
@@ -95,11 +72,22 @@ std::string simulationJson(const SimulationReport& r) {
   j["world"] = {{"seed", o.world.seed},
                 {"obstacles", r.world.obstacles()},
                 {"start", {r.world.start[0], r.world.start[1]}},
-                {"goal", {r.world.goal[0], r.world.goal[1]}}};
+                {"goal", {r.world.goal[0], r.world.goal[1]}},
+                {"bounds", {r.world.bounds.lo[0], r.world.bounds.lo[1], r.world.bounds.hi[0],
+                            r.world.bounds.hi[1]}}};
+  j["world"]["discs"] = nlohmann::json::array();
+  for (const auto& d : r.world.discs)
+    j["world"]["discs"].push_back({d.centre[0], d.centre[1], d.radius});
+  j["world"]["boxes"] = nlohmann::json::array();
+  for (const auto& b : r.world.boxes)
+    j["world"]["boxes"].push_back({b.centre[0], b.centre[1], b.halfSize[0], b.halfSize[1]});
   j["map"] = {{"training_points", r.data.size()},
               {"fit_seconds", r.fitSeconds},
               {"agreement", r.mapAgreement}};
   j["rkhs_cost_field"] = runJson(r.rkhsCost);
+  j["rkhs_cost_field"]["iterates"] = nlohmann::json::array();
+  for (const auto& p : r.rkhsCostSnapshots)
+    j["rkhs_cost_field"]["iterates"].push_back(pointsJson(p));
   j["rkhs_hilbert_map"] = nlohmann::json::array();
   for (const auto& run : r.rkhsMap) j["rkhs_hilbert_map"].push_back(runJson(run));
   j["sfgmp"] = nlohmann::json::array();
@@ -107,8 +95,16 @@ std::string simulationJson(const SimulationReport& r) {
   j["sfgmp_successes"] = r.sfgmpSuccesses;
   j["sfgmp_seeds"] = static_cast<int>(r.sfgmp.size());
   j["sfgmp_mean_path"] = metricsJson(r.sfgmpMeanPathMetrics);
+  j["sfgmp_mean_path"]["path"] = pointsJson(r.sfgmpMeanPath);
   j["sfgmp_mean_max_occupancy"] = r.sfgmpMeanMaxOccupancy;
   j["rkhs_hilbert_map_successes"] = r.rkhsMapSuccesses;
+  nlohmann::json train = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < r.data.size(); ++i)
+    train.push_back({r.data.points(i, 0), r.data.points(i, 1), r.data.labels[i]});
+  j["training_data"] = train;  // [x, y, label]
+  j["images"] = {{"hilbert_map", "hilbert_map.png"},
+                 {"cost_field", "cost_field.png"},
+                 {"pixel_size", kImagePixel}};
   return j.dump(2) + "\n";
 }
 
@@ -150,121 +146,15 @@ std::string simulationTable(const SimulationReport& r) {
   return s.str();
 }
 
-std::vector<std::string> writeSimulationFigures(const SimulationReport& r,
-                                                const std::string& dir) {
-  const SimulationOptions& o = r.options;
-  std::vector<std::string> written;
-  const auto png = [&](const io::Image& image, const std::string& name) {
-    io::writePng(image, dir + "/" + name);
-    written.push_back(dir + "/" + name);
-  };
+std::vector<std::string> writeSimulationImages(const SimulationReport& r,
+                                               const std::string& dir) {
   io::RenderOptions ro;
-  ro.pixelSize = 0.02;
-  const io::Rgb cyan = {0, 255, 255};
-  {  // Fig. 1: RKHS on the precomputed cost field.
-    const DistanceCostField<2> cost(r.world, o.cost);
-    ro.title = "Fig. 1: RKHS (N=" + std::to_string(r.rkhsCost.support) +
-               ") on the cost field (Eq. 19): iterates (white) and final path (cyan)";
-    io::MapImage img = io::renderOccupancy(cost, r.world.bounds, ro);
-    drawWorld(img, r.world);
-    for (const auto& p : r.rkhsCostSnapshots) io::drawPolyline(img, p, {255, 255, 255}, 1.0, 0.5);
-    if (hasPath(r.rkhsCost.result.status)) io::drawPolyline(img, r.rkhsCost.result.path, cyan, 2.5);
-    markers(img, r.world);
-    png(img.image, "fig1_rkhs_cost_field.png");
-  }
-  {  // Fig. 2: the Hilbert map with its training data.
-    ro.title = "Fig. 2: Hilbert map of the world (training points: occupied red, free blue)";
-    io::MapImage img = io::renderOccupancy(*r.map, r.world.bounds, ro);
-    io::drawPoints(img, r.data.points, &r.data.labels, {255, 0, 0}, 1, 0.5);
-    drawWorld(img, r.world);
-    markers(img, r.world);
-    png(img.image, "fig2_hilbert_map.png");
-  }
-  {  // Fig. 3: RKHS on the Hilbert map, one panel per support size.
-    std::vector<io::MapImage> panels;
-    for (const auto& run : r.rkhsMap) {
-      io::RenderOptions pr = ro;
-      pr.colourBar = false;
-      pr.title = "N=" + std::to_string(run.support) + ": " + (run.success() ? "success" : "fails") +
-                 ", max p " + fixed(run.onMap.maxOccupancy, 2);
-      io::MapImage img = io::renderOccupancy(*r.map, r.world.bounds, pr);
-      drawWorld(img, r.world);
-      if (hasPath(run.result.status)) io::drawPolyline(img, run.result.path, cyan, 2.5);
-      markers(img, r.world, cyan);
-      panels.push_back(std::move(img));
-    }
-    if (!panels.empty()) {
-      int width = 0, height = 0;
-      for (const auto& p : panels) {
-        width += p.image.width;
-        height = std::max(height, p.image.height);
-      }
-      io::Image all(width, height + 36);
-      io::drawText(all, 8, 6, "Fig. 3: RKHS (Marinho et al. 2016) on the Hilbert map", {0, 0, 0},
-                   2);
-      int x0 = 0;
-      for (const auto& p : panels) {
-        for (int y = 0; y < p.image.height; ++y)
-          for (int x = 0; x < p.image.width; ++x) {
-            const auto* px = &p.image.pixels[3 * (static_cast<std::size_t>(y) * p.image.width + x)];
-            all.set(x0 + x, y + 36, {px[0], px[1], px[2]});
-          }
-        x0 += p.image.width;
-      }
-      png(all, "fig3_rkhs_hilbert_map.png");
-    }
-  }
-  {  // Fig. 4a: SFGMP paths over the seeds and their mean.
-    ro.title = "Fig. 4a: SFGMP on the Hilbert map, " + std::to_string(r.sfgmp.size()) +
-               " seeds (thin) and their mean (thick); " + std::to_string(r.sfgmpSuccesses) +
-               " succeed";
-    io::MapImage img = io::renderOccupancy(*r.map, r.world.bounds, ro);
-    drawWorld(img, r.world);
-    for (const auto& run : r.sfgmp)
-      if (hasPath(run.result.status))
-        io::drawPolyline(img, run.result.path, {255, 255, 255}, 1.0, 0.6);
-    if (r.sfgmpMeanPath.rows() >= 2) io::drawPolyline(img, r.sfgmpMeanPath, cyan, 3.0);
-    markers(img, r.world, cyan);
-    png(img.image, "fig4a_sfgmp_paths.png");
-  }
-  {  // Fig. 4b: convergence of the max occupancy along the path.
-    io::LinePlot plot;
-    plot.title = "Fig. 4b: SFGMP convergence (mean over " + std::to_string(r.sfgmp.size()) +
-                 " seeds)";
-    plot.xLabel = "iteration";
-    plot.yLabel = "max occupancy along the path";
-    plot.fixYRange = true;
-    plot.yMin = 0;
-    plot.yMax = 1;
-    for (const auto& run : r.sfgmp) {
-      io::Series s;
-      for (const auto& rec : run.result.trace) {
-        s.x.push_back(rec.iteration);
-        s.y.push_back(rec.maxOccupancy);
-      }
-      s.colour = {190, 190, 190};
-      plot.series.push_back(std::move(s));
-    }
-    io::Series mean;
-    for (std::size_t i = 0; i < r.sfgmpMeanMaxOccupancy.size(); ++i) {
-      mean.x.push_back(static_cast<double>(i));
-      mean.y.push_back(r.sfgmpMeanMaxOccupancy[i]);
-    }
-    mean.colour = {31, 119, 180};
-    mean.label = "mean max occupancy";
-    plot.series.push_back(std::move(mean));
-    if (!r.sfgmpMeanMaxOccupancy.empty()) {
-      io::Series half;
-      half.x = {0.0, static_cast<double>(r.sfgmpMeanMaxOccupancy.size() - 1)};
-      half.y = {0.5, 0.5};
-      half.colour = {214, 39, 40};
-      half.dashed = true;
-      half.label = "P = 0.5";
-      plot.series.push_back(std::move(half));
-    }
-    png(io::renderPlot(plot), "fig4b_convergence.png");
-  }
-  return written;
+  ro.pixelSize = kImagePixel;
+  const DistanceCostField<2> cost(r.world, r.options.cost);
+  const std::string map = dir + "/hilbert_map.png", field = dir + "/cost_field.png";
+  io::writePng(io::renderOccupancy(*r.map, r.world.bounds, ro).image, map);
+  io::writePng(io::renderOccupancy(cost, r.world.bounds, ro).image, field);
+  return {map, field};
 }
 
 }  // namespace sfgmp::experiments

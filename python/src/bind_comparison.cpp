@@ -210,17 +210,18 @@ void bindComparisonDim(py::module_& m) {
            "pair and planner.");
   if constexpr (D == 2) {
     cls.def(
-        "write_figures",
+        "write_figure_data",
         [](const Comp& c, const OccupancyField<2>& field, PathLike dir,
            const std::optional<ex::FigureOptions>& options) {
           const std::string d = toPath(dir, "dir");
           const ex::FigureOptions o = options.value_or(ex::FigureOptions{});
           return withFile(d, FileAccess::Write,
-                          [&] { return ex::writeComparisonFigures(c, field, d, o); });
+                          [&] { return ex::writeComparisonFigureData(c, field, d, o); });
         },
         py::arg("field"), py::arg("dir"), py::arg("options") = py::none(),
-        "Writes pair_<i>_<planner>.png (the map with paths, Fig. 6a-c) and "
-        "pair_<i>_convergence.png (Fig. 6d) into `dir`; returns the files written.");
+        "Writes map.png (the field's occupancy raster) and figures.json (paths, traces, "
+        "statistics) into `dir`, what sfgmp.plot.comparison_figures(dir) draws Fig. 6 from; "
+        "returns the files written.");
   }
 
   m.def(
@@ -289,12 +290,13 @@ void bindComparisonAll(py::module_& m) {
         return "PlannerStats(" + py::cast<std::string>(py::repr(statsDict(s))) + ")";
       });
 
-  OptionsBinder<ex::FigureOptions>(m, "FigureOptions", "Options of Comparison2D.write_figures.")
+  OptionsBinder<ex::FigureOptions>(m, "FigureOptions",
+                                   "Options of Comparison2D.write_figure_data.")
       .field("overlay_runs", &ex::FigureOptions::overlayRuns,
-             "repetitions drawn per planner (Fig. 6a-c show five)")
-      .field("pixel_size", &ex::FigureOptions::pixelSize, "m per pixel of the map images")
+             "paths kept per planner and pair (Fig. 6a-c show five)")
+      .field("pixel_size", &ex::FigureOptions::pixelSize, "m per pixel of the map image")
       .field("all_pairs", &ex::FigureOptions::allPairs,
-             "figures for every pair; False: only the first pair")
+             "data for every pair; False: only the first pair")
       .finish();
 
   bindComparisonDim<2>(m);

@@ -1,6 +1,6 @@
 /// \file bind_render.cpp
-/// \brief Bindings of sfgmp/io/render.hpp: occupancy images with overlays, as numpy arrays or
-/// PNG files (the pictures `sfgmp render` draws).
+/// \brief Bindings of sfgmp/io/render.hpp: occupancy rasters with overlays, as numpy arrays or
+/// PNG files (the pictures `sfgmp render` draws; sfgmp.plot adds axes and text with matplotlib).
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
@@ -45,16 +45,15 @@ io::Marker markerFromString(const std::string& s) {
 
 void bindRender(py::module_& m) {
   OptionsBinder<io::RenderOptions>(m, "RenderOptions", "Options of render_occupancy.")
-      .field("pixel_size", &io::RenderOptions::pixelSize, "metres per pixel")
-      .field("colour_bar", &io::RenderOptions::colourBar,
-             "draw the colour scale with ticks 0, 0.25, 0.5, 0.75, 1 on the right")
-      .field("title", &io::RenderOptions::title, "printed above the map when not empty")
+      .field("pixel_size", &io::RenderOptions::pixelSize,
+             "metres per pixel (the window is rounded up to whole pixels)")
       .finish();
 
   py::class_<io::MapImage>(m, "MapImage",
-                           "A rendered 2D occupancy map (viridis: free dark, unknown teal, "
-                           "occupied yellow) with the world-to-pixel mapping, for overlays. "
-                           "Colours are (r, g, b) tuples of 0..255.")
+                           "A rendered 2D occupancy raster (viridis: free dark, unknown teal, "
+                           "occupied yellow; one pixel per cell of the window) with the "
+                           "world-to-pixel mapping, for overlays. Colours are (r, g, b) tuples "
+                           "of 0..255.")
       .def_property_readonly("image", [](const io::MapImage& mi) { return imageToNumpy(mi.image); },
                              "The pixels, shape (H, W, 3) uint8 (a copy), row 0 at the top.")
       .def(
@@ -103,13 +102,6 @@ void bindRender(py::module_& m) {
           py::arg("size") = 9,
           "Draws a marker ('star', 'pentagon', 'circle' or 'cross') of `size` pixels at world "
           "point p.")
-      .def(
-          "draw_text",
-          [](io::MapImage& mi, int x, int y, const std::string& text, io::Rgb colour, int scale) {
-            io::drawText(mi.image, x, y, text, colour, scale);
-          },
-          py::arg("x"), py::arg("y"), py::arg("text"), py::arg("colour") = io::Rgb{0, 0, 0},
-          py::arg("scale") = 1, "Draws ASCII text with its top-left corner at pixel (x, y).")
       .def(
           "save_png",
           [](const io::MapImage& mi, PathLike path) {

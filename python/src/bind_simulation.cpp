@@ -98,17 +98,18 @@ void bindSimulation(py::module_& m) {
       .def("to_markdown", &experiments::simulationTable,
            "The markdown table of `sfgmp simulate` (DIR/simulation.md).")
       .def(
-          "write_figures",
+          "write_images",
           [](const R& r, PathLike dir) {
             const std::string d = toPath(dir, "dir");
             return withFile(d, FileAccess::Write, [&] {
               std::filesystem::create_directories(d);
-              return experiments::writeSimulationFigures(r, d);
+              return experiments::writeSimulationImages(r, d);
             });
           },
           py::arg("dir"),
-          "Writes the figures of `sfgmp simulate --out` (fig1 ... fig4b PNG files) into `dir` "
-          "(created if missing); returns the files written.");
+          "Writes the map images of `sfgmp simulate --out` (hilbert_map.png, cost_field.png) into "
+          "`dir` (created if missing); returns the files written. With to_json() saved there as "
+          "simulation.json, sfgmp.plot.simulation_figures(dir) draws Figs. 1-4.");
 
   m.def(
       "run_simulation_study",

@@ -1,4 +1,5 @@
 """`sfgmp convert / fit / eval / render`: outputs, JSON keys, exit codes and error messages."""
+import math
 import struct
 
 import pytest
@@ -56,9 +57,16 @@ def test_convert_fit_eval_render_end_to_end(run, room):
     j = r.json()
     assert set(j) >= {"auc", "accuracy", "nll", "n_points"}
     assert j["auc"] > 0.9
-    r = run("render", d / "room.hmap", "-o", d / "room.png", "--points", d / "test.csv", "-q")
+    r = run("render", d / "room.hmap", "-o", d / "room.png", "--points", d / "test.csv", "-q",
+            "--pixel-size", "0.1", "--json")
     assert r.code == 0, r.err
-    assert (d / "room.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    j = r.json()
+    xmin, ymin, xmax, ymax = j["window"]
+    # The raster is the window, one pixel per 0.1 m cell (rounded up), and nothing else.
+    assert j["width"] == math.ceil((xmax - xmin) / 0.1 - 1e-9)
+    assert j["height"] == math.ceil((ymax - ymin) / 0.1 - 1e-9)
+    import matplotlib.image
+    assert matplotlib.image.imread(d / "room.png").shape[:2] == (j["height"], j["width"])
 
 
 def test_fit_reads_csv_with_minus_one_labels_and_extra_columns(run, tmp_path):

@@ -267,36 +267,59 @@ TEST(SfgmpVersusBaselines, PairByPairCriteriaOnAHandMadeComparison) {
   EXPECT_FALSE(sfgmpVersusBaselines<2>(c).has_value());
 }
 
-TEST_F(ComparisonTest, FiguresAreDecodablePngsWithTheOverlays) {
+TEST_F(ComparisonTest, FigureDataHoldsTheRunsPathsTracesAndTheMapRaster) {
   const fs::path dir = tempDir("figures") / "out";
   FigureOptions fo;
   fo.pixelSize = 0.05;
-  const auto files = writeComparisonFigures(*comparison_, *field_, dir.string(), fo);
-  EXPECT_EQ(files.size(), 2u * (5 + 1));
-  for (const auto& f : files) {
-    int w = 0, h = 0, n = 0;
-    unsigned char* px = stbi_load(f.c_str(), &w, &h, &n, 3);
-    ASSERT_NE(px, nullptr) << f;
-    EXPECT_GT(w, 200);
-    EXPECT_GT(h, 200);
-    stbi_image_free(px);
+  fo.overlayRuns = 1;
+  const auto files = writeComparisonFigureData(*comparison_, *field_, dir.string(), fo);
+  ASSERT_EQ(files.size(), 2u);
+  // The raster covers the field's bounds at the pixel size: 10 m x 10 m at 0.05 m.
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load((dir / "map.png").string().c_str(), &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr);
+  EXPECT_EQ(w, 200);
+  EXPECT_EQ(h, 200);
+  stbi_image_free(px);
+  const nlohmann::json j = nlohmann::json::parse(readText(dir / "figures.json"));
+  EXPECT_EQ(j["image"], "map.png");
+  EXPECT_EQ(j["bounds"].get<std::vector<double>>(), (std::vector<double>{0, 0, 10, 10}));
+  EXPECT_EQ(j["planners"].get<std::vector<std::string>>(), comparison_->planners);
+  EXPECT_EQ(j["display_names"]["rrtstar"], "RRT*");
+  ASSERT_EQ(j["pairs"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& pj = j["pairs"][i];
+    for (const auto& name : comparison_->planners) {
+      const auto& runs = comparison_->pairs[i].runs.at(name);
+      const auto& q = pj["planners"][name];
+      // overlayRuns = 1: the first run with a path, vertex by vertex.
+      ASSERT_EQ(q["paths"].size(), 1u) << name;
+      const PointSet<2>& path = runs[0].path;
+      ASSERT_EQ(q["paths"][0].size(), static_cast<std::size_t>(path.rows())) << name;
+      for (Eigen::Index k = 0; k < path.rows(); ++k) {
+        EXPECT_EQ(q["paths"][0][k][0].get<double>(), path(k, 0));
+        EXPECT_EQ(q["paths"][0][k][1].get<double>(), path(k, 1));
+      }
+      ASSERT_EQ(q["max_occupancy_traces"].size(), runs.size());
+      for (std::size_t r = 0; r < runs.size(); ++r)
+        EXPECT_EQ(q["max_occupancy_traces"][r].get<std::vector<double>>(),
+                  runs[r].maxOccupancyTrace);
+      const PlannerStats& st = comparison_->pairs[i].stats.at(name);
+      EXPECT_EQ(q["runs"].get<int>(), st.runs);
+      if (std::isfinite(st.lengthMean)) {
+        EXPECT_EQ(q["length_mean"].get<double>(), st.lengthMean);
+      }
+    }
   }
-  // The SFGMP overlay draws cyan paths; the RRT* one red ones.
-  const auto count = [](const std::string& file, int r, int g, int b) {
-    int w = 0, h = 0, n = 0;
-    unsigned char* px = stbi_load(file.c_str(), &w, &h, &n, 3);
-    long hits = 0;
-    for (long i = 0; i < static_cast<long>(w) * h; ++i)
-      if (std::abs(px[3 * i] - r) < 30 && std::abs(px[3 * i + 1] - g) < 30 &&
-          std::abs(px[3 * i + 2] - b) < 30)
-        ++hits;
-    stbi_image_free(px);
-    return hits;
-  };
-  EXPECT_GT(count((dir / "pair_00_sfgmp.png").string(), 0, 230, 255), 50);
-  EXPECT_GT(count((dir / "pair_00_rrtstar.png").string(), 230, 40, 40), 50);
-  EXPECT_EQ(count((dir / "pair_00_rrtstar.png").string(), 0, 230, 255), 0);
-  EXPECT_TRUE(fs::exists(dir / "pair_01_convergence.png"));
+  // SFGMP and RKHS record a trace, the OMPL planners none.
+  EXPECT_FALSE(j["pairs"][0]["planners"]["sfgmp"]["max_occupancy_traces"][0].empty());
+  EXPECT_TRUE(j["pairs"][0]["planners"]["rrtstar"]["max_occupancy_traces"][0].empty());
+  fo.allPairs = false;
+  writeComparisonFigureData(*comparison_, *field_, dir.string(), fo);
+  EXPECT_EQ(nlohmann::json::parse(readText(dir / "figures.json"))["pairs"].size(), 1u);
+  fo.overlayRuns = 0;
+  EXPECT_THROW(writeComparisonFigureData(*comparison_, *field_, dir.string(), fo),
+               InvalidArgument);
 }
 
 TEST(Comparison, RejectsBadOptionsAndPairsOutsideTheMap) {
@@ -394,9 +417,9 @@ TEST(CompareCommand, RunsEndToEndAndWritesJsonTableAndFigures) {
   }
   EXPECT_EQ(nlohmann::json::parse(readText(dir / "out" / "comparison.json")), j);
   EXPECT_NE(readText(dir / "out" / "table.md").find("| Maximum occupancy |"), std::string::npos);
-  for (const char* f : {"pair_00_sfgmp.png", "pair_00_rrtstar.png", "pair_00_prmstar.png",
-                        "pair_00_convergence.png", "pair_01_convergence.png"})
-    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  const nlohmann::json figures = nlohmann::json::parse(readText(dir / "out" / "figures.json"));
+  EXPECT_EQ(figures["pairs"].size(), 2u);  // --figures all
+  EXPECT_TRUE(fs::exists(dir / "out" / "map.png"));
 
   // Bad input: a clear error and a non-zero exit, nothing on stdout.
   writeText(dir / "bad.csv", "start_x,start_y,goal_x,goal_y\n2,2,8\n");

@@ -1,6 +1,6 @@
 /// \file test_render.cpp
-/// \brief Rendering: colour map values, overlays, text, line plots, and PNGs that decode back
-/// to the same pixels.
+/// \brief Rendering: the raster is the window exactly with viridis(p) per pixel, overlays land
+/// where the world says, and PNGs decode back to the same pixels.
 
 #include "sfgmp/io/render.hpp"
 #include "test_support.hpp"
@@ -57,7 +57,6 @@ double luminance(Rgb c) { return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]; }
 MapImage rampImage() {
   RenderOptions o;
   o.pixelSize = 0.05;
-  o.title = "Ramp field";
   return renderOccupancy(Ramp(), Ramp().bounds(), o);
 }
 
@@ -90,18 +89,27 @@ TEST(Render, OccupancyUsesViridisAtKnownValues) {
   EXPECT_DOUBLE_EQ(br[1], m.transform.y0 + 100);
 }
 
-TEST(Render, ColourBarAndTitleAreDrawn) {
+TEST(Render, TheImageIsTheWindowOnePixelPerCell) {
   const MapImage m = rampImage();
-  // The colour bar lies right of the map: its top is bright yellow, its bottom dark purple.
-  const int barX = m.transform.x0 + m.transform.width + 18 + 8;
-  EXPECT_LE(distance(pixel(m.image, barX, m.transform.y0 + 1), {253, 231, 37}), 10);
-  int bottom = m.transform.y0 + std::max(m.transform.height, 140) - 2;
-  EXPECT_LE(distance(pixel(m.image, barX, bottom), {68, 1, 84}), 10);
-  // Title pixels above the map.
-  int dark = 0;
-  for (int y = 0; y < m.transform.y0 - 2; ++y)
-    for (int x = 0; x < m.image.width; ++x) dark += luminance(pixel(m.image, x, y)) < 100 ? 1 : 0;
-  EXPECT_GT(dark, 50);
+  // 10 m x 5 m at 0.05 m: 200 x 100 pixels and nothing else (no margins, bars or text).
+  EXPECT_EQ(m.image.width, 200);
+  EXPECT_EQ(m.image.height, 100);
+  EXPECT_EQ(m.transform.x0, 0);
+  EXPECT_EQ(m.transform.y0, 0);
+  // A window that is not a whole number of pixels is rounded up; p is sampled at the centres.
+  RenderOptions o;
+  o.pixelSize = 0.3;
+  const MapImage odd = renderOccupancy(Ramp(), Box<2>{Vec<2>(0, 0), Vec<2>(10, 1)}, o);
+  EXPECT_EQ(odd.image.width, 34);  // ceil(10 / 0.3)
+  EXPECT_EQ(odd.image.height, 4);  // ceil(1 / 0.3)
+  // Columns are sampled at their centres x = (c + 0.5) 10 / 34: p from 0.015 to 0.985, so the
+  // first is near viridis' dark end, the last near its bright end, lightness rising between.
+  EXPECT_LE(distance(pixel(odd.image, 0, 0), {68, 1, 84}), 10);
+  EXPECT_LE(distance(pixel(odd.image, 33, 0), {253, 231, 37}), 10);
+  for (int c = 1; c < odd.image.width; ++c)
+    EXPECT_GT(luminance(pixel(odd.image, c, 0)), luminance(pixel(odd.image, c - 1, 0))) << c;
+  for (int y = 0; y < odd.image.height; ++y)
+    EXPECT_EQ(pixel(odd.image, 0, y), pixel(odd.image, 0, 0));  // p ignores y
 }
 
 TEST(Render, PngDecodesToTheSamePixels) {
@@ -169,100 +177,6 @@ TEST(Render, OverlaysLandWhereTheWorldSays) {
   const Image snapshot = m.image;
   drawPolyline(m, outside, {255, 0, 0}, 5.0);
   EXPECT_EQ(m.image.pixels, snapshot.pixels);
-}
-
-TEST(Render, TextStaysInItsBox) {
-  Image img(200, 40);
-  drawText(img, 10, 10, "Hello 0.25", {0, 0, 0}, 1);
-  int inside = 0, outside = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const bool ink = pixel(img, x, y) != Rgb{255, 255, 255};
-      const bool inBox = x >= 10 && x < 10 + 70 && y >= 10 && y < 10 + 12;
-      (inBox ? inside : outside) += ink ? 1 : 0;
-    }
-  EXPECT_GT(inside, 40);
-  EXPECT_EQ(outside, 0);
-  Image big(200, 60);
-  drawText(big, 0, 0, "A", {0, 0, 0}, 3);
-  int ink = 0;
-  for (std::size_t i = 0; i < big.pixels.size(); i += 3) ink += big.pixels[i] == 0 ? 1 : 0;
-  EXPECT_GT(ink, 9 * 8);  // scaled glyphs are filled blocks
-  EXPECT_THROW(drawText(big, 0, 0, "x", {0, 0, 0}, 0), InvalidArgument);
-}
-
-// Fraction of columns between the first and last pixel of colour `c` (on its busiest row) that
-// have that colour on that row.
-double rowCoverage(const Image& img, Rgb c) {
-  int bestRow = -1, bestCount = 0;
-  for (int y = 0; y < img.height; ++y) {
-    int n = 0;
-    for (int x = 0; x < img.width; ++x) n += distance(pixel(img, x, y), c) < 40 ? 1 : 0;
-    if (n > bestCount) bestCount = n, bestRow = y;
-  }
-  if (bestRow < 0) return 0;
-  int first = img.width, last = -1;
-  for (int x = 0; x < img.width; ++x)
-    if (distance(pixel(img, x, bestRow), c) < 40)
-      first = std::min(first, x), last = std::max(last, x);
-  return static_cast<double>(bestCount) / (last - first + 1);
-}
-
-TEST(Render, LinePlotWithDashedReferenceLinesAndLegend) {
-  LinePlot plot;
-  plot.title = "Max occupancy along the path";
-  plot.xLabel = "iteration";
-  plot.yLabel = "max p";
-  Series curve;
-  for (int i = 0; i < 50; ++i) {
-    curve.x.push_back(i);
-    curve.y.push_back(0.9 * std::exp(-i / 10.0) + 0.3);
-  }
-  curve.label = "SFGMP";
-  curve.colour = {31, 119, 180};
-  Series dashed;
-  dashed.y = {0.45};
-  dashed.dashed = true;
-  dashed.colour = {0, 190, 0};
-  dashed.label = "RRT* (mean)";
-  Series solid;
-  solid.y = {0.35};
-  solid.colour = {200, 0, 200};
-  solid.label = "PRM* (mean)";
-  plot.series = {curve, dashed, solid};
-  plot.fixYRange = true;
-  plot.yMin = 0;
-  plot.yMax = 1.3;
-  const Image img = renderPlot(plot);
-  EXPECT_EQ(img.width, 800);
-  EXPECT_EQ(img.height, 500);
-  const double dashedCover = rowCoverage(img, dashed.colour);
-  const double solidCover = rowCoverage(img, solid.colour);
-  EXPECT_GT(dashedCover, 0.35);
-  EXPECT_LT(dashedCover, 0.85);
-  EXPECT_GT(solidCover, 0.97);
-
-  test::TempDir dir;
-  writePng(img, dir.file("plot.png"));
-  int w = 0, h = 0, n = 0;
-  const std::string bytes = test::readBytes(dir.file("plot.png"));
-  unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                                              static_cast<int>(bytes.size()), &w, &h, &n, 3);
-  ASSERT_NE(data, nullptr);
-  EXPECT_EQ(w, 800);
-  stbi_image_free(data);
-
-  LinePlot bad;
-  Series mismatch;
-  mismatch.x = {1, 2};
-  mismatch.y = {1};
-  bad.series = {mismatch};
-  EXPECT_THROW(renderPlot(bad), InvalidArgument);
-  LinePlot tiny;
-  tiny.width = 10;
-  EXPECT_THROW(renderPlot(tiny), InvalidArgument);
-  LinePlot empty;  // no data at all still gives axes
-  EXPECT_EQ(renderPlot(empty).width, 800);
 }
 
 TEST(Render, BadArgumentsAndPaths) {

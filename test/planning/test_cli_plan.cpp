@@ -109,19 +109,22 @@ TEST_F(PlanCli, BadStartsAreClearErrors) {
   EXPECT_EQ(cli("plan " + (dir_ / "missing.hmap").string() + " --start 1,1 --goal 2,2").code, 1);
 }
 
-TEST(SimulateCli, WritesJsonTableAndFigures) {
+TEST(SimulateCli, WritesJsonTableAndTheMapImages) {
   const fs::path out = fs::path(::testing::TempDir()) / "sfgmp_simulate_cli";
   fs::remove_all(out);
   const CliRun r = cli("simulate --seeds 1 --json -q --out " + out.string());
   ASSERT_EQ(r.code, 0) << lastStderr();
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["sfgmp_seeds"], 1);
-  for (const char* f : {"simulation.json", "simulation.md", "fig1_rkhs_cost_field.png",
-                        "fig2_hilbert_map.png", "fig3_rkhs_hilbert_map.png",
-                        "fig4a_sfgmp_paths.png", "fig4b_convergence.png"})
-    EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"simulation.json", "simulation.md"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto full = nlohmann::json::parse(std::ifstream(out / "simulation.json"));
   EXPECT_EQ(full["rkhs_hilbert_map"].size(), 4u);
+  // The images the figures are drawn on are there, named by the JSON; every run has its path.
+  for (const char* image : {"hilbert_map", "cost_field"})
+    EXPECT_TRUE(fs::exists(out / full["images"][image].get<std::string>())) << image;
+  for (const auto& run : full["sfgmp"]) EXPECT_GE(run["path"].size(), 2u);
+  EXPECT_EQ(full["sfgmp"][0]["trace"]["iteration"].size(),
+            full["sfgmp"][0]["trace"]["max_occupancy"].size());
 }
 
 }  // namespace

@@ -181,21 +181,31 @@ def test_intel_log_if_present():
                                atol=1e-9)
 
 
-def test_render_occupancy_and_png(ring_map, tmp_path):
-    options = sfgmp.RenderOptions(pixel_size=0.1, colour_bar=False)
+def test_render_occupancy_is_viridis_of_p_per_cell_and_png_round_trips(ring_map, tmp_path):
+    import matplotlib
+    import matplotlib.image
+
+    options = sfgmp.RenderOptions(pixel_size=0.1)
     picture = sfgmp.render_occupancy(ring_map, ((0.0, 0.0), (6.0, 6.0)), options)
     image = picture.image
-    assert image.dtype == np.uint8 and image.ndim == 3 and image.shape[2] == 3
-    # Viridis: free space is dark, walls bright (yellow has the largest green+red).
-    free_px = picture.to_pixels(np.array([[1.5, 1.5]]))[0].astype(int)
-    wall_px = picture.to_pixels(np.array([[4.0, 3.0]]))[0].astype(int)  # on the disc's rim
-    brightness = image.astype(int).sum(axis=2)
-    assert brightness[free_px[1], free_px[0]] < brightness[wall_px[1], wall_px[0]]
-    picture.draw_polyline(np.array([[0.5, 0.5], [5.5, 5.5]]), colour=(255, 0, 0))
+    assert image.dtype == np.uint8 and image.shape == (60, 60, 3)  # one pixel per 0.1 m cell
+    # Pixel (row j, column i) is viridis(p) at the cell's centre, row 0 at the top.
+    i, j = np.meshgrid(np.arange(60), np.arange(60))
+    centres = np.c_[0.05 + 0.1 * i.ravel(), 5.95 - 0.1 * j.ravel()]
+    p = ring_map.occupancy(centres)
+    expected = matplotlib.colormaps["viridis"](p)[:, :3] * 255
+    # Our 33-knot table is within 2.5/255 of viridis; matplotlib looks p up in 256 steps.
+    assert np.abs(image.reshape(-1, 3).astype(float) - expected).max() <= 4.5
+    np.testing.assert_allclose(picture.to_pixels(np.array([[0.05, 5.95]])), [[0.5, 0.5]])
+    # A path lands on the pixels the world-to-pixel mapping names.
+    picture.draw_polyline(np.array([[0.5, 0.5], [5.5, 5.5]]), colour=(255, 0, 0), width=3)
+    col, row = picture.to_pixels(np.array([[3.0, 3.0]]))[0].astype(int)
+    np.testing.assert_array_equal(picture.image[row, col], [255, 0, 0])
     picture.draw_marker([0.5, 0.5], "star")
     path = tmp_path / "map.png"
     picture.save_png(path)
-    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    back = (matplotlib.image.imread(path)[:, :, :3] * 255).round().astype(np.uint8)
+    np.testing.assert_array_equal(back, picture.image)  # lossless
     sfgmp.write_png(image, tmp_path / "raw.png")
     with pytest.raises(ValueError, match="uint8"):
         sfgmp.write_png(image.astype(float), tmp_path / "bad.png")

@@ -1,5 +1,7 @@
 """GP paths, SFGMP, RKHS and (when built) the OMPL baselines through the Python API."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -217,12 +219,13 @@ def test_comparison_end_to_end(two_disc_map, two_disc_world, tmp_path):
                                                 "length_std", "time_mean"}
     assert comparison.summary["sfgmp"].success_rate == report["summary"]["sfgmp"]["success_rate"]
     assert "|" in comparison.to_markdown()
-    files = comparison.write_figures(two_disc_map, tmp_path / "fig",
-                                     sfgmp.FigureOptions(pixel_size=0.1, all_pairs=False))
-    for f in files:
-        with open(f, "rb") as png:
-            assert png.read(4) == b"\x89PNG"
-    assert files
+    files = comparison.write_figure_data(two_disc_map, tmp_path / "fig",
+                                         sfgmp.FigureOptions(pixel_size=0.1, all_pairs=False))
+    assert sorted(os.path.basename(f) for f in files) == ["figures.json", "map.png"]
+    data = json.loads((tmp_path / "fig" / "figures.json").read_text())
+    assert [p["index"] for p in data["pairs"]] == [0]  # all_pairs=False: the first pair only
+    runs = comparison.pairs[0].runs["sfgmp"]
+    np.testing.assert_array_equal(data["pairs"][0]["planners"]["sfgmp"]["paths"][0], runs[0].path)
 
 
 def test_simulation_study_smoke(tmp_path):
@@ -258,7 +261,8 @@ def test_simulation_study_smoke(tmp_path):
     assert j["sfgmp"][0]["on_hilbert_map"]["max_occupancy"] == run.on_map.max_occupancy
     table = report.to_markdown()
     assert table.startswith("# Simulation study") and table.count("(Fig. 4) |") == 2
-    files = report.write_figures(tmp_path / "figures")
-    assert sorted(f.rsplit("/", 1)[1] for f in files) == [
-        "fig1_rkhs_cost_field.png", "fig2_hilbert_map.png", "fig3_rkhs_hilbert_map.png",
-        "fig4a_sfgmp_paths.png", "fig4b_convergence.png"]
+    files = report.write_images(tmp_path / "figures")
+    assert sorted(os.path.basename(f) for f in files) == ["cost_field.png", "hilbert_map.png"]
+    assert j["images"]["hilbert_map"] == "hilbert_map.png"
+    np.testing.assert_array_equal(j["sfgmp"][0]["path"], run.result.path)
+    assert j["sfgmp"][0]["trace"]["max_occupancy"] == [r.max_occupancy for r in run.result.trace]

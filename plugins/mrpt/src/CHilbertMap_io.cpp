@@ -111,8 +111,6 @@ void CHilbertMap::saveMetricMapRepresentationToFile(const std::string& prefix) c
   sfgmp::io::RenderOptions ro;
   ro.pixelSize =
       detail::effectivePixel(map_.bounds(), renderOptions.pixelSize, renderOptions.maxPixels);
-  ro.colourBar = true;
-  ro.title = "Hilbert map (" + toString(map_.features().kind()) + " features)";
   const auto picture = sfgmp::io::renderOccupancy(map_, map_.bounds(), ro);
   sfgmp::io::writePng(picture.image, prefix + ".png");
   sfgmp::io::saveMap(map_, prefix + ".hmap");

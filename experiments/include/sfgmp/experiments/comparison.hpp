@@ -158,24 +158,27 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
 template <int D>
 std::string comparisonTable(const Comparison<D>& comparison);
 
-/// \brief Options of writeComparisonFigures.
+/// \brief Options of writeComparisonFigureData.
 struct FigureOptions {
-  int overlayRuns = 5;        ///< repetitions drawn per planner (Fig. 6a-c show five)
-  double pixelSize = 0.05;    ///< m per pixel of the map images
-  bool allPairs = true;       ///< figures for every pair; false: only the first pair (the
-                              ///< paper's Fig. 6 shows one)
+  int overlayRuns = 5;        ///< paths kept per planner and pair (Fig. 6a-c show five)
+  double pixelSize = 0.05;    ///< m per pixel of the map image
+  bool allPairs = true;       ///< data for every pair; false: only the first pair (the paper's
+                              ///< Fig. 6 shows one)
 };
 
-/// \brief Writes, into `dir` (created if missing), for each pair i (2-digit index):
-/// `pair_<i>_<planner>.png` — the occupancy map with `overlayRuns` paths of that planner, the
-/// start (star) and goal (pentagon) (Fig. 6a-c) — and, when SFGMP ran,
-/// `pair_<i>_convergence.png` — SFGMP's max occupancy per iteration averaged over its runs,
-/// with every other planner's mean max occupancy as a dashed line and the P = 0.5 line
-/// (Fig. 6d). Returns the files written. 2D only.
-std::vector<std::string> writeComparisonFigures(const Comparison<2>& comparison,
-                                                const OccupancyField<2>& field,
-                                                const std::string& dir,
-                                                const FigureOptions& options = {});
+/// \brief Writes what the Fig. 6 figures are drawn from into `dir` (created if missing):
+/// `map.png`, the field's occupancy raster over its bounds, and `figures.json` = {"image":
+/// "map.png", "bounds": [xmin, ymin, xmax, ymax], "pixel_size", "planners", "display_names":
+/// {PLANNER: NAME}, "overlay_runs", "pairs": [{"index", "start", "goal", "planners": {PLANNER:
+/// {"paths": [up to overlayRuns polylines [[x, y]...]], "max_occupancy_traces": [per run: max
+/// occupancy after each iteration (SFGMP, RKHS; empty for OMPL)], "runs", "max_occupancy_mean",
+/// "max_occupancy_std", "length_mean", "length_std" (null when no complete path)}}}]}.
+/// sfgmp.plot.comparison_figures(dir) draws pair_<i>_<planner>.png (Fig. 6a-c) and
+/// pair_<i>_convergence.png (Fig. 6d) from them. Returns the files written. 2D only.
+std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparison,
+                                                   const OccupancyField<2>& field,
+                                                   const std::string& dir,
+                                                   const FigureOptions& options = {});
 
 extern template struct ComparisonOptions<2>;
 extern template struct ComparisonOptions<3>;

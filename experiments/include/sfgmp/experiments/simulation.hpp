@@ -80,23 +80,27 @@ struct SimulationReport {
 SimulationReport runSimulationStudy(const SimulationOptions& options = {},
                                     const ProgressCallback& progress = {});
 
-/// \brief The report as JSON text (indented): {"world": {"seed", "obstacles", "start", "goal"},
-/// "map": {"training_points", "fit_seconds", "agreement"}, "rkhs_cost_field": RUN,
-/// "rkhs_hilbert_map": [RUN...], "sfgmp": [RUN...], "sfgmp_successes", "sfgmp_seeds",
-/// "sfgmp_mean_path": METRICS, "sfgmp_mean_max_occupancy": [...],
-/// "rkhs_hilbert_map_successes"}; RUN = {"planner", "field", "status", "iterations",
-/// "plan_seconds", "on_planning_field": METRICS, "on_hilbert_map": METRICS, "success",
-/// "support" (RKHS) or "seed" (SFGMP)}; METRICS = {"success", "max_occupancy", "length",
-/// "start_error", "goal_error", "min_clearance" (null when unknown)}.
+/// \brief The report as JSON text (indented): {"world": {"seed", "obstacles", "start", "goal",
+/// "bounds": [xmin, ymin, xmax, ymax], "discs": [[cx, cy, r]...], "boxes": [[cx, cy, hx, hy]...]},
+/// "map": {"training_points", "fit_seconds", "agreement"}, "rkhs_cost_field": RUN + {"iterates":
+/// [PATH...]}, "rkhs_hilbert_map": [RUN...], "sfgmp": [RUN...], "sfgmp_successes",
+/// "sfgmp_seeds", "sfgmp_mean_path": METRICS + {"path": PATH}, "sfgmp_mean_max_occupancy": [...],
+/// "rkhs_hilbert_map_successes", "training_data": [[x, y, label]...], "images":
+/// {"hilbert_map", "cost_field": file names in the folder, "pixel_size" (m)}}; RUN = {"planner",
+/// "field", "status", "iterations", "plan_seconds", "on_planning_field": METRICS,
+/// "on_hilbert_map": METRICS, "success", "support" (RKHS) or "seed" (SFGMP), "path": PATH,
+/// "trace": {"iteration": [...], "max_occupancy": [...]}}; METRICS = {"success",
+/// "max_occupancy", "length", "start_error", "goal_error", "min_clearance" (null when unknown)};
+/// PATH = [[x, y]...]. sfgmp.plot.simulation_figures draws Figs. 1-4 from it.
 std::string simulationJson(const SimulationReport& report);
 
 /// \brief A markdown report: the world and map, one table row per run, the success counts.
 std::string simulationTable(const SimulationReport& report);
 
-/// \brief Writes the study's figures into `dir` (which must exist): fig1_rkhs_cost_field.png,
-/// fig2_hilbert_map.png, fig3_rkhs_hilbert_map.png, fig4a_sfgmp_paths.png,
-/// fig4b_convergence.png. Returns the files written.
-std::vector<std::string> writeSimulationFigures(const SimulationReport& report,
-                                                const std::string& dir);
+/// \brief Writes the raster images the figures are drawn on into `dir` (which must exist):
+/// hilbert_map.png (the fitted map) and cost_field.png (Eq. (19)) over the world's bounds at
+/// 0.02 m per pixel. Returns the files written.
+std::vector<std::string> writeSimulationImages(const SimulationReport& report,
+                                               const std::string& dir);
 
 }  // namespace sfgmp::experiments

@@ -1,7 +1,9 @@
 #pragma once
 /// \file render.hpp
-/// \brief Pictures: occupancy images with a colour scale, paths and points over them, and line
-/// plots (convergence curves), written as PNG.
+/// \brief Raster pictures: the occupancy of a 2D field as an image (one pixel per cell, viridis),
+/// paths, points and start/goal markers painted on it, written as PNG. Figures with axes,
+/// colour bars, legends and text are made from these images and the tools' JSON by sfgmp.plot
+/// (matplotlib, python/sfgmp/plot.py).
 
 #include "sfgmp/occupancy_field.hpp"
 
@@ -39,9 +41,7 @@ struct WorldToImage {
 
 /// \brief Options of renderOccupancy.
 struct RenderOptions {
-  double pixelSize = 0.05;  ///< metres per pixel
-  bool colourBar = true;    ///< draw the colour scale with ticks 0, 0.25, 0.5, 0.75, 1 on the right
-  std::string title;        ///< printed above the map when not empty
+  double pixelSize = 0.05;  ///< metres per pixel (the window is rounded up to whole pixels)
 };
 
 /// \brief A rendered 2D occupancy map and the mapping used for it, so overlays can be drawn.
@@ -50,8 +50,10 @@ struct MapImage {
   WorldToImage transform;
 };
 
-/// \brief Renders p(x) over `window` (greyscale-free perceptual colour map, free dark to occupied
-/// bright), with a colour bar and a title. Queries the field in parallel batches.
+/// \brief Renders p(x) over `window`: ceil(extent / pixelSize) pixels per side, each the viridis
+/// colour of p at the pixel's centre (free dark, unknown teal, occupied bright; NaN magenta);
+/// the image is the window exactly (transform x0 = y0 = 0). Queries the field in parallel
+/// batches.
 MapImage renderOccupancy(const OccupancyField<2>& field, const Box<2>& window,
                          const RenderOptions& options = {});
 
@@ -66,29 +68,6 @@ void drawPoints(MapImage& map, const PointSet<2>& points, const Eigen::VectorXi*
 enum class Marker { Star, Pentagon, Circle, Cross };
 /// \brief Draws a marker of `size` pixels centred on world point p.
 void drawMarker(MapImage& map, const Vec<2>& p, Marker marker, Rgb colour, int size = 9);
-/// \brief Draws text (ASCII, stb_easy_font) with its top-left corner at pixel (x, y).
-void drawText(Image& image, int x, int y, const std::string& text, Rgb colour = {0, 0, 0},
-              int scale = 1);
-
-/// \brief One curve of a line plot.
-struct Series {
-  std::vector<double> x, y;
-  Rgb colour = {31, 119, 180};
-  std::string label;
-  bool dashed = false;
-};
-/// \brief A line plot (e.g. max occupancy per iteration) with axes, ticks, legend and
-/// horizontal reference lines.
-struct LinePlot {
-  std::string title, xLabel, yLabel;
-  std::vector<Series> series;
-  int width = 800, height = 500;
-  bool fixYRange = false;  ///< use [yMin, yMax] rather than the data range
-  double yMin = 0, yMax = 1;
-};
-/// \brief Renders a line plot.
-Image renderPlot(const LinePlot& plot);
-
 /// \brief Writes `image` as PNG to `path` atomically; throws std::runtime_error naming the path.
 void writePng(const Image& image, const std::string& path);
 

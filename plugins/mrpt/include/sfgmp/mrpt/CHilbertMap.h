@@ -134,7 +134,7 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
 
   /// \brief True while every weight is zero (p = 0.5 everywhere): nothing learnt.
   bool isEmpty() const override;
-  /// \brief Writes `prefix`.png (the occupancy over the map's bounds with a colour scale) and
+  /// \brief Writes `prefix`.png (the occupancy raster over the map's bounds, viridis) and
   /// `prefix`.hmap (the map, sfgmp::io::saveMap: what `sfgmp plan` / `eval` read), both atomically.
   void saveMetricMapRepresentationToFile(const std::string& prefix) const override;
   /// \brief Adds a textured plane (grey levels 1 - p, like MRPT's grid maps) over the bounds;
