@@ -1,8 +1,21 @@
 """`sfgmp navigate`: MRPT's reactive navigator on a simulated robot in a room, JSON keys, the
 navigation log, exit codes and errors."""
+import subprocess
+
 import pytest
 
+from conftest import Result
 from test_cli_maps import carmen_room
+
+
+@pytest.fixture(scope="module")
+def run_in(cli):
+    """Runs the CLI in a given working directory: MRPT 2.5.8 writes its PTG collision-grid
+    caches (ReacNavGrid_*.dat.gz) into the working directory, which must not be the checkout."""
+    def _run(cwd, *args, timeout=300):
+        return Result(subprocess.run([str(cli), *map(str, args)], capture_output=True, text=True,
+                                     timeout=timeout, stdin=subprocess.DEVNULL, cwd=cwd))
+    return _run
 
 
 @pytest.fixture(scope="module")
@@ -14,9 +27,9 @@ def room_map(run, tmp_path_factory):
     return d / "room.hmap", d
 
 
-def test_navigate_reaches_the_goal_and_writes_its_outputs(run, room_map):
+def test_navigate_reaches_the_goal_and_writes_its_outputs(run_in, room_map):
     hmap, d = room_map
-    r = run("navigate", hmap, "--start", "1.5,2,0", "--goal", "4.5,2.2", "--json", "-q",
+    r = run_in(d, "navigate", hmap, "--start", "1.5,2,0", "--goal", "4.5,2.2", "--json", "-q",
             "--png", d / "nav.png", "--navlog", d / "nav.reactivenavlog")
     assert r.code == 0, r.err
     j = r.json()
@@ -32,11 +45,12 @@ def test_navigate_reaches_the_goal_and_writes_its_outputs(run, room_map):
     assert not list(d.glob(".*tmp-navlog*"))  # MRPT's log directory was cleaned up
 
 
-def test_navigate_bad_input(run, room_map):
-    hmap, _ = room_map
-    r = run("navigate", hmap, "--start", "-20,2", "--goal", "4.5,2")
+def test_navigate_bad_input(run_in, room_map):
+    hmap, d = room_map
+    r = run_in(d, "navigate", hmap, "--start", "-20,2", "--goal", "4.5,2")
     assert r.code == 1 and "outside" in r.err
-    r = run("navigate", hmap, "--start", "1,2,0,4", "--goal", "4.5,2")
+    r = run_in(d, "navigate", hmap, "--start", "1,2,0,4", "--goal", "4.5,2")
     assert r.code == 2 and "--start" in r.err
-    r = run("navigate", hmap, "--start", "1,2", "--goal", "4.5,2", "--config", "/nonexistent.ini")
+    r = run_in(d, "navigate", hmap, "--start", "1,2", "--goal", "4.5,2", "--config",
+               "/nonexistent.ini")
     assert r.code == 1 and "nonexistent.ini" in r.err
