@@ -18,6 +18,7 @@
 /// (OMPL gets it reduced to [1, 2^31 - 1]); the same options give the same SFGMP / RKHS paths.
 /// OMPL runs end on their time budget, so they are reproducible only in distribution.
 
+#include "sfgmp/experiments/planners.hpp"
 #include "sfgmp/ompl/baselines.hpp"
 #include "sfgmp/planner_status.hpp"
 #include "sfgmp/rkhs_planner.hpp"
@@ -30,44 +31,12 @@
 #include <string>
 #include <vector>
 
-namespace sfgmp::ompl {
-
-/// \brief One planning query.
-template <int D>
-struct StartGoal {
-  Vec<D> start = Vec<D>::Zero();  ///< start (m)
-  Vec<D> goal = Vec<D>::Zero();   ///< goal (m)
-};
-
-/// \brief The dimension of a pairs CSV file, from its header: 2 for
-/// `start_x,start_y,goal_x,goal_y`, 3 when `start_z` and `goal_z` are present too.
-/// Throws std::runtime_error naming the file when it cannot be read or the header lacks a
-/// column.
-int pairsDimension(const std::string& path);
-
-/// \brief Reads a pairs CSV file: a header naming the columns (any order; start_x, start_y,
-/// goal_x, goal_y, and start_z, goal_z for D = 3; other columns are ignored), then one pair per
-/// line; blank lines are skipped. Throws std::runtime_error "FILE:LINE: what is wrong" for a
-/// missing column, a wrong number of fields or a non-finite number, and when there are no pairs.
-template <int D>
-std::vector<StartGoal<D>> readPairs(const std::string& path);
-
-/// \brief Writes pairs as CSV (the header readPairs wants; each number the shortest text that
-/// reads back to the same double) atomically. Throws InvalidArgument on a non-finite coordinate.
-template <int D>
-void writePairs(const std::vector<StartGoal<D>>& pairs, const std::string& path);
-
-/// \brief The planner names a comparison knows: "sfgmp", "rrtstar", "prmstar", "rkhs",
-/// "rrtconnect".
-const std::vector<std::string>& knownPlanners();
-
-/// \brief How SFGMP's prior mean is chosen in a comparison.
-enum class SfgmpInit { Coarse, Straight };
+namespace sfgmp::experiments {
 
 /// \brief Everything that configures a comparison.
 template <int D>
 struct ComparisonOptions {
-  /// Planners, in report order (names from knownPlanners(), no duplicates).
+  /// Planners, in report order (names from plannerNames(), no duplicates).
   std::vector<std::string> planners = {"sfgmp", "rrtstar", "prmstar"};
   int repetitions = 10;      ///< runs per planner and pair
   double budget = 1.0;       ///< time budget of RRT*, PRM* and RRT-Connect (s)
@@ -75,10 +44,11 @@ struct ComparisonOptions {
   /// SFGMP's prior mean: a coarse RRT-Connect path (§III-C-2; `coarse` options) or the line.
   SfgmpInit sfgmpInit = SfgmpInit::Coarse;
   /// When the coarse path fails (no path), SFGMP falls back to the straight line.
-  CoarsePathOptions<D> coarse;
+  ::sfgmp::ompl::CoarsePathOptions<D> coarse;
   SfgmpOptions<D> sfgmp;     ///< SFGMP's options (its seed is replaced per run)
   RkhsOptions<D> rkhs;       ///< the RKHS planner's options
-  OmplOptions<D> ompl;       ///< the OMPL planners' options (timeBudget, seed replaced per run)
+  /// The OMPL planners' options (timeBudget, seed replaced per run).
+  ::sfgmp::ompl::OmplOptions<D> ompl;
   PathMetricsOptions metrics;  ///< how every path is measured
 
   /// \brief Throws InvalidArgument naming the first option out of range.
@@ -188,26 +158,29 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
 template <int D>
 std::string comparisonTable(const Comparison<D>& comparison);
 
-/// \brief Options of writeComparisonFigures.
+/// \brief Options of writeComparisonFigureData.
 struct FigureOptions {
-  int overlayRuns = 5;        ///< repetitions drawn per planner (Fig. 6a-c show five)
-  double pixelSize = 0.05;    ///< m per pixel of the map images
-  bool allPairs = true;       ///< figures for every pair; false: only the first pair (the
-                              ///< paper's Fig. 6 shows one)
+  int overlayRuns = 5;        ///< paths kept per planner and pair (Fig. 6a-c show five)
+  double pixelSize = 0.05;    ///< m per pixel of the map image
+  bool allPairs = true;       ///< data for every pair; false: only the first pair (the paper's
+                              ///< Fig. 6 shows one)
 };
 
-/// \brief Writes, into `dir` (created if missing), for each pair i (2-digit index):
-/// `pair_<i>_<planner>.png` — the occupancy map with `overlayRuns` paths of that planner, the
-/// start (star) and goal (pentagon) (Fig. 6a-c) — and, when SFGMP ran,
-/// `pair_<i>_convergence.png` — SFGMP's max occupancy per iteration averaged over its runs,
-/// with every other planner's mean max occupancy as a dashed line and the P = 0.5 line
-/// (Fig. 6d). Returns the files written. 2D only.
-std::vector<std::string> writeComparisonFigures(const Comparison<2>& comparison,
-                                                const OccupancyField<2>& field,
-                                                const std::string& dir,
-                                                const FigureOptions& options = {});
+/// \brief Writes what the Fig. 6 figures are drawn from into `dir` (created if missing):
+/// `map.png`, the field's occupancy raster over its bounds, and `figures.json` = {"image":
+/// "map.png", "bounds": [xmin, ymin, xmax, ymax], "pixel_size", "planners", "display_names":
+/// {PLANNER: NAME}, "overlay_runs", "pairs": [{"index", "start", "goal", "planners": {PLANNER:
+/// {"paths": [up to overlayRuns polylines [[x, y]...]], "max_occupancy_traces": [per run: max
+/// occupancy after each iteration (SFGMP, RKHS; empty for OMPL)], "runs", "max_occupancy_mean",
+/// "max_occupancy_std", "length_mean", "length_std" (null when no complete path)}}}]}.
+/// sfgmp.plot.comparison_figures(dir) draws pair_<i>_<planner>.png (Fig. 6a-c) and
+/// pair_<i>_convergence.png (Fig. 6d) from them. Returns the files written. 2D only.
+std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparison,
+                                                   const OccupancyField<2>& field,
+                                                   const std::string& dir,
+                                                   const FigureOptions& options = {});
 
 extern template struct ComparisonOptions<2>;
 extern template struct ComparisonOptions<3>;
 
-}  // namespace sfgmp::ompl
+}  // namespace sfgmp::experiments

@@ -1,13 +1,14 @@
 /// \file test_comparison.cpp
-/// \brief The Table I comparison on a fixture world: pairs files, statistics against a brute
-/// force recomputation, the JSON layout of the issue, the markdown table, the figures; and the
+/// \brief The Table I comparison on a fixture world: statistics against a brute force
+/// recomputation, the JSON layout of the issue, the markdown table, the figures; and the
 /// `sfgmp compare` command end to end on a Hilbert map fitted to the fixture.
 
 #include "fixture_world.hpp"
 
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/map_file.hpp"
-#include "sfgmp/ompl/comparison.hpp"
+#include "sfgmp/experiments/comparison.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/random.hpp"
 
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@
 #include <set>
 #include <sstream>
 
-namespace sfgmp::ompl {
+namespace sfgmp::experiments {
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 /// A fresh temporary folder per test.
 fs::path tempDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() /
-                       ("sfgmp_ompl_" + name + "_" + std::to_string(::getpid()));
+                       ("sfgmp_experiments_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -48,62 +49,6 @@ std::string readText(const fs::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-TEST(PairsFile, ReadsColumnsByNameAndIgnoresOthers) {
-  const fs::path dir = tempDir("pairs");
-  writeText(dir / "a.csv",
-            "name,goal_y,start_x,goal_x,start_y\nfirst,2.5,1,3,-4\n\nsecond,0,0.125,-7,1e-3\n");
-  EXPECT_EQ(pairsDimension((dir / "a.csv").string()), 2);
-  const auto pairs = readPairs<2>((dir / "a.csv").string());
-  ASSERT_EQ(pairs.size(), 2u);
-  EXPECT_EQ(pairs[0].start, Vec<2>(1, -4));
-  EXPECT_EQ(pairs[0].goal, Vec<2>(3, 2.5));
-  EXPECT_EQ(pairs[1].start, Vec<2>(0.125, 1e-3));
-  EXPECT_EQ(pairs[1].goal, Vec<2>(-7, 0));
-
-  writeText(dir / "b.csv", "start_x,start_y,start_z,goal_x,goal_y,goal_z\n1,2,3,4,5,6\n");
-  EXPECT_EQ(pairsDimension((dir / "b.csv").string()), 3);
-  const auto p3 = readPairs<3>((dir / "b.csv").string());
-  EXPECT_EQ(p3[0].goal, Vec<3>(4, 5, 6));
-  EXPECT_THROW(readPairs<2>((dir / "b.csv").string()), std::runtime_error);
-
-  // Round trip: shortest text that reads back exactly.
-  std::vector<StartGoal<2>> many;
-  Rng rng(4);
-  for (int i = 0; i < 50; ++i)
-    many.push_back({Vec<2>(rng.uniform(-30, 30), rng.uniform(-30, 30)),
-                    Vec<2>(rng.uniform(-30, 30), 0.1 * i)});
-  writePairs<2>(many, (dir / "c.csv").string());
-  const auto back = readPairs<2>((dir / "c.csv").string());
-  ASSERT_EQ(back.size(), many.size());
-  for (std::size_t i = 0; i < many.size(); ++i) {
-    EXPECT_EQ(back[i].start, many[i].start);
-    EXPECT_EQ(back[i].goal, many[i].goal);
-  }
-  EXPECT_EQ(readText(dir / "c.csv").substr(0, 30), "start_x,start_y,goal_x,goal_y\n");
-}
-
-TEST(PairsFile, ErrorsNameFileAndLine) {
-  const fs::path dir = tempDir("pairs_bad");
-  const auto expectError = [&](const std::string& text, const std::string& where) {
-    writeText(dir / "p.csv", text);
-    try {
-      readPairs<2>((dir / "p.csv").string());
-      ADD_FAILURE() << "no error for: " << text;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find((dir / "p.csv").string() + where), std::string::npos)
-          << e.what();
-    }
-  };
-  expectError("start_x,start_y,goal_x\n1,2,3\n", ":1:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,3,4\n1,2,x,4\n", ":3:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,3\n", ":2:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,nan,4\n", ":2:");
-  expectError("start_x,start_y,goal_x,goal_y\n1,2,3,4,5\n", ":2:");
-  expectError("start_x,start_y,goal_x,goal_y\n", ": no pairs");
-  expectError("", ": cannot read");
-  EXPECT_THROW(readPairs<2>((dir / "missing.csv").string()), std::runtime_error);
 }
 
 /// Every planner on the wall world, two pairs, two repetitions.
@@ -322,36 +267,59 @@ TEST(SfgmpVersusBaselines, PairByPairCriteriaOnAHandMadeComparison) {
   EXPECT_FALSE(sfgmpVersusBaselines<2>(c).has_value());
 }
 
-TEST_F(ComparisonTest, FiguresAreDecodablePngsWithTheOverlays) {
+TEST_F(ComparisonTest, FigureDataHoldsTheRunsPathsTracesAndTheMapRaster) {
   const fs::path dir = tempDir("figures") / "out";
   FigureOptions fo;
   fo.pixelSize = 0.05;
-  const auto files = writeComparisonFigures(*comparison_, *field_, dir.string(), fo);
-  EXPECT_EQ(files.size(), 2u * (5 + 1));
-  for (const auto& f : files) {
-    int w = 0, h = 0, n = 0;
-    unsigned char* px = stbi_load(f.c_str(), &w, &h, &n, 3);
-    ASSERT_NE(px, nullptr) << f;
-    EXPECT_GT(w, 200);
-    EXPECT_GT(h, 200);
-    stbi_image_free(px);
+  fo.overlayRuns = 1;
+  const auto files = writeComparisonFigureData(*comparison_, *field_, dir.string(), fo);
+  ASSERT_EQ(files.size(), 2u);
+  // The raster covers the field's bounds at the pixel size: 10 m x 10 m at 0.05 m.
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load((dir / "map.png").string().c_str(), &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr);
+  EXPECT_EQ(w, 200);
+  EXPECT_EQ(h, 200);
+  stbi_image_free(px);
+  const nlohmann::json j = nlohmann::json::parse(readText(dir / "figures.json"));
+  EXPECT_EQ(j["image"], "map.png");
+  EXPECT_EQ(j["bounds"].get<std::vector<double>>(), (std::vector<double>{0, 0, 10, 10}));
+  EXPECT_EQ(j["planners"].get<std::vector<std::string>>(), comparison_->planners);
+  EXPECT_EQ(j["display_names"]["rrtstar"], "RRT*");
+  ASSERT_EQ(j["pairs"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& pj = j["pairs"][i];
+    for (const auto& name : comparison_->planners) {
+      const auto& runs = comparison_->pairs[i].runs.at(name);
+      const auto& q = pj["planners"][name];
+      // overlayRuns = 1: the first run with a path, vertex by vertex.
+      ASSERT_EQ(q["paths"].size(), 1u) << name;
+      const PointSet<2>& path = runs[0].path;
+      ASSERT_EQ(q["paths"][0].size(), static_cast<std::size_t>(path.rows())) << name;
+      for (Eigen::Index k = 0; k < path.rows(); ++k) {
+        EXPECT_EQ(q["paths"][0][k][0].get<double>(), path(k, 0));
+        EXPECT_EQ(q["paths"][0][k][1].get<double>(), path(k, 1));
+      }
+      ASSERT_EQ(q["max_occupancy_traces"].size(), runs.size());
+      for (std::size_t r = 0; r < runs.size(); ++r)
+        EXPECT_EQ(q["max_occupancy_traces"][r].get<std::vector<double>>(),
+                  runs[r].maxOccupancyTrace);
+      const PlannerStats& st = comparison_->pairs[i].stats.at(name);
+      EXPECT_EQ(q["runs"].get<int>(), st.runs);
+      if (std::isfinite(st.lengthMean)) {
+        EXPECT_EQ(q["length_mean"].get<double>(), st.lengthMean);
+      }
+    }
   }
-  // The SFGMP overlay draws cyan paths; the RRT* one red ones.
-  const auto count = [](const std::string& file, int r, int g, int b) {
-    int w = 0, h = 0, n = 0;
-    unsigned char* px = stbi_load(file.c_str(), &w, &h, &n, 3);
-    long hits = 0;
-    for (long i = 0; i < static_cast<long>(w) * h; ++i)
-      if (std::abs(px[3 * i] - r) < 30 && std::abs(px[3 * i + 1] - g) < 30 &&
-          std::abs(px[3 * i + 2] - b) < 30)
-        ++hits;
-    stbi_image_free(px);
-    return hits;
-  };
-  EXPECT_GT(count((dir / "pair_00_sfgmp.png").string(), 0, 230, 255), 50);
-  EXPECT_GT(count((dir / "pair_00_rrtstar.png").string(), 230, 40, 40), 50);
-  EXPECT_EQ(count((dir / "pair_00_rrtstar.png").string(), 0, 230, 255), 0);
-  EXPECT_TRUE(fs::exists(dir / "pair_01_convergence.png"));
+  // SFGMP and RKHS record a trace, the OMPL planners none.
+  EXPECT_FALSE(j["pairs"][0]["planners"]["sfgmp"]["max_occupancy_traces"][0].empty());
+  EXPECT_TRUE(j["pairs"][0]["planners"]["rrtstar"]["max_occupancy_traces"][0].empty());
+  fo.allPairs = false;
+  writeComparisonFigureData(*comparison_, *field_, dir.string(), fo);
+  EXPECT_EQ(nlohmann::json::parse(readText(dir / "figures.json"))["pairs"].size(), 1u);
+  fo.overlayRuns = 0;
+  EXPECT_THROW(writeComparisonFigureData(*comparison_, *field_, dir.string(), fo),
+               InvalidArgument);
 }
 
 TEST(Comparison, RejectsBadOptionsAndPairsOutsideTheMap) {
@@ -395,9 +363,9 @@ TEST(Comparison, ThreeDimensionalPairs) {
   const nlohmann::json j = nlohmann::json::parse(comparisonJson<3>(c));
   EXPECT_EQ(j["pairs"][0]["goal"].get<std::vector<double>>(), (std::vector<double>{8, 2, 5}));
   const fs::path dir = tempDir("pairs3");
-  writePairs<3>({{Vec<3>(2, 2, 5), Vec<3>(8, 2, 5)}}, (dir / "p.csv").string());
-  EXPECT_EQ(pairsDimension((dir / "p.csv").string()), 3);
-  EXPECT_EQ(readPairs<3>((dir / "p.csv").string())[0].start, Vec<3>(2, 2, 5));
+  io::writePairs<3>({{Vec<3>(2, 2, 5), Vec<3>(8, 2, 5)}}, (dir / "p.csv").string());
+  EXPECT_EQ(io::pairsDimension((dir / "p.csv").string()), 3);
+  EXPECT_EQ(io::readPairs<3>((dir / "p.csv").string())[0].start, Vec<3>(2, 2, 5));
 }
 
 #ifdef SFGMP_CLI
@@ -449,9 +417,9 @@ TEST(CompareCommand, RunsEndToEndAndWritesJsonTableAndFigures) {
   }
   EXPECT_EQ(nlohmann::json::parse(readText(dir / "out" / "comparison.json")), j);
   EXPECT_NE(readText(dir / "out" / "table.md").find("| Maximum occupancy |"), std::string::npos);
-  for (const char* f : {"pair_00_sfgmp.png", "pair_00_rrtstar.png", "pair_00_prmstar.png",
-                        "pair_00_convergence.png", "pair_01_convergence.png"})
-    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  const nlohmann::json figures = nlohmann::json::parse(readText(dir / "out" / "figures.json"));
+  EXPECT_EQ(figures["pairs"].size(), 2u);  // --figures all
+  EXPECT_TRUE(fs::exists(dir / "out" / "map.png"));
 
   // Bad input: a clear error and a non-zero exit, nothing on stdout.
   writeText(dir / "bad.csv", "start_x,start_y,goal_x,goal_y\n2,2,8\n");
@@ -486,4 +454,4 @@ TEST(CompareCommand, RunsEndToEndAndWritesJsonTableAndFigures) {
 #endif
 
 }  // namespace
-}  // namespace sfgmp::ompl
+}  // namespace sfgmp::experiments
