@@ -53,6 +53,17 @@ The arrays returned by `points`, `labels` and `scan` are copies.
                              "Labels (N,) int32: 1 occupied, 0 free.")
       .def_property_readonly("scan", [](const Data& d) { return toNumpy(d.scan); },
                              "Scan ids (N,) int32; -1 when not from a scan.")
+      .def_property(
+          "resolution", [](const Data& d) { return d.resolution; },
+          [](Data& d, double r) {
+            if (!(r >= 0) || !std::isfinite(r))
+              throw py::value_error("resolution must be a finite number >= 0, got " +
+                                    std::to_string(r));
+            d.resolution = r;
+          },
+          "Spacing of the grid the points were sampled on (m), e.g. an OctoMap's leaf size; 0 "
+          "when they are not on a grid. Default Hilbert map options follow it "
+          "(HilbertMapOptions.defaults_for).")
       .def("__len__", [](const Data& d) { return d.size(); }, "Number of observations N.")
       .def_property_readonly_static("dimension", [](py::handle) { return D; }, "D.")
       .def(
@@ -108,9 +119,14 @@ train, test : DatasetND
            })
       .def(py::pickle(
           [](const Data& d) {
-            return py::make_tuple(toNumpy<D>(d.points), toNumpy(d.labels), toNumpy(d.scan));
+            return py::make_tuple(toNumpy<D>(d.points), toNumpy(d.labels), toNumpy(d.scan),
+                                  d.resolution);
           },
-          [](const py::tuple& t) { return toDataset<D>(t[0], t[1], t[2]); }));
+          [](const py::tuple& t) {
+            Data d = toDataset<D>(t[0], t[1], t[2]);
+            if (t.size() > 3) d.resolution = t[3].cast<double>();
+            return d;
+          }));
 }
 
 }  // namespace

@@ -67,7 +67,8 @@ Examples
       [](ArrayLike points, ArrayLike labels, const std::optional<HilbertMapOptions>& options,
          ArrayLike scan) {
         LabelledPoints<D> data = toDataset<D>(points, labels, scan);
-        const HilbertMapOptions o = options.value_or(HilbertMapOptions{});
+        const HilbertMapOptions o =
+            options.value_or(HilbertMapOptions::defaultsFor(FeatureKind::Sparse, data.resolution));
         py::gil_scoped_release release;
         return Map::fit(data, o);
       },
@@ -85,6 +86,7 @@ points : array_like, shape (N, D), or DatasetND
 labels : array_like, shape (N,)
     1 = occupied, 0 or -1 = free.
 options : HilbertMapOptions, optional
+    Default: HilbertMapOptions.defaults_for("sparse", the dataset's resolution).
 scan : array_like of int, shape (N,), optional
     Scan id of each point (kept for bookkeeping; training does not use it).
 
@@ -210,7 +212,20 @@ order, step size eta_t = learning_rate / (1 + t / decay_steps)^decay_power.)doc"
       .field("seed", &HilbertMapOptions::seed, "seeds the features and the order of SGD steps")
       .field("threads", &HilbertMapOptions::threads,
              "sparse: training threads, 0 = all cores (the map does not depend on it)")
-      .finish("Raises ValueError naming the first option out of range.");
+      .finish("Raises ValueError naming the first option out of range.")
+      .def_static(
+          "defaults_for",
+          [](EnumName features, double dataResolution) {
+            return HilbertMapOptions::defaultsFor(
+                toEnum<FeatureKind>(features, &featureKindFromString), dataResolution);
+          },
+          py::arg("features") = FeatureKind::Sparse, py::arg("data_resolution") = 0.0,
+          R"doc(The defaults for a feature kind and data sampled on a grid of `data_resolution` m.
+
+Sparse features are never finer than the data: spacing = max(0.1, data_resolution) and
+gamma = 0.6 / spacing^2 (60 at 0.1 m). Fourier and Nystrom features use gamma = 2 and 1000 / 300
+components. Raises ValueError for a negative resolution.
+)doc");
 
   bindMap<2>(m);
   bindMap<3>(m);
