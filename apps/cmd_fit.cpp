@@ -51,23 +51,18 @@ HilbertMapOptions optionsFor(const FitOptions& o, double dataResolution) {
   return options;
 }
 
-// What the map costs beside what it covers: its bytes per unit of observed space (the lattice
-// cells holding training points), and the bytes a dense grid over the bounding box would take.
+// What the map costs beside what it covers (mapMemory).
 template <int D>
 nlohmann::json memoryReport(const HilbertMap<D>& map, const LabelledPoints<D>& data) {
+  const MapMemory m = mapMemory(map, data.points);
   nlohmann::json j;
   j["map_bytes"] = map.memoryBytes();
-  const auto* sparse = dynamic_cast<const SparseFeatures<D>*>(&map.features());
-  if (!sparse) return j;
-  const double observed = observedMeasure(data.points, sparse->spacing());
-  const Vec<D> extent = map.bounds().size();
-  double nodes = 1;
-  for (int i = 0; i < D; ++i) nodes *= std::floor(extent[i] / sparse->spacing()) + 1;
-  j["n_blocks"] = sparse->blocks().size();
+  if (map.features().kind() != FeatureKind::Sparse) return j;
+  j["n_blocks"] = m.blocks;
   j["measure_unit"] = D == 2 ? "m^2" : "m^3";
-  j["observed_measure"] = observed;
-  j["bytes_per_observed"] = static_cast<double>(map.memoryBytes()) / observed;
-  j["bounding_box_grid_bytes"] = nodes * 8.0;
+  j["observed_measure"] = m.observed;
+  j["bytes_per_observed"] = m.bytesPerObserved;
+  j["bounding_box_grid_bytes"] = m.boundingBoxGridBytes;
   return j;
 }
 

@@ -467,7 +467,25 @@ std::size_t HilbertMap<D>::memoryBytes() const {
          l1Received_.capacity() * sizeof(double) + features_->memoryBytes();
 }
 
+template <int D>
+MapMemory mapMemory(const HilbertMap<D>& map, const PointSet<D>& points) {
+  MapMemory m;
+  m.bytes = static_cast<double>(map.memoryBytes());
+  const auto* sparse = dynamic_cast<const SparseFeatures<D>*>(&map.features());
+  if (!sparse) return m;
+  m.blocks = static_cast<std::int64_t>(sparse->blocks().size());
+  m.observed = observedMeasure(points, sparse->spacing());
+  if (m.observed > 0) m.bytesPerObserved = m.bytes / m.observed;
+  const Vec<D> extent = map.bounds().size();
+  double nodes = 1;
+  for (int i = 0; i < D; ++i) nodes *= std::floor(extent[i] / sparse->spacing()) + 1;
+  m.boundingBoxGridBytes = nodes * static_cast<double>(sizeof(double));
+  return m;
+}
+
 template class HilbertMap<2>;
 template class HilbertMap<3>;
+template MapMemory mapMemory<2>(const HilbertMap<2>&, const PointSet<2>&);
+template MapMemory mapMemory<3>(const HilbertMap<3>&, const PointSet<3>&);
 
 }  // namespace sfgmp

@@ -162,7 +162,25 @@ class HilbertMap final : public OccupancyField<D> {
   std::vector<double> l1Received_;
 };
 
+/// \brief What a map costs beside the space it covers.
+struct MapMemory {
+  double bytes = 0;             ///< HilbertMap::memoryBytes() (B)
+  double observed = 0;          ///< area (2D, m^2) or volume (3D, m^3) of the lattice cells
+                                ///< holding the given points; 0 for non-sparse features
+  double bytesPerObserved = 0;  ///< bytes / observed (B/m^2 or B/m^3); 0 when observed is 0
+  double boundingBoxGridBytes = 0;  ///< one weight per node of a dense lattice over the map's
+                                    ///< bounds (B): what storage by bounding box would take
+  std::int64_t blocks = 0;      ///< allocated sparse feature blocks
+};
+
+/// \brief The memory of `map` per unit of the space `points` (its training data) observe, with
+/// the cell of observedMeasure = the sparse lattice spacing.
+template <int D>
+MapMemory mapMemory(const HilbertMap<D>& map, const PointSet<D>& points);
+
 extern template class HilbertMap<2>;
 extern template class HilbertMap<3>;
+extern template MapMemory mapMemory<2>(const HilbertMap<2>&, const PointSet<2>&);
+extern template MapMemory mapMemory<3>(const HilbertMap<3>&, const PointSet<3>&);
 
 }  // namespace sfgmp
