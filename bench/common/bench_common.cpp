@@ -6,9 +6,12 @@
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/paths.hpp"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <limits>
 #include <queue>
 
@@ -33,6 +36,23 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     std::fprintf(stderr, "%s: error: %s\n", app.get_name().c_str(), e.what());
     return 1;
   }
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  if (!(in >> a >> b >> c)) return "unknown";
+  return a + " " + b + " " + c;
+}
+
+double peakResidentBytes() {
+  rusage u{};
+  if (getrusage(RUSAGE_SELF, &u) != 0) return 0;
+  return static_cast<double>(u.ru_maxrss) * 1024.0;  // Linux reports kilobytes
 }
 
 void writeJson(const std::string& path, const nlohmann::json& j) {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +25,16 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
 
 /// \brief Writes `j` (indented) to `path` atomically; nothing when `path` is empty.
 void writeJson(const std::string& path, const nlohmann::json& j);
+
+/// \brief Seconds of the steady clock since t0.
+double secondsSince(std::chrono::steady_clock::time_point t0);
+
+/// \brief The load averages over 1, 5 and 15 minutes, as /proc/loadavg gives them ("1.2 3.4
+/// 5.6"; "unknown" where it cannot be read): stated beside every timing figure.
+std::string loadAverage();
+
+/// \brief The largest resident set of this process so far (bytes; getrusage).
+double peakResidentBytes();
 
 /// \brief A grid of cells for shortest paths: row-major, nx x ny cells of `cell` metres.
 struct Grid {
