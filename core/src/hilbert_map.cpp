@@ -449,6 +449,47 @@ double HilbertMap<D>::occupancy(const Point& x, Point& gradient) const {
 }
 
 template <int D>
+void HilbertMap<D>::occupancyBatch(const Eigen::Ref<const PointSet<D>>& x,
+                                   Eigen::Ref<Eigen::VectorXd> p) const {
+  const auto* sparse = dynamic_cast<const SparseFeatures<D>*>(features_.get());
+  if (!sparse || p.size() != x.rows()) return OccupancyField<D>::occupancyBatch(x, p);
+  const double* w = query().data();
+  const Eigen::Index n = x.rows();
+#pragma omp parallel if (n > 256)
+  {
+    typename SparseFeatures<D>::Support s;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Point xi = x.row(i).transpose();
+      p[i] = sigmoid(sparse->support(xi, s) ? sparse->dot(s, w) : 0.0);  // Eq. (2)
+    }
+  }
+}
+
+template <int D>
+void HilbertMap<D>::occupancyBatch(const Eigen::Ref<const PointSet<D>>& x,
+                                   Eigen::Ref<Eigen::VectorXd> p,
+                                   Eigen::Ref<PointSet<D>> gradient) const {
+  const auto* sparse = dynamic_cast<const SparseFeatures<D>*>(features_.get());
+  if (!sparse || p.size() != x.rows() || gradient.rows() != x.rows())
+    return OccupancyField<D>::occupancyBatch(x, p, gradient);
+  const double* w = query().data();
+  const Eigen::Index n = x.rows();
+#pragma omp parallel if (n > 256)
+  {
+    typename SparseFeatures<D>::Support s;
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Point xi = x.row(i).transpose();
+      Point dz = Point::Zero();
+      const double pi = sigmoid(sparse->support(xi, s) ? sparse->dot(s, w, dz) : 0.0);
+      p[i] = pi;
+      gradient.row(i) = ((pi * (1.0 - pi)) * dz).transpose();  // Eq. (13)
+    }
+  }
+}
+
+template <int D>
 void HilbertMap<D>::setWeights(const Eigen::VectorXd& w) {
   if (w.size() != features_->size())
     throw InvalidArgument("HilbertMap::setWeights: " + std::to_string(w.size()) +

@@ -50,52 +50,52 @@ inline int ceilInt(double v) {
   return i + (v > i);
 }
 
-// The nodes within the support radius of x: per axis the window [first, first + count), the
-// blocks it overlaps, and the 1D factors exp(-gamma d^2) and offsets d = x_i - c_i.
-template <int D>
-struct Window {
-  std::array<int, D> first{}, count{}, blockFirst{}, blockCount{};
-  std::array<std::array<double, kMaxPerAxis>, D> factor;
-  std::array<std::array<double, kMaxPerAxis>, D> offset;
+// The nodes within the support radius along one axis: the window [first, first + count) and the
+// blocks [blockFirst, blockFirst + blockCount) it overlaps; o0 = x_i - c_i of its first node.
+struct AxisWindow {
+  int first, count, blockFirst, blockCount;
+  double o0;
 };
 
-// Window of x; false when no node is within the radius or x is not finite / out of range.
+// Window of coordinate x on an axis with node 0 at `origin`; false when no node is within rho
+// nodes of x, or x is not finite / out of range.
+inline bool axisWindow(double x, double origin, double spacing, double rho, AxisWindow& w) {
+  const double u = (x - origin) / spacing;
+  if (!(std::abs(u) < kNodeLimit)) return false;  // also catches NaN
+  const int lo = ceilInt(u - rho), hi = floorInt(u + rho);
+  if (lo > hi) return false;
+  w.first = lo;
+  w.count = std::min(hi - lo + 1, kMaxPerAxis);
+  w.blockFirst = floorDiv(lo, kEdge);
+  w.blockCount = floorDiv(lo + w.count - 1, kEdge) - w.blockFirst + 1;
+  w.o0 = x - (origin + spacing * lo);
+  return true;
+}
+
+// The 1D factors f_k = exp(-gamma d_k^2) and offsets d_k = o0 - k s of a window's n nodes.
 //
 // Along an axis the centres are s apart, so with d_k = d_0 - k s the factors obey
 // f_{k+1} = f_k g_k, g_k = exp(gamma s (2 d_k - s)), g_{k+1} = g_k exp(-2 gamma s^2):
 // two exponentials per axis instead of one per node. The relative error grows by about one
 // ulp per node (< 1e-14 over a window); for cutoffs so small that g could overflow the factors
 // are computed directly.
-template <int D>
-bool makeWindow(const Vec<D>& x, const Vec<D>& origin, double spacing, double gamma,
-                double rho, bool recurrence, double ratioStep, Window<D>& w) {
-  for (int i = 0; i < D; ++i) {
-    const double u = (x[i] - origin[i]) / spacing;
-    if (!(std::abs(u) < kNodeLimit)) return false;  // also catches NaN
-    const int lo = ceilInt(u - rho), hi = floorInt(u + rho);
-    if (lo > hi) return false;
-    const int n = std::min(hi - lo + 1, kMaxPerAxis);
-    w.first[i] = lo;
-    w.count[i] = n;
-    w.blockFirst[i] = floorDiv(lo, kEdge);
-    w.blockCount[i] = floorDiv(lo + n - 1, kEdge) - w.blockFirst[i] + 1;
-    auto& f = w.factor[i];
-    auto& o = w.offset[i];
-    const double o0 = x[i] - (origin[i] + spacing * lo);
-    for (int k = 0; k < n; ++k) o[k] = o0 - spacing * k;
-    if (recurrence) {
-      double fk = std::exp(-gamma * o[0] * o[0]);
-      double gk = std::exp(gamma * spacing * (2.0 * o[0] - spacing));
-      for (int k = 0; k < n; ++k) {
-        f[k] = fk;
-        fk *= gk;
-        gk *= ratioStep;
-      }
-    } else {
-      for (int k = 0; k < n; ++k) f[k] = std::exp(-gamma * o[k] * o[k]);
+inline void axisFactors(double o0, int n, double spacing, double gamma, bool recurrence,
+                        double ratioStep, double* f, double* d) {
+  if (recurrence) {
+    double fk = std::exp(-gamma * o0 * o0);
+    double gk = std::exp(gamma * spacing * (2.0 * o0 - spacing));
+    for (int k = 0; k < n; ++k) {
+      d[k] = o0 - spacing * k;
+      f[k] = fk;
+      fk *= gk;
+      gk *= ratioStep;
+    }
+  } else {
+    for (int k = 0; k < n; ++k) {
+      d[k] = o0 - spacing * k;
+      f[k] = std::exp(-gamma * d[k] * d[k]);
     }
   }
-  return true;
 }
 
 // The row kernels: lanes l of a row hold p = a fx[l], the unshifted kernel value, masked by
@@ -399,66 +399,76 @@ Eigen::Index SparseFeatures<D>::allocate(const Eigen::Ref<const PointSet<D>>& po
 template <int D>
 bool SparseFeatures<D>::support(const Vec<D>& x, Support& s) const {
   s.nRows = 0;
-  Window<D> w;
-  if (blocks_.empty() ||
-      !makeWindow<D>(x, origin_, spacing_, gamma_, radius_ / spacing_, recurrence_, ratioStep_, w))
-    return false;
-  // Axis 0 on lanes aligned to the window's first block: lane l is node kEdge blockFirst + l.
-  const int lanes = w.blockCount[0] * kEdge;
-  const int shift = w.first[0] - kEdge * w.blockFirst[0];
-  for (int l = 0; l < shift; ++l) s.fx[l] = s.fxo[l] = 0.0;
-  for (int k = 0; k < w.count[0]; ++k) {
-    s.fx[shift + k] = w.factor[0][k];
-    s.fxo[shift + k] = w.factor[0][k] * w.offset[0][k];
-  }
-  for (int l = shift + w.count[0]; l < lanes; ++l) s.fx[l] = s.fxo[l] = 0.0;
-  s.d0 = w.offset[0][0] + spacing_ * shift;
-  std::size_t maxRows = static_cast<std::size_t>(w.blockCount[0]);
-  for (int i = 1; i < D; ++i) maxRows *= static_cast<std::size_t>(w.count[i]);
+  if (blocks_.empty()) return false;
+  const double rho = radius_ / spacing_;
+  std::array<AxisWindow, D> w;
+  for (int i = 0; i < D; ++i)
+    if (!axisWindow(x[i], origin_[i], spacing_, rho, w[i])) return false;
+  // Axis 0 on lanes aligned to the window's first block: lane l is node kEdge blockFirst + l;
+  // lanes outside the window are zero.
+  const int shift = w[0].first - kEdge * w[0].blockFirst;
+  for (int b = 0; b < w[0].blockCount; ++b)
+    for (int l = 0; l < kEdge; ++l) s.fx[kEdge * b + l] = s.fxo[kEdge * b + l] = 0.0;
+  double d[kMaxPerAxis];
+  axisFactors(w[0].o0, w[0].count, spacing_, gamma_, recurrence_, ratioStep_, s.fx + shift, d);
+  for (int k = 0; k < w[0].count; ++k) s.fxo[shift + k] = s.fx[shift + k] * d[k];
+  s.d0 = w[0].o0 + spacing_ * shift;
+  // Axes 1 (and 2): factors and offsets by window position.
+  double f1[kMaxPerAxis], d1[kMaxPerAxis], f2[kMaxPerAxis], d2[kMaxPerAxis];
+  axisFactors(w[1].o0, w[1].count, spacing_, gamma_, recurrence_, ratioStep_, f1, d1);
+  if constexpr (D == 3)
+    axisFactors(w[2].o0, w[2].count, spacing_, gamma_, recurrence_, ratioStep_, f2, d2);
+  std::size_t maxRows = static_cast<std::size_t>(w[0].blockCount);
+  for (int i = 1; i < D; ++i) maxRows *= static_cast<std::size_t>(w[i].count);
   if (s.rows.size() < maxRows) s.rows.resize(maxRows);
-  Block b;
-  for (int i = 0; i < D; ++i) b[i] = w.blockFirst[i];
-  while (true) {
-    const int slotIndex = index_.find(BlockIndex<D>::pack(b));  // b is in range (kNodeLimit)
-    if (slotIndex >= 0) {
-      const int base = slotIndex * kBlockSize;
-      const int lane = kEdge * (b[0] - w.blockFirst[0]);
-      const int y0 = std::max(w.first[1], kEdge * b[1]) - w.first[1];
-      const int y1 = std::min(w.first[1] + w.count[1], kEdge * (b[1] + 1)) - w.first[1];
-      int z0 = 0, z1 = 1;
-      if constexpr (D == 3) {
-        z0 = std::max(w.first[2], kEdge * b[2]) - w.first[2];
-        z1 = std::min(w.first[2] + w.count[2], kEdge * (b[2] + 1)) - w.first[2];
-      }
-      for (int kz = z0; kz < z1; ++kz) {
-        double az = 1.0, dz = 0.0;
-        int zBase = base;
-        if constexpr (D == 3) {
-          az = w.factor[2][kz];
-          dz = w.offset[2][kz];
-          zBase += (w.first[2] + kz - kEdge * b[2]) * kEdge * kEdge;
-        }
-        for (int ky = y0; ky < y1; ++ky) {
-          const double a = az * w.factor[1][ky];
-          if (!(a > cutoff_)) continue;  // f_0 <= 1 on the row: nothing above the cutoff
-          typename Support::Row& r = s.rows[static_cast<std::size_t>(s.nRows++)];
-          r.first = zBase + (w.first[1] + ky - kEdge * b[1]) * kEdge;
-          r.lane = lane;
-          r.a = a;
-          r.d1 = w.offset[1][ky];
-          r.d2 = dz;
+  Row* out = s.rows.data();
+  int nRows = 0;
+  const double c = cutoff_;
+  // Blocks with axis 0 fastest; inside a block, rows by axis 2 then axis 1.
+  const int bz0 = D == 3 ? w[D - 1].blockFirst : 0, bzN = D == 3 ? w[D - 1].blockCount : 1;
+  for (int bz = bz0; bz < bz0 + bzN; ++bz) {
+    int z0 = 0, z1 = 1;
+    if constexpr (D == 3) {
+      z0 = std::max(w[2].first, kEdge * bz) - w[2].first;
+      z1 = std::min(w[2].first + w[2].count, kEdge * (bz + 1)) - w[2].first;
+    }
+    for (int by = w[1].blockFirst; by < w[1].blockFirst + w[1].blockCount; ++by) {
+      const int y0 = std::max(w[1].first, kEdge * by) - w[1].first;
+      const int y1 = std::min(w[1].first + w[1].count, kEdge * (by + 1)) - w[1].first;
+      for (int bx = w[0].blockFirst; bx < w[0].blockFirst + w[0].blockCount; ++bx) {
+        Block b;
+        b[0] = bx;
+        b[1] = by;
+        if constexpr (D == 3) b[2] = bz;
+        const int slotIndex = index_.find(BlockIndex<D>::pack(b));  // b is in range (kNodeLimit)
+        if (slotIndex < 0) continue;
+        const int base = slotIndex * kBlockSize;
+        const int lane = kEdge * (bx - w[0].blockFirst);
+        for (int kz = z0; kz < z1; ++kz) {
+          double az = 1.0, dz = 0.0;
+          int zBase = base;
+          if constexpr (D == 3) {
+            az = f2[kz];
+            dz = d2[kz];
+            zBase += (w[2].first + kz - kEdge * bz) * kEdge * kEdge;
+          }
+          const int yBase = zBase + (w[1].first - kEdge * by) * kEdge;
+          for (int ky = y0; ky < y1; ++ky) {
+            const double a = az * f1[ky];
+            if (!(a > c)) continue;  // f_0 <= 1 on the row: nothing above the cutoff
+            Row& r = out[nRows++];
+            r.first = yBase + ky * kEdge;
+            r.lane = lane;
+            r.a = a;
+            r.d1 = d1[ky];
+            r.d2 = dz;
+          }
         }
       }
     }
-    int i = 0;
-    while (i < D && b[i] + 1 == w.blockFirst[i] + w.blockCount[i]) {
-      b[i] = w.blockFirst[i];
-      ++i;
-    }
-    if (i == D) break;
-    ++b[i];
   }
-  return s.nRows > 0;
+  s.nRows = nRows;
+  return nRows > 0;
 }
 
 template <int D>

@@ -116,7 +116,12 @@ class HilbertMap final : public OccupancyField<D> {
 
   double occupancy(const Point& x) const override;
   double occupancy(const Point& x, Point& gradient) const override;  // Eq. (13)
-  using OccupancyField<D>::occupancyBatch;
+  /// \brief Batch queries, parallel over rows; the same values as occupancy() row by row
+  /// (sparse features: one support per thread, no virtual call per point).
+  void occupancyBatch(const Eigen::Ref<const PointSet<D>>& x,
+                      Eigen::Ref<Eigen::VectorXd> p) const override;
+  void occupancyBatch(const Eigen::Ref<const PointSet<D>>& x, Eigen::Ref<Eigen::VectorXd> p,
+                      Eigen::Ref<PointSet<D>> gradient) const override;
   Box<D> bounds() const override { return bounds_; }
   double resolution() const override { return features_->lengthScale(); }
 
