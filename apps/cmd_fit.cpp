@@ -2,6 +2,7 @@
 /// \brief `sfgmp fit`: train a Hilbert map on a dataset and save it.
 
 #include "command.hpp"
+#include "option_args.hpp"
 
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/dataset_file.hpp"
@@ -10,17 +11,14 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 namespace sfgmp::cli {
 namespace {
 
 struct FitOptions {
   CommonOptions common;
-  std::string dataset, output, features = "sparse";
-  std::optional<int> components, epochs;
-  std::optional<double> gamma, spacing, l2, l1, learningRate, cutoff, margin;
-  std::uint64_t seed = 0;
+  std::string dataset, output;
+  OptionArgs map;  // every HilbertMapOptions field
 };
 
 template <int D>
@@ -49,22 +47,12 @@ void fitAndSave(const FitOptions& o, const std::string& input, const HilbertMapO
 
 void run(const FitOptions& o) {
   const std::string input = resolveInput(o.dataset, o.common);
-  HilbertMapOptions options = HilbertMapOptions::defaultsFor(featureKindFromString(o.features));
-  if (o.components) options.components = *o.components;
-  if (o.epochs) options.epochs = *o.epochs;
-  if (o.gamma) options.gamma = *o.gamma;
-  if (o.spacing) options.spacing = *o.spacing;
-  if (o.l2) options.l2 = *o.l2;
-  if (o.l1) options.l1 = *o.l1;
-  if (o.learningRate) options.learningRate = *o.learningRate;
-  if (o.cutoff) options.cutoff = *o.cutoff;
-  if (o.margin) options.margin = *o.margin;
-  options.seed = o.seed;
-  try {
-    options.validate();
-  } catch (const InvalidArgument& e) {
-    throw CLI::ValidationError("fit", e.what());
-  }
+  // The kind of features picks the defaults of the other fields (HilbertMapOptions::defaultsFor);
+  // the options given on the command line override them.
+  HilbertMapOptions kind;
+  o.map.apply(kind);
+  HilbertMapOptions options = HilbertMapOptions::defaultsFor(kind.features);
+  o.map.apply(options);
   if (io::datasetDimension(input) == 3)
     fitAndSave<3>(o, input, options);
   else
@@ -79,26 +67,8 @@ const Register reg("fit", [](CLI::App& app) {
       "(.hds or CSV with header x,y[,z],label) and save it. Defaults suit the Intel-Lab map.");
   cmd->add_option("DATASET", o->dataset, "Training dataset (.hds or .csv)")->required();
   cmd->add_option("-o,--output", o->output, "Map file to write (.hmap)")->required();
-  cmd->add_option("--features", o->features, "Kernel approximation")
-      ->default_val("sparse")
-      ->check(CLI::IsMember({"sparse", "fourier", "nystrom"}));
-  cmd->add_option("--components", o->components,
-                  "Fourier/Nystrom: number of features (default 1000 / 300)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--gamma", o->gamma,
-                  "RBF kernel exp(-gamma |x - x'|^2) in 1/m^2 (default 60 sparse, 2 otherwise)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--spacing", o->spacing, "Sparse: feature grid spacing in m (default 0.1)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--cutoff", o->cutoff, "Sparse: kernel values below this are zero (1e-3)");
-  cmd->add_option("--margin", o->margin, "Grid/map extent beyond the data in m (1.0)");
-  cmd->add_option("--epochs", o->epochs, "SGD passes over the data (default 2)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--l2", o->l2, "L2 penalty per observation (1e-6)");
-  cmd->add_option("--l1", o->l1, "L1 penalty per observation (0)");
-  cmd->add_option("--learning-rate", o->learningRate,
-                  "Initial SGD step eta_0; eta_t = eta_0 / (1 + t / 2e5) (default 0.5)");
-  cmd->add_option("--seed", o->seed, "Seed of the features and of the SGD order")->default_val(0);
+  o->map.add<HilbertMapOptions>(*cmd, "Hilbert map options (HilbertMapOptions; gamma and "
+                                      "components default to 2 and 1000 / 300 for fourier / nystrom)");
   cmd->add_flag("--json", o->common.json,
                 "Print one JSON object (train_seconds, n_points, n_features) on stdout");
   addCommonOptions(*cmd, o->common);

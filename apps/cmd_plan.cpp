@@ -2,6 +2,7 @@
 /// \brief `sfgmp plan`: one planning query on a map with SFGMP (or the RKHS baseline).
 
 #include "command.hpp"
+#include "option_args.hpp"
 
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/map_file.hpp"
@@ -26,11 +27,8 @@ namespace {
 struct PlanOptions {
   CommonOptions common;
   std::string map, start, goal, planner = "sfgmp", init = "straight", output, png;
-  std::uint64_t seed = 0;
-  int support = 50;
   double radius = 0;
-  double budget = 0;
-  std::optional<int> maxIterations;
+  OptionArgs planners;  // every SfgmpOptions field, and every RkhsOptions field as --rkhs.*
 };
 
 /// A point of D coordinates from "x,y[,z]"; a malformed or non-finite point is an input error
@@ -131,10 +129,8 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   try {
     if (o.planner == "sfgmp") {
       SfgmpOptions<D> so;
-      so.seed = o.seed;
-      so.timeBudget = o.budget;
-      if (o.maxIterations) so.maxIterations = *o.maxIterations;
       if (o.radius > 0) so.bodyPoints = discFootprint<D>(o.radius, 8, true);
+      o.planners.apply(so);
       SfgmpPlanner<D> planner(map, so);
       SfgmpResult<D> r;
       std::string coarseStatus;  // --init coarse: the coarse planner's outcome
@@ -148,7 +144,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
         // (§III-C-2); its time is part of plan_seconds. Without a complete coarse path SFGMP
         // starts from the straight line.
         ompl::CoarsePathOptions<D> co;
-        co.seed = ompl::omplSeed(o.seed);
+        co.seed = ompl::omplSeed(so.seed);
         co.bodyPoints = so.bodyPoints;
         ompl::SfgmpFromCoarse<D> fc = ompl::solveFromCoarsePath<D>(planner, start, goal, co);
         r = std::move(fc.result);
@@ -175,13 +171,11 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
       if (o.init != "straight")
         throw CLI::ValidationError("--init", "the rkhs planner starts from the straight line");
       RkhsOptions<D> ro;
-      ro.supportPoints = o.support;
-      ro.timeBudget = o.budget;
-      if (o.maxIterations) ro.maxIterations = *o.maxIterations;
       if (o.radius > 0) ro.bodyPoints = discFootprint<D>(o.radius, 8, true);
+      o.planners.apply(ro, "rkhs.");
       RkhsPlanner<D> planner(map, ro);
       RkhsResult<D> r = planner.solve(start, goal);
-      extra = {{"converged", r.converged}, {"support", o.support}};
+      extra = {{"converged", r.converged}, {"support", ro.supportPoints}};
       result = std::move(r);
     }
   } catch (const InvalidArgument& e) {
@@ -274,19 +268,16 @@ const Register reg("plan", [](CLI::App& app) {
                   "Initial path: 'straight' (default), 'coarse' (a simplified RRT-Connect path;\n"
                   "OMPL plugin) or a CSV file of vertices x,y[,z]")
       ->default_val("straight");
-  cmd->add_option("--seed", o->seed, "Seed of SFGMP's sampler")->default_val(0);
-  cmd->add_option("--radius", o->radius, "Disc robot of this radius (m; 0: a point robot)")
+  cmd->add_option("--radius", o->radius,
+                  "Disc robot of this radius: 8 body points on its rim and the centre (m; 0: the "
+                  "body points option)")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
-  cmd->add_option("--support", o->support, "rkhs: number of support points N")
-      ->default_val(50)->check(CLI::PositiveNumber);
-  cmd->add_option("--budget", o->budget, "Time budget (s; 0: none)")
-      ->default_val(0.0)->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-iterations", o->maxIterations, "Iteration cap (default: the planner's)")
-      ->check(CLI::NonNegativeNumber);
   cmd->add_option("-o,--output", o->output, "Write the path as CSV (x,y[,z])");
   cmd->add_option("--png", o->png, "Write a figure of the map with the path (2D maps)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
+  o->planners.add<SfgmpOptions<2>>(*cmd, "SFGMP options (SfgmpOptions; 3D maps take 3D points)");
+  o->planners.add<RkhsOptions<2>>(*cmd, "RKHS options (--planner rkhs; RkhsOptions)", "rkhs.");
   cmd->callback([o] { run(*o); });
 });
 

@@ -11,12 +11,7 @@ template <int D>
 DistanceCostField<D>::DistanceCostField(World<D> world, const CostFieldOptions& options)
     : world_(std::move(world)), options_(options) {
   world_.validate();
-  if (!(options_.epsilon > 0) || !std::isfinite(options_.epsilon))
-    throw InvalidArgument("CostFieldOptions::epsilon must be positive, got " +
-                          std::to_string(options_.epsilon));
-  if (!(options_.resolution >= 0) || !std::isfinite(options_.resolution))
-    throw InvalidArgument("CostFieldOptions::resolution must be >= 0, got " +
-                          std::to_string(options_.resolution));
+  validateFields(options_);
   resolution_ = options_.resolution > 0 ? options_.resolution : 0.25 * options_.epsilon;
 }
 

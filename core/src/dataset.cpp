@@ -73,14 +73,7 @@ Box<D> LabelledPoints<D>::bounds() const {
 
 LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
                                 const ScanSamplingOptions& options) {
-  if (!(options.rangeLimit > 0))
-    throw InvalidArgument("scansToPoints: rangeLimit must be > 0, got " +
-                          std::to_string(options.rangeLimit));
-  if (!(options.freePerMetre >= 0))
-    throw InvalidArgument("scansToPoints: freePerMetre must be >= 0, got " +
-                          std::to_string(options.freePerMetre));
-  if (!(options.noReturnCutoff >= 0) || !(options.freeMargin >= 0))
-    throw InvalidArgument("scansToPoints: noReturnCutoff and freeMargin must be >= 0");
+  options.validate();
 
   auto freeCount = [&](double d) {
     return std::max<long>(1, static_cast<long>(std::floor(d * options.freePerMetre)));

@@ -11,30 +11,13 @@
 
 namespace sfgmp {
 
-std::string toString(KernelType type) {
-  switch (type) {
-    case KernelType::SquaredExponential: return "se";
-    case KernelType::Matern52: return "matern52";
-  }
-  return "unknown";
-}
+std::string toString(KernelType type) { return enumName(type); }
 
 KernelType kernelTypeFromString(const std::string& name) {
-  if (name == "se" || name == "squared_exponential" || name == "rbf")
-    return KernelType::SquaredExponential;
-  if (name == "matern52" || name == "matern") return KernelType::Matern52;
-  throw InvalidArgument("unknown kernel '" + name + "' (expected se or matern52)");
+  return enumFromName<KernelType>(name, "kernel");
 }
 
-void PathKernel::validate() const {
-  if (!(lengthScale > 0) || !std::isfinite(lengthScale))
-    throw InvalidArgument("kernel lengthScale must be positive, got " +
-                          std::to_string(lengthScale));
-  if (!(variance > 0) || !std::isfinite(variance))
-    throw InvalidArgument("kernel variance must be positive, got " + std::to_string(variance));
-  if (type != KernelType::SquaredExponential && type != KernelType::Matern52)
-    throw InvalidArgument("kernel type " + std::to_string(static_cast<int>(type)) + " unknown");
-}
+void PathKernel::validate() const { validateFields(*this); }
 
 void PathKernel::derivatives(double r, double out[5]) const {
   const double l = lengthScale;
@@ -69,9 +52,7 @@ double PathKernel::operator()(double t, double s) const {
 
 template <int D>
 void GPPathOptions<D>::validate() const {
-  kernel.validate();
-  if (!coregionalisation.allFinite())
-    throw InvalidArgument("coregionalisation B has non-finite entries");
+  validateFields(*this);
   if ((coregionalisation - coregionalisation.transpose()).cwiseAbs().maxCoeff() >
       1e-12 * std::max(1.0, coregionalisation.cwiseAbs().maxCoeff()))
     throw InvalidArgument("coregionalisation B must be symmetric");
@@ -82,15 +63,10 @@ void GPPathOptions<D>::validate() const {
         << eig.eigenvalues().transpose() << ")";
     throw InvalidArgument(msg.str());
   }
-  if (supportSize < 0 || supportSize == 1)
-    throw InvalidArgument("supportSize must be 0 (auto) or >= 2, got " +
-                          std::to_string(supportSize));
-  if (maxTerms < 0 || resolvedMaxTerms() <= resolvedSupportSize())
+  if (resolvedMaxTerms() <= resolvedSupportSize())
     throw InvalidArgument("maxTerms (" + std::to_string(maxTerms) +
                           ") must exceed the support size (" +
                           std::to_string(resolvedSupportSize()) + ")");
-  if (!(compactionRidge >= 0) || !std::isfinite(compactionRidge))
-    throw InvalidArgument("compactionRidge must be >= 0, got " + std::to_string(compactionRidge));
 }
 
 template <int D>

@@ -27,34 +27,10 @@ std::string num(double v) { return std::to_string(v); }
 }  // namespace
 
 void HilbertMapOptions::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("Hilbert map option ") + name + " must be > 0, got " +
-                            num(v));
-  };
-  auto nonNegative = [](double v, const char* name) {
-    if (!(v >= 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("Hilbert map option ") + name + " must be >= 0, got " +
-                            num(v));
-  };
-  positive(gamma, "gamma");
-  positive(spacing, "spacing");
-  if (!(cutoff > 0 && cutoff < 1))
-    throw InvalidArgument("Hilbert map option cutoff must lie in (0, 1), got " + num(cutoff));
-  if (components <= 0)
-    throw InvalidArgument("Hilbert map option components must be > 0, got " +
-                          std::to_string(components));
-  nonNegative(margin, "margin");
-  nonNegative(l2, "l2");
-  nonNegative(l1, "l1");
-  positive(learningRate, "learningRate");
-  positive(decaySteps, "decaySteps");
-  nonNegative(decayPower, "decayPower");
+  validateFields(*this);
   if (learningRate * l2 >= 1)
-    throw InvalidArgument("Hilbert map options: learningRate * l2 must be < 1 (got " +
+    throw InvalidArgument("HilbertMapOptions: learningRate * l2 must be < 1 (got " +
                           num(learningRate * l2) + ")");
-  if (epochs < 0)
-    throw InvalidArgument("Hilbert map option epochs must be >= 0, got " + std::to_string(epochs));
 }
 
 HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind) {

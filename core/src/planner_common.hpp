@@ -55,15 +55,7 @@ void checkBodyPoints(const std::vector<Vec<D>>& u, const char* what) {
 
 /// \brief Throws InvalidArgument on a nonsensical success criterion.
 inline void checkMetricsOptions(const PathMetricsOptions& m, const char* what) {
-  if (!(m.spacing >= 0) || !std::isfinite(m.spacing))
-    throw InvalidArgument(std::string(what) + ".spacing must be >= 0, got " +
-                          std::to_string(m.spacing));
-  if (!(m.successThreshold > 0 && m.successThreshold <= 1))
-    throw InvalidArgument(std::string(what) + ".successThreshold must be in (0, 1], got " +
-                          std::to_string(m.successThreshold));
-  if (!(m.endpointTolerance >= 0) || !std::isfinite(m.endpointTolerance))
-    throw InvalidArgument(std::string(what) + ".endpointTolerance must be >= 0, got " +
-                          std::to_string(m.endpointTolerance));
+  validateFields(m, what);
 }
 
 /// \brief Throws InvalidArgument when p is not finite or outside the field's bounds.

@@ -15,35 +15,8 @@ namespace sfgmp {
 
 template <int D>
 void RkhsOptions<D>::validate() const {
-  if (supportPoints < 1)
-    throw InvalidArgument("RkhsOptions::supportPoints must be >= 1, got " +
-                          std::to_string(supportPoints));
-  kernel.validate();
-  if (!(stepSize > 0) || !std::isfinite(stepSize))
-    throw InvalidArgument("RkhsOptions::stepSize must be positive, got " +
-                          std::to_string(stepSize));
-  if (!(lambda >= 0) || !std::isfinite(lambda))
-    throw InvalidArgument("RkhsOptions::lambda must be >= 0, got " + std::to_string(lambda));
-  if (maxIterations < 0)
-    throw InvalidArgument("RkhsOptions::maxIterations must be >= 0, got " +
-                          std::to_string(maxIterations));
-  if (!(tolerance >= 0) || !std::isfinite(tolerance))
-    throw InvalidArgument("RkhsOptions::tolerance must be >= 0, got " + std::to_string(tolerance));
-  if (toleranceIterations < 1)
-    throw InvalidArgument("RkhsOptions::toleranceIterations must be >= 1");
-  if (!(safeThreshold >= 0 && safeThreshold <= 1))
-    throw InvalidArgument("RkhsOptions::safeThreshold must be in [0, 1], got " +
-                          std::to_string(safeThreshold));
-  if (!(timeBudget >= 0) || !std::isfinite(timeBudget))
-    throw InvalidArgument("RkhsOptions::timeBudget must be >= 0, got " +
-                          std::to_string(timeBudget));
+  validateFields(*this);
   detail::checkBodyPoints<D>(bodyPoints, "RkhsOptions::bodyPoints");
-  if (convergenceSamples < 2)
-    throw InvalidArgument("RkhsOptions::convergenceSamples must be >= 2");
-  if (outputSamples < 0 || outputSamples == 1)
-    throw InvalidArgument("RkhsOptions::outputSamples must be 0 (auto) or >= 2, got " +
-                          std::to_string(outputSamples));
-  detail::checkMetricsOptions(metrics, "RkhsOptions::metrics");
 }
 
 template <int D>

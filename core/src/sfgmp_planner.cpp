@@ -21,51 +21,10 @@ namespace sfgmp {
 
 template <int D>
 void SfgmpOptions<D>::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("SfgmpOptions::") + name + " must be positive, got " +
-                            std::to_string(v));
-  };
-  auto nonNegative = [](double v, const char* name) {
-    if (!(v >= 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("SfgmpOptions::") + name + " must be >= 0, got " +
-                            std::to_string(v));
-  };
-  if (batchSize < 1)
-    throw InvalidArgument("SfgmpOptions::batchSize must be >= 1, got " + std::to_string(batchSize));
-  positive(stepSize, "stepSize");
-  nonNegative(stepDecay, "stepDecay");
-  positive(stepDecayPower, "stepDecayPower");
-  nonNegative(lambda, "lambda");
-  nonNegative(maxStep, "maxStep");
+  validateFields(*this);
   detail::checkSpd<D>(preconditioner, "SfgmpOptions::preconditioner");
-  if (!(safeThreshold >= 0 && safeThreshold <= 1))
-    throw InvalidArgument("SfgmpOptions::safeThreshold (P_safe) must be in [0, 1], got " +
-                          std::to_string(safeThreshold));
-  if (maxIterations < 0)
-    throw InvalidArgument("SfgmpOptions::maxIterations must be >= 0, got " +
-                          std::to_string(maxIterations));
-  nonNegative(tolerance, "tolerance");
-  if (toleranceIterations < 1)
-    throw InvalidArgument("SfgmpOptions::toleranceIterations must be >= 1, got " +
-                          std::to_string(toleranceIterations));
-  nonNegative(timeBudget, "timeBudget");
   detail::checkBodyPoints<D>(bodyPoints, "SfgmpOptions::bodyPoints");
-  positive(observationNoise, "observationNoise");
-  positive(boundaryNoise, "boundaryNoise");
-  positive(headingNoise, "headingNoise");
-  if (startHeading && !startHeading->allFinite())
-    throw InvalidArgument("SfgmpOptions::startHeading is not finite");
-  if (goalHeading && !goalHeading->allFinite())
-    throw InvalidArgument("SfgmpOptions::goalHeading is not finite");
   path.validate();
-  if (convergenceSamples < 2)
-    throw InvalidArgument("SfgmpOptions::convergenceSamples must be >= 2, got " +
-                          std::to_string(convergenceSamples));
-  if (outputSamples < 0 || outputSamples == 1)
-    throw InvalidArgument("SfgmpOptions::outputSamples must be 0 (auto) or >= 2, got " +
-                          std::to_string(outputSamples));
-  detail::checkMetricsOptions(metrics, "SfgmpOptions::metrics");
 }
 
 template <int D>

@@ -121,25 +121,18 @@ void World<D>::validate() const {
 
 template <int D>
 void WorldOptions<D>::validate() const {
-  if (!bounds.lo.allFinite() || !bounds.hi.allFinite() ||
-      !(bounds.hi.array() > bounds.lo.array()).all())
-    throw InvalidArgument("WorldOptions::bounds must be finite with hi > lo");
-  if (discs < 0 || boxes < 0)
-    throw InvalidArgument("WorldOptions: discs and boxes must be >= 0, got " +
-                          std::to_string(discs) + ", " + std::to_string(boxes));
-  if (!(minRadius > 0) || !(maxRadius >= minRadius))
+  validateFields(*this);
+  if (!(bounds.hi.array() > bounds.lo.array()).all())
+    throw InvalidArgument("WorldOptions::bounds must have hi > lo");
+  if (!(maxRadius >= minRadius))
     throw InvalidArgument("WorldOptions: need 0 < minRadius <= maxRadius, got " +
                           std::to_string(minRadius) + ", " + std::to_string(maxRadius));
-  if (!(minHalfSize > 0) || !(maxHalfSize >= minHalfSize))
+  if (!(maxHalfSize >= minHalfSize))
     throw InvalidArgument("WorldOptions: need 0 < minHalfSize <= maxHalfSize, got " +
                           std::to_string(minHalfSize) + ", " + std::to_string(maxHalfSize));
-  if (!(endpointClearance >= 0) || !(boundaryMargin >= 0) || !(minGap >= 0))
-    throw InvalidArgument(
-        "WorldOptions: endpointClearance, boundaryMargin and minGap must be >= 0");
   if (!(startFraction.array() >= 0).all() || !(startFraction.array() <= 1).all() ||
       !(goalFraction.array() >= 0).all() || !(goalFraction.array() <= 1).all())
     throw InvalidArgument("WorldOptions: start/goal fractions must lie in [0, 1]");
-  if (maxAttempts < 1) throw InvalidArgument("WorldOptions::maxAttempts must be >= 1");
   const Vec<D> room = bounds.size().array() - 2.0 * (boundaryMargin + maxRadius);
   const Vec<D> roomBox = bounds.size().array() - 2.0 * (boundaryMargin + maxHalfSize);
   if ((discs > 0 && !(room.array() > 0).all()) || (boxes > 0 && !(roomBox.array() > 0).all()))
@@ -223,9 +216,7 @@ World<D> randomWorld(const WorldOptions<D>& o) {
 template <int D>
 LabelledPoints<D> sampleTrainingData(const World<D>& world, const WorldSamplingOptions& o) {
   world.validate();
-  if (!(o.occupiedPerMetre >= 0) || !(o.freeDensity >= 0) || !(o.freeMargin >= 0) ||
-      !std::isfinite(o.occupiedPerMetre) || !std::isfinite(o.freeDensity))
-    throw InvalidArgument("WorldSamplingOptions: densities and margin must be finite and >= 0");
+  validateFields(o);
   std::mt19937_64 rng(o.seed);
   std::vector<Vec<D>> occupied, free;
   auto keepOccupied = [&](const Vec<D>& x) {

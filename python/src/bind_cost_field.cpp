@@ -2,6 +2,7 @@
 /// \brief Bindings of cost_field.hpp: the distance-based cost field of the paper's Eq. (19).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/cost_field.hpp"
@@ -42,11 +43,8 @@ options : CostFieldOptions, optional
 }  // namespace
 
 void bindCostField(py::module_& m) {
-  OptionsBinder<CostFieldOptions>(m, "CostFieldOptions", "Options of DistanceCostField.")
-      .field("epsilon", &CostFieldOptions::epsilon, "the safety buffer epsilon of Eq. (19) (m)")
-      .field("resolution", &CostFieldOptions::resolution,
-             "resolution reported to planners and metrics (m); 0: epsilon / 4")
-      .finish();
+  bindOptions<CostFieldOptions>(m, "CostFieldOptions",
+                        "Options of DistanceCostField.");
 
   bindField<2>(m);
   bindField<3>(m);

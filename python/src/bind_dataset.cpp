@@ -3,6 +3,7 @@
 /// become labelled points, block hold-out.
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/dataset.hpp"
@@ -136,23 +137,14 @@ void bindDataset(py::module_& m) {
       .field("timestamp", &LaserScan::timestamp, "time of the scan (s)")
       .finish();
 
-  OptionsBinder<ScanSamplingOptions>(m, "ScanSamplingOptions",
-                                     R"doc(How scans are turned into labelled points (scans_to_points).
+  bindOptions<ScanSamplingOptions>(m, "ScanSamplingOptions",
+                        R"doc(How scans are turned into labelled points (scans_to_points).
 
 For each beam of range d (sensor at s, unit direction u): a return (d < max_range) gives one
 occupied point at s + d u and max(1, floor(d * free_per_metre)) free points at s + r u,
 r ~ U(0, d) (with the default 0.5 per metre, the reference pipeline's max(1, floor(d / 2)));
 returns beyond range_limit are dropped; no-return beams give free points on (0,
-no_return_cutoff) when that is > 0. Free points stay free_margin before the return.)doc")
-      .field("range_limit", &ScanSamplingOptions::rangeLimit, "drop returns farther than this (m)")
-      .field("free_per_metre", &ScanSamplingOptions::freePerMetre,
-             "free samples per metre of beam (1/m); at least one per beam")
-      .field("no_return_cutoff", &ScanSamplingOptions::noReturnCutoff,
-             "free points along no-return beams up to this range (m); 0: none")
-      .field("free_margin", &ScanSamplingOptions::freeMargin,
-             "keep free samples at least this far before the return (m)")
-      .field("seed", &ScanSamplingOptions::seed, "seed of the free-point sampler")
-      .finish();
+no_return_cutoff) when that is > 0. Free points stay free_margin before the return.)doc");
 
   m.def(
       "scans_to_points",

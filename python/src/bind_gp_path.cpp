@@ -3,6 +3,7 @@
 /// GPPath2D / 3D (the paper's §III-C-2 and Algorithm 1's recursion).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/gp_path.hpp"
@@ -81,19 +82,9 @@ void bindGp(py::module_& m) {
   using Options = GPPathOptions<D>;
   using Path = GPPath<D>;
   const std::string optionsName = dimName("GPPathOptions", D);
-  OptionsBinder<Options>(m, optionsName,
-                         "Options of a GP path: the kernel K = k B and the compaction scheme that "
+  bindOptions<Options>(m, optionsName,
+                        "Options of a GP path: the kernel K = k B and the compaction scheme that "
                          "keeps evaluation cost bounded.")
-      .field("kernel", &Options::kernel, "scalar kernel k (PathKernel)")
-      .template squareField<D>("coregionalisation", &Options::coregionalisation,
-                               "coregionalisation B (D, D), symmetric positive definite")
-      .field("max_terms", &Options::maxTerms, "compaction triggers when the terms would exceed this; 0: max(400, 2 * support size)")
-      .field("support_size", &Options::supportSize,
-             "support grid of the compacted mean; 0: ceil(4 / length_scale) + 1 for the SE kernel, "
-             "ceil(16 / length_scale) + 1 for Matern 5/2")
-      .field("compaction_ridge", &Options::compactionRidge,
-             "relative ridge of the compaction least squares (0: none)")
-      .finish()
       .def("resolved_support_size", &Options::resolvedSupportSize,
            "The support size actually used (resolves 0).")
       .def("resolved_max_terms", &Options::resolvedMaxTerms,
@@ -249,14 +240,9 @@ void bindGpPath(py::module_& m) {
       .value("matern52", KernelType::Matern52, "Matern 5/2");
   enumFromString(type, [](const std::string& s) { return kernelTypeFromString(s); });
 
-  OptionsBinder<PathKernel>(m, "PathKernel",
-                            "Scalar kernel k(t, t') = variance g(t - t') over path time t in "
+  bindOptions<PathKernel>(m, "PathKernel",
+                        "Scalar kernel k(t, t') = variance g(t - t') over path time t in "
                             "[0, 1] (squared exponential g = exp(-r^2 / (2 l^2)) or Matern 5/2).")
-      .enumField("type", &PathKernel::type, &kernelTypeFromString, "kernel family: 'se' or 'matern52' (KernelType)")
-      .field("length_scale", &PathKernel::lengthScale,
-             "length scale l in path-time units (t in [0, 1])")
-      .field("variance", &PathKernel::variance, "signal variance (m^2)")
-      .finish()
       .def("__call__", [](const PathKernel& k, double t, double s) { return k(t, s); },
            py::arg("t"), py::arg("s"), "k(t, s).");
 

@@ -2,6 +2,7 @@
 /// \brief Bindings of hilbert_map.hpp: HilbertMapOptions and HilbertMap2D / HilbertMap3D.
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/hilbert_map.hpp"
@@ -184,31 +185,12 @@ scan : array_like of int, shape (N,), optional
 }  // namespace
 
 void bindHilbertMap(py::module_& m) {
-  OptionsBinder<HilbertMapOptions>(m, "HilbertMapOptions",
-                                   R"doc(Everything that defines how a Hilbert map is built and trained.
+  bindOptions<HilbertMapOptions>(m, "HilbertMapOptions",
+                        R"doc(Everything that defines how a Hilbert map is built and trained.
 
 Objective per observation (y in {0, 1}, z = w^T phi(x)):
 l(w) = log(1 + exp(z)) - y z + l2 / 2 ||w||^2 + l1 ||w||_1, minimised by SGD in a seeded random
-order, step size eta_t = learning_rate / (1 + t / decay_steps)^decay_power.)doc")
-      .enumField("features", &HilbertMapOptions::features, &featureKindFromString,
-             "kernel approximation: 'sparse', 'fourier' or 'nystrom' (FeatureKind)")
-      .field("gamma", &HilbertMapOptions::gamma, "RBF kernel exp(-gamma ||x - x'||^2) (1/m^2)")
-      .field("spacing", &HilbertMapOptions::spacing, "sparse: grid spacing of the feature centres (m)")
-      .field("cutoff", &HilbertMapOptions::cutoff, "sparse: kernel values below this are zero")
-      .field("components", &HilbertMapOptions::components,
-             "fourier / nystrom: number of features M")
-      .enumField("centres", &HilbertMapOptions::centres, &nystromCentresFromString,
-             "nystrom: how inducing points are picked, 'kmeans' or 'grid' (NystromCentres)")
-      .field("margin", &HilbertMapOptions::margin, "sparse: grid extends this far beyond the data (m)")
-      .field("l2", &HilbertMapOptions::l2, "L2 weight per observation")
-      .field("l1", &HilbertMapOptions::l1, "L1 weight per observation")
-      .field("learning_rate", &HilbertMapOptions::learningRate, "eta_0")
-      .field("decay_steps", &HilbertMapOptions::decaySteps,
-             "steps over which eta halves (decay_power = 1)")
-      .field("decay_power", &HilbertMapOptions::decayPower, "exponent of the step-size decay")
-      .field("epochs", &HilbertMapOptions::epochs, "passes over the data in fit()")
-      .field("seed", &HilbertMapOptions::seed, "seeds the features and the order of SGD steps")
-      .finish("Raises ValueError naming the first option out of range.");
+order, step size eta_t = learning_rate / (1 + t / decay_steps)^decay_power.)doc", "Raises ValueError naming the first option out of range.");
 
   bindMap<2>(m);
   bindMap<3>(m);

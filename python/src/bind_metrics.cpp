@@ -3,6 +3,7 @@
 /// path_metrics.hpp (evaluate_path, densify, path_length).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/classification_metrics.hpp"
@@ -152,14 +153,8 @@ ValueError
 }
 
 void bindPathMetrics(py::module_& m) {
-  OptionsBinder<PathMetricsOptions>(m, "PathMetricsOptions", "How a path is measured.")
-      .field("spacing", &PathMetricsOptions::spacing,
-             "sampling spacing along the path (m); 0 picks min(0.02, resolution / 2) of the field")
-      .field("success_threshold", &PathMetricsOptions::successThreshold,
-             "success needs max occupancy below this")
-      .field("endpoint_tolerance", &PathMetricsOptions::endpointTolerance,
-             "success needs the ends within this of start / goal (m)")
-      .finish();
+  bindOptions<PathMetricsOptions>(m, "PathMetricsOptions",
+                        "How a path is measured.");
 
   py::class_<PathMetrics>(m, "PathMetrics", "The figures of one path (the paper's Table I).")
       .def(py::init<>())

@@ -3,6 +3,7 @@
 /// (RSS 2016), RkhsOptions2D / 3D, RkhsResult2D / 3D, RkhsPlanner2D / 3D.
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/rkhs_planner.hpp"
@@ -17,33 +18,12 @@ void bindPlanner(py::module_& m) {
   using Result = RkhsResult<D>;
   using Planner = RkhsPlanner<D>;
 
-  OptionsBinder<Options>(m, dimName("RkhsOptions", D),
-                         R"doc(Options of RkhsPlanner (Marinho et al. 2016).
+  bindOptions<Options>(m, dimName("RkhsOptions", D),
+                        R"doc(Options of RkhsPlanner (Marinho et al. 2016).
 
 Path xi(t) = start + t (goal - start) + sum_i K0(t, t_i) a_i on N support times t_i = i / (N + 1)
 fixed a priori (K0 vanishes at t = 0, 1, so the ends are held exactly); objective
-U_obs + lambda / 2 ||xi - line||_H^2. `lambda` is a Python keyword, so the field is `lambda_`.)doc")
-      .field("support_points", &Options::supportPoints, "N (the paper shows 5, 50, 100, 200)")
-      .field("kernel", &Options::kernel, "k (PathKernel; length scale in path-time units)")
-      .field("step_size", &Options::stepSize, "eta (m^2 per unit of occupancy gradient)")
-      .field("lambda_", &Options::lambda, "weight of the RKHS-norm regulariser towards the line")
-      .field("max_iterations", &Options::maxIterations, "upper bound on iterations")
-      .field("tolerance", &Options::tolerance,
-             "converged when the path moves less than this (m) ...")
-      .field("tolerance_iterations", &Options::toleranceIterations,
-             "... over the convergence grid for this many iterations")
-      .field("safe_threshold", &Options::safeThreshold,
-             "support points whose occupancy exceeds this give no update (1: all update)")
-      .field("time_budget", &Options::timeBudget, "wall-time budget (s); 0: none")
-      .template pointListField<D>("body_points", &Options::bodyPoints,
-                                  "robot body points u (K, D), m; default a point robot")
-      .field("convergence_samples", &Options::convergenceSamples,
-             "uniform t grid for the convergence test and the trace")
-      .field("record_trace", &Options::recordTrace, "fill the per-iteration trace")
-      .field("metrics", &Options::metrics, "the success check of the final path (PathMetricsOptions)")
-      .field("output_samples", &Options::outputSamples,
-             "rows of the output polyline; 0: spacing <= min(0.02, resolution / 2)")
-      .finish();
+U_obs + lambda / 2 ||xi - line||_H^2. `lambda` is a Python keyword, so the field is `lambda_`.)doc");
 
   py::class_<Result, PlannerResult<D>>(m, dimName("RkhsResult", D).c_str(),
                                        "Result of RkhsPlanner.solve: the common PlannerResult plus "

@@ -3,6 +3,7 @@
 /// SfgmpPlanner2D / 3D (Algorithm 1) and the robot footprints.
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/sfgmp_planner.hpp"
@@ -17,62 +18,11 @@ void bindPlanner(py::module_& m) {
   using Result = SfgmpResult<D>;
   using Planner = SfgmpPlanner<D>;
 
-  OptionsBinder<Options>(m, dimName("SfgmpOptions", D),
-                         R"doc(Everything that configures SfgmpPlanner (the CLI uses the same names).
+  bindOptions<Options>(m, dimName("SfgmpOptions", D),
+                        R"doc(Everything that configures SfgmpPlanner (the CLI uses the same names).
 
 Objective U(xi) = U_obs(xi) + lambda U_dyn(xi) (Eq. (4)), c(x) the field's occupancy, U_dyn =
-1/2 int ||xi'||^2 dt (Eq. (6)). `lambda` is a Python keyword, so the field is `lambda_`.)doc")
-      .field("batch_size", &Options::batchSize, "(t*, u*) samples per iteration (mini-batch)")
-      .field("sequential", &Options::sequential,
-             "True (Algorithm 1): the GP is conditioned on each moved point before the next "
-             "sample is evaluated; False: one joint conditioning on the whole mini-batch")
-      .field("step_size", &Options::stepSize,
-             "eta_0 of Eq. (14) (m^2 per unit of occupancy gradient)")
-      .field("step_decay", &Options::stepDecay,
-             "eta_n = eta_0 / (1 + n / step_decay)^power; 0: constant")
-      .field("step_decay_power", &Options::stepDecayPower, "exponent of the step-size decay")
-      .field("lambda_", &Options::lambda, "weight of U_dyn (Eq. (4)); the update uses +lambda xi''")
-      .field("normalize_lambda", &Options::normalizeLambda,
-             "True: lambda weights U_dyn of the path rescaled to unit length (the update uses "
-             "+(lambda / L0^2) xi'', L0 the initial path's length), so one lambda fits paths of "
-             "any length; False: the paper's raw lambda")
-      .field("max_step", &Options::maxStep,
-             "largest move of one sample per iteration (m); longer steps are shortened to it "
-             "(gradient clipping, not in the paper); 0: no clipping")
-      .template squareField<D>("preconditioner", &Options::preconditioner,
-                               "preconditioner A of Eq. (14) (D, D), symmetric positive definite")
-      .field("safe_threshold", &Options::safeThreshold,
-             "P_safe: only samples with P_occ <= P_safe update")
-      .field("max_iterations", &Options::maxIterations, "upper bound on iterations")
-      .field("tolerance", &Options::tolerance,
-             "converged when the path moves less than this (m) ...")
-      .field("tolerance_iterations", &Options::toleranceIterations,
-             "... over the convergence grid for this many iterations")
-      .field("time_budget", &Options::timeBudget, "wall-time budget (s); 0: none")
-      .field("seed", &Options::seed, "seeds the mini-batch sampler (same seed, same path)")
-      .template pointListField<D>("body_points", &Options::bodyPoints,
-                                  "robot body points u (K, D): offsets from the reference point "
-                                  "(m); default a point robot [[0, ...]]")
-      .field("observation_noise", &Options::observationNoise,
-             "noise variance of the moved-point observations (m^2)")
-      .field("boundary_noise", &Options::boundaryNoise,
-             "noise variance of the start / goal observations (m^2)")
-      .template optionalVecField<D>("start_heading", &Options::startHeading,
-                                    "optional xi'(0) (m per unit t) held at every step; None: free")
-      .template optionalVecField<D>("goal_heading", &Options::goalHeading,
-                                    "optional xi'(1) (m per unit t) held at every step; None: free")
-      .field("heading_noise", &Options::headingNoise, "noise variance of the heading observations")
-      .field("path", &Options::path, "kernel K = k B and the compaction scheme (GPPathOptionsND)")
-      .field("convergence_samples", &Options::convergenceSamples,
-             "uniform t grid for the convergence test and the trace")
-      .field("keep_best", &Options::keepBest,
-             "return xi_min, the best iterate (initial path included), when it beats the last")
-      .field("record_trace", &Options::recordTrace,
-             "fill the per-iteration trace (max occupancy costs queries)")
-      .field("metrics", &Options::metrics, "the success check of the final path (PathMetricsOptions)")
-      .field("output_samples", &Options::outputSamples,
-             "rows of the output polyline; 0: spacing at most min(0.02 m, resolution / 2)")
-      .finish();
+1/2 int ||xi'||^2 dt (Eq. (6)). `lambda` is a Python keyword, so the field is `lambda_`.)doc");
 
   const std::string resultName = dimName("SfgmpResult", D);
   py::class_<Result, PlannerResult<D>>(m, resultName.c_str(),

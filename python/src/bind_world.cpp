@@ -3,6 +3,7 @@
 /// the seeded random world generator and the §IV-A training data.
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 
 #include "sfgmp/world.hpp"
@@ -76,30 +77,8 @@ returned list does not change the world).)doc")
       .def_property_readonly("obstacles", &W::obstacles, "Number of obstacles.");
 
   using O = WorldOptions<D>;
-  OptionsBinder<O>(m, dimName("WorldOptions", D), "How random_world places obstacles.")
-      .field("bounds", &O::bounds, "the region (BoxND, m)")
-      .field("discs", &O::discs, "number of disc obstacles")
-      .field("boxes", &O::boxes, "number of box obstacles")
-      .field("min_radius", &O::minRadius, "smallest disc radius (m)")
-      .field("max_radius", &O::maxRadius, "largest disc radius (m)")
-      .field("min_half_size", &O::minHalfSize, "smallest box half edge (m)")
-      .field("max_half_size", &O::maxHalfSize, "largest box half edge (m)")
-      .field("endpoint_clearance", &O::endpointClearance,
-             "start and goal stay this far from every obstacle (m)")
-      .field("min_gap", &O::minGap,
-             "obstacles keep at least this gap between their bounding circles / spheres (m), so "
-             "passages exist; 0 allows overlaps")
-      .field("boundary_margin", &O::boundaryMargin, "obstacles stay this far inside the bounds (m)")
-      .template vecField<D>("start_fraction", &O::startFraction,
-                            "start as fractions of the bounds (D,)")
-      .template vecField<D>("goal_fraction", &O::goalFraction, "goal as fractions of the bounds (D,)")
-      .field("block_straight_line", &O::blockStraightLine,
-             "centre the first disc on the start-goal segment (at a random fraction in "
-             "[0.35, 0.65], offset sideways by up to a quarter radius) so the straight line is "
-             "blocked")
-      .field("max_attempts", &O::maxAttempts, "rejection-sampling attempts per obstacle")
-      .field("seed", &O::seed, "seeds the placement")
-      .finish();
+  bindOptions<O>(m, dimName("WorldOptions", D),
+                        "How random_world places obstacles.");
 }
 
 }  // namespace
@@ -108,17 +87,9 @@ void bindWorld(py::module_& m) {
   bindWorldTypes<2>(m);
   bindWorldTypes<3>(m);
 
-  OptionsBinder<WorldSamplingOptions>(m, "WorldSamplingOptions",
-                                      "How Hilbert-map training data is drawn from a world "
-                                      "(§IV-A).")
-      .field("occupied_per_metre", &WorldSamplingOptions::occupiedPerMetre,
-             "occupied points per metre of boundary (1/m; 3D: per m^2)")
-      .field("free_density", &WorldSamplingOptions::freeDensity,
-             "free points per m^2 (3D: per m^3) of the bounds")
-      .field("free_margin", &WorldSamplingOptions::freeMargin,
-             "free points keep at least this distance outside obstacles (m)")
-      .field("seed", &WorldSamplingOptions::seed, "seeds the sampler")
-      .finish();
+  bindOptions<WorldSamplingOptions>(m, "WorldSamplingOptions",
+                        "How Hilbert-map training data is drawn from a world "
+                                      "(§IV-A).");
 
   const char* randomDoc = R"doc(A random world: obstacles placed uniformly, rejection-sampled so that start and goal keep
 options.endpoint_clearance; deterministic for options.seed.

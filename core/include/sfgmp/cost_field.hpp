@@ -4,15 +4,29 @@
 /// Ratliff et al. 2009), for worlds with known geometry, as an OccupancyField.
 
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/world.hpp"
 
 namespace sfgmp {
 
 /// \brief Options of DistanceCostField.
 struct CostFieldOptions {
-  double epsilon = 0.5;  ///< the safety buffer epsilon of Eq. (19) (m)
-  /// resolution() reported to planners and metrics (m); 0: epsilon / 4.
+  double epsilon = 0.5;
   double resolution = 0.0;
+};
+
+/// \brief The fields of CostFieldOptions.
+template <>
+struct OptionTable<CostFieldOptions> {
+  static constexpr const char* name = "CostFieldOptions";
+  template <class V>
+  static void visit(V&& v) {
+    v(field("epsilon", &CostFieldOptions::epsilon, "m", "the safety buffer epsilon of Eq. (19)")
+          .positive());
+    v(field("resolution", &CostFieldOptions::resolution, "m",
+            "resolution() reported to planners and metrics; 0: epsilon / 4")
+          .nonNegative());
+  }
 };
 
 /// \brief c(x) from the signed distance d(x) (Eq. (19)):

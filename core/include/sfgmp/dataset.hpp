@@ -2,6 +2,7 @@
 /// \file dataset.hpp
 /// \brief Labelled occupancy observations, and how laser scans become them.
 
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/types.hpp"
 
 #include <Eigen/Core>
@@ -54,12 +55,38 @@ struct LaserScan {
 /// Free points closer than `freeMargin` to the return are moved off it (r <= d - freeMargin),
 /// so a free label never sits on the wall it saw.
 struct ScanSamplingOptions {
-  double rangeLimit = 40.0;      ///< drop returns farther than this (m)
-  double freePerMetre = 0.5;     ///< free samples per metre of beam (1/m); min one per beam
-  double noReturnCutoff = 0.0;   ///< free points along no-return beams up to this range (m); 0: none
-  double freeMargin = 0.0;       ///< keep free samples at least this far before the return (m)
-  std::uint64_t seed = 0;        ///< seed of the free-point sampler
+  double rangeLimit = 40.0;
+  double freePerMetre = 0.5;
+  double noReturnCutoff = 0.0;
+  double freeMargin = 0.0;
+  std::uint64_t seed = 0;
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
 };
+
+/// \brief The fields of ScanSamplingOptions.
+template <>
+struct OptionTable<ScanSamplingOptions> {
+  static constexpr const char* name = "ScanSamplingOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = ScanSamplingOptions;
+    v(field("rangeLimit", &O::rangeLimit, "m", "drop returns farther than this").positive());
+    v(field("freePerMetre", &O::freePerMetre, "1/m",
+            "free samples per metre of beam (at least one per beam)")
+          .nonNegative());
+    v(field("noReturnCutoff", &O::noReturnCutoff, "m",
+            "free points along no-return beams up to this range; 0: none")
+          .nonNegative());
+    v(field("freeMargin", &O::freeMargin, "m",
+            "keep free samples at least this far before the return")
+          .nonNegative());
+    v(field("seed", &O::seed, "", "seed of the free-point sampler"));
+  }
+};
+
+inline void ScanSamplingOptions::validate() const { validateFields(*this); }
 
 /// \brief Labelled points from scans (see ScanSamplingOptions); scan i gets scan id i.
 /// Deterministic for a given seed. Throws InvalidArgument naming the scan on NaN or on

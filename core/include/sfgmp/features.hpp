@@ -9,6 +9,7 @@
 ///  - NystromFeatures (Williams & Seeger 2001), inducing points by k-means or on a grid.
 /// Each gives phi(x) and its Jacobian d phi / d x in closed form.
 
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/types.hpp"
 
 #include <Eigen/Core>
@@ -22,6 +23,15 @@ namespace sfgmp {
 
 /// \brief Which kernel approximation a FeatureMap is.
 enum class FeatureKind : int { Sparse = 0, Fourier = 1, Nystrom = 2 };
+
+/// \brief Names of FeatureKind values.
+template <>
+struct EnumNames<FeatureKind> {
+  static constexpr std::array<std::pair<FeatureKind, const char*>, 3> values{
+      {{FeatureKind::Sparse, "sparse"},
+       {FeatureKind::Fourier, "fourier"},
+       {FeatureKind::Nystrom, "nystrom"}}};
+};
 
 /// \brief "sparse", "fourier" or "nystrom".
 std::string toString(FeatureKind kind);
@@ -162,6 +172,15 @@ class RandomFourierFeatures final : public FeatureMap<D> {
 
 /// \brief How Nystrom inducing points are chosen.
 enum class NystromCentres : int { KMeans = 0, Grid = 1 };
+
+/// \brief Names of NystromCentres values.
+template <>
+struct EnumNames<NystromCentres> {
+  static constexpr std::array<std::pair<NystromCentres, const char*>, 3> values{
+      {{NystromCentres::KMeans, "kmeans"},
+       {NystromCentres::Grid, "grid"},
+       {NystromCentres::KMeans, "k-means"}}};
+};
 
 /// \brief Nystrom features phi(x) = K_mm^{-1/2} k_m(x), k_m(x)_j = exp(-gamma ||x - c_j||^2).
 template <int D>

@@ -31,6 +31,7 @@
 /// latest condition() call under the prior K (the recursive model restarts from K at every
 /// step); before any conditioning it is the prior k(t, t) B.
 
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/types.hpp"
 
 #include <Eigen/Core>
@@ -47,16 +48,28 @@ namespace sfgmp {
 /// \brief The scalar stationary kernel family of a GP path.
 enum class KernelType : int { SquaredExponential = 0, Matern52 = 1 };
 
+/// \brief Names of KernelType values.
+template <>
+struct EnumNames<KernelType> {
+  static constexpr std::array<std::pair<KernelType, const char*>, 5> values{
+      {{KernelType::SquaredExponential, "se"},
+       {KernelType::Matern52, "matern52"},
+       {KernelType::SquaredExponential, "squared_exponential"},
+       {KernelType::SquaredExponential, "rbf"},
+       {KernelType::Matern52, "matern"}}};
+};
+
 /// \brief "se" or "matern52".
 std::string toString(KernelType type);
 /// \brief Parses "se" / "squared_exponential" or "matern52" / "matern"; throws InvalidArgument.
 KernelType kernelTypeFromString(const std::string& name);
 
 /// \brief Scalar kernel k(t, t') = variance g(t - t') over path time t in [0, 1].
+/// Fields: OptionTable<PathKernel>.
 struct PathKernel {
-  KernelType type = KernelType::SquaredExponential;  ///< kernel family
-  double lengthScale = 0.1;  ///< length scale l in path-time units (t in [0, 1]; dimensionless)
-  double variance = 1.0;     ///< signal variance (m^2)
+  KernelType type = KernelType::SquaredExponential;
+  double lengthScale = 0.1;
+  double variance = 1.0;
 
   /// \brief k(t, s).
   double operator()(double t, double s) const;
@@ -68,6 +81,20 @@ struct PathKernel {
   void validate() const;
 };
 
+/// \brief The fields of PathKernel.
+template <>
+struct OptionTable<PathKernel> {
+  static constexpr const char* name = "PathKernel";
+  template <class V>
+  static void visit(V&& v) {
+    v(field("type", &PathKernel::type, "", "kernel family: se or matern52"));
+    v(field("lengthScale", &PathKernel::lengthScale, "",
+            "length scale l in path-time units (t in [0, 1])")
+          .positive());
+    v(field("variance", &PathKernel::variance, "m^2", "signal variance").positive());
+  }
+};
+
 /// \brief One observation (t, xi(t)) or (t, xi'(t)) for GP conditioning (Eq. (10)).
 template <int D>
 struct PathObservation {
@@ -77,18 +104,15 @@ struct PathObservation {
   bool derivative = false;       ///< true: observes the first derivative d xi / dt
 };
 
-/// \brief Options of a GP path: kernel, coregionalisation and the compaction scheme.
+/// \brief Options of a GP path: kernel, coregionalisation and the compaction scheme
+/// (fields: OptionTable<GPPathOptions<D>>).
 template <int D>
 struct GPPathOptions {
-  PathKernel kernel;  ///< scalar kernel k
-  /// Coregionalisation B (symmetric positive definite, D x D); identity by default.
+  PathKernel kernel;
   Eigen::Matrix<double, D, D> coregionalisation = Eigen::Matrix<double, D, D>::Identity();
-  /// Compaction triggers when the terms would exceed this; 0: max(200, 2 * support size).
   int maxTerms = 0;
-  /// Support grid of the compacted mean; 0: ceil(4 / lengthScale) + 1 for the SE kernel,
-  /// ceil(16 / lengthScale) + 1 for Matérn 5/2 (whose kernel functions are less smooth).
   int supportSize = 0;
-  double compactionRidge = 0.0;   ///< relative ridge of the compaction least squares (0: none)
+  double compactionRidge = 0.0;
 
   /// \brief Throws InvalidArgument naming the first field out of range (B not SPD included).
   void validate() const;
@@ -96,6 +120,32 @@ struct GPPathOptions {
   int resolvedSupportSize() const;
   /// \brief The term cap actually used (resolves 0).
   int resolvedMaxTerms() const;
+};
+
+/// \brief The fields of GPPathOptions.
+template <int D>
+struct OptionTable<GPPathOptions<D>> {
+  static constexpr const char* name = "GPPathOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = GPPathOptions<D>;
+    v(field("kernel", &O::kernel, "", "scalar kernel k of K = k B"));
+    v(field("coregionalisation", &O::coregionalisation, "",
+            "coregionalisation B (D x D, symmetric positive definite)"));
+    v(field("maxTerms", &O::maxTerms, "",
+            "compaction triggers when the mean's terms would exceed this; "
+            "0: max(200, 2 x support size)")
+          .atLeast(1)
+          .orZero());
+    v(field("supportSize", &O::supportSize, "",
+            "support grid of the compacted mean; 0: ceil(4 / lengthScale) + 1 (SE), "
+            "ceil(16 / lengthScale) + 1 (Matern 5/2)")
+          .atLeast(2)
+          .orZero());
+    v(field("compactionRidge", &O::compactionRidge, "",
+            "relative ridge of the compaction least squares (0: none)")
+          .nonNegative());
+  }
 };
 
 /// \brief A vector-valued GP path xi : [0, 1] -> R^D (see the file comment for the scheme).

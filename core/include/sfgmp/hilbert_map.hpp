@@ -7,6 +7,7 @@
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/features.hpp"
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -24,22 +25,22 @@ namespace sfgmp {
 ///   eta_t = learningRate / (1 + t / decaySteps)^decayPower.
 /// The regularisers are applied lazily to the coordinates a step touches (exactly for L2, by the
 /// cumulative-penalty method of Tsuruoka et al. 2009 for L1), so a sparse step costs O(active
-/// features), not O(M).
+/// features), not O(M). Every field's meaning, unit and range: OptionTable<HilbertMapOptions>.
 struct HilbertMapOptions {
-  FeatureKind features = FeatureKind::Sparse;  ///< kernel approximation
-  double gamma = 60.0;            ///< RBF kernel exp(-gamma ||x - x'||^2) (1/m^2)
-  double spacing = 0.1;           ///< sparse: grid spacing of the feature centres (m)
-  double cutoff = 1e-3;           ///< sparse: kernel values below this are zero
-  int components = 1000;          ///< Fourier / Nystrom: number of features M
-  NystromCentres centres = NystromCentres::KMeans;  ///< Nystrom: how inducing points are picked
-  double margin = 1.0;            ///< sparse: grid extends this far beyond the data (m)
-  double l2 = 1e-6;               ///< L2 weight per observation
-  double l1 = 0.0;                ///< L1 weight per observation
-  double learningRate = 0.5;      ///< eta_0
-  double decaySteps = 2.0e5;      ///< steps over which eta halves (decayPower = 1)
-  double decayPower = 1.0;        ///< exponent of the step-size decay
-  int epochs = 2;                 ///< passes over the data in fit()
-  std::uint64_t seed = 0;         ///< seeds the features and the order of SGD steps
+  FeatureKind features = FeatureKind::Sparse;
+  double gamma = 60.0;
+  double spacing = 0.1;
+  double cutoff = 1e-3;
+  int components = 1000;
+  NystromCentres centres = NystromCentres::KMeans;
+  double margin = 1.0;
+  double l2 = 1e-6;
+  double l1 = 0.0;
+  double learningRate = 0.5;
+  double decaySteps = 2.0e5;
+  double decayPower = 1.0;
+  int epochs = 2;
+  std::uint64_t seed = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
@@ -48,6 +49,36 @@ struct HilbertMapOptions {
   /// sparse features use the values above; the global approximations (Fourier, Nystrom) need a
   /// wider kernel (gamma = 2 / m^2) and use 1000 (Fourier) or 300 (Nystrom) components.
   static HilbertMapOptions defaultsFor(FeatureKind kind);
+};
+
+/// \brief The fields of HilbertMapOptions: meaning, unit and range.
+template <>
+struct OptionTable<HilbertMapOptions> {
+  static constexpr const char* name = "HilbertMapOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = HilbertMapOptions;
+    v(field("features", &O::features, "", "kernel approximation: sparse, fourier or nystrom"));
+    v(field("gamma", &O::gamma, "1/m^2", "RBF kernel exp(-gamma ||x - x'||^2)").positive());
+    v(field("spacing", &O::spacing, "m", "sparse: grid spacing of the feature centres")
+          .positive());
+    v(field("cutoff", &O::cutoff, "", "sparse: kernel values below this are zero")
+          .inOpenRange(0, 1));
+    v(field("components", &O::components, "", "Fourier / Nystrom: number of features M")
+          .atLeast(1));
+    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid)"));
+    v(field("margin", &O::margin, "m", "sparse: the grid extends this far beyond the data")
+          .nonNegative());
+    v(field("l2", &O::l2, "", "L2 weight per observation").nonNegative());
+    v(field("l1", &O::l1, "", "L1 weight per observation").nonNegative());
+    v(field("learningRate", &O::learningRate, "", "SGD step size eta_0").positive());
+    v(field("decaySteps", &O::decaySteps, "",
+            "steps over which eta halves: eta_t = eta_0 / (1 + t / decaySteps)^decayPower")
+          .positive());
+    v(field("decayPower", &O::decayPower, "", "exponent of the step-size decay").nonNegative());
+    v(field("epochs", &O::epochs, "", "passes over the data in fit()").nonNegative());
+    v(field("seed", &O::seed, "", "seeds the features and the order of SGD steps"));
+  }
 };
 
 /// \brief Called with (fraction done in [0, 1], a short message) during long work.

@@ -3,6 +3,7 @@
 /// \brief The figures every planner is judged by (the paper's Table I), one implementation.
 
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <functional>
 #include <limits>
@@ -14,12 +15,30 @@ namespace sfgmp {
 template <int D>
 using SignedDistance = std::function<double(const Vec<D>&)>;
 
-/// \brief How a path is measured.
+/// \brief How a path is measured (fields: OptionTable<PathMetricsOptions>).
 struct PathMetricsOptions {
-  /// Sampling spacing along the path (m); 0 picks min(0.02, resolution / 2) of the field.
   double spacing = 0.0;
-  double successThreshold = 0.5;   ///< success needs max occupancy below this
-  double endpointTolerance = 1e-3; ///< success needs the ends within this of start / goal (m)
+  double successThreshold = 0.5;
+  double endpointTolerance = 1e-3;
+};
+
+/// \brief The fields of PathMetricsOptions.
+template <>
+struct OptionTable<PathMetricsOptions> {
+  static constexpr const char* name = "PathMetricsOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = PathMetricsOptions;
+    v(field("spacing", &O::spacing, "m",
+            "sampling spacing along the path; 0: min(0.02, resolution / 2) of the field")
+          .nonNegative());
+    v(field("successThreshold", &O::successThreshold, "",
+            "success needs the max occupancy along the path below this")
+          .inLeftOpenRange(0, 1));
+    v(field("endpointTolerance", &O::endpointTolerance, "m",
+            "success needs the ends within this of start and goal")
+          .nonNegative());
+  }
 };
 
 /// \brief Figures of one path.

@@ -29,24 +29,61 @@ namespace sfgmp {
 /// i.e. a_i <- (1 - eta lambda) a_i - eta / N sum_u grad c(xi_n(t_i) + u) / |u|.
 template <int D>
 struct RkhsOptions {
-  int supportPoints = 50;     ///< N (the paper shows 5, 50, 100, 200)
-  PathKernel kernel;          ///< k (SE by default; length scale in path-time units)
-  double stepSize = 2.0;      ///< eta of the update below (m^2 per unit of cost gradient)
-  double lambda = 0.05;       ///< weight of the RKHS-norm regulariser towards the line
-  int maxIterations = 500;    ///< upper bound on iterations
-  double tolerance = 1e-4;    ///< converged when the path moves less than this (m) ...
-  int toleranceIterations = 5;  ///< ... over the convergence grid for this many iterations
-  /// Support points whose occupancy exceeds this give no update (1: every point updates).
+  int supportPoints = 50;
+  PathKernel kernel;
+  double stepSize = 2.0;
+  double lambda = 0.05;
+  int maxIterations = 500;
+  double tolerance = 1e-4;
+  int toleranceIterations = 5;
   double safeThreshold = 1.0;
-  double timeBudget = 0;      ///< wall-time budget (s); 0: none
-  std::vector<Vec<D>> bodyPoints = {Vec<D>::Zero()};  ///< robot body points u (m)
-  int convergenceSamples = 101;  ///< uniform t grid for the convergence test and the trace
-  bool recordTrace = true;       ///< fill the per-iteration trace
-  PathMetricsOptions metrics;    ///< the success check of the final path
-  int outputSamples = 0;  ///< rows of the output polyline; 0: spacing <= min(0.02, res / 2)
+  double timeBudget = 0;
+  std::vector<Vec<D>> bodyPoints = {Vec<D>::Zero()};
+  int convergenceSamples = 101;
+  bool recordTrace = true;
+  PathMetricsOptions metrics;
+  int outputSamples = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
+};
+
+/// \brief The fields of RkhsOptions: meaning, unit and range.
+template <int D>
+struct OptionTable<RkhsOptions<D>> {
+  static constexpr const char* name = "RkhsOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = RkhsOptions<D>;
+    v(field("supportPoints", &O::supportPoints, "", "N fixed support times (the paper: 5 to 200)")
+          .atLeast(1));
+    v(field("kernel", &O::kernel, "", "the RKHS kernel k over path time"));
+    v(field("stepSize", &O::stepSize, "m^2", "eta of the update, per unit of cost gradient")
+          .positive());
+    v(field("lambda", &O::lambda, "", "weight of the RKHS-norm regulariser towards the line")
+          .nonNegative());
+    v(field("maxIterations", &O::maxIterations, "", "upper bound on iterations").nonNegative());
+    v(field("tolerance", &O::tolerance, "m",
+            "converged when the path moves less than this over the convergence grid ...")
+          .nonNegative());
+    v(field("toleranceIterations", &O::toleranceIterations, "",
+            "... for this many consecutive iterations")
+          .atLeast(1));
+    v(field("safeThreshold", &O::safeThreshold, "",
+            "support points whose occupancy exceeds this give no update (1: every point updates)")
+          .inRange(0, 1));
+    v(field("timeBudget", &O::timeBudget, "s", "wall-time budget; 0: none").nonNegative());
+    v(field("bodyPoints", &O::bodyPoints, "m", "robot body points u (offsets, m)"));
+    v(field("convergenceSamples", &O::convergenceSamples, "",
+            "uniform t grid for the convergence test and the trace")
+          .atLeast(2));
+    v(field("recordTrace", &O::recordTrace, "", "fill the per-iteration trace"));
+    v(field("metrics", &O::metrics, "", "the success check of the final path"));
+    v(field("outputSamples", &O::outputSamples, "",
+            "rows of the output polyline; 0: a spacing of at most min(0.02 m, resolution / 2)")
+          .atLeast(2)
+          .orZero());
+  }
 };
 
 /// \brief Result of RkhsPlanner::solve.

@@ -15,79 +15,125 @@
 
 namespace sfgmp {
 
-/// \brief Everything that configures SfgmpPlanner (one struct; the CLI and the Python bindings
-/// expose the same fields under the same names).
+/// \brief Everything that configures SfgmpPlanner; every field's meaning, unit and range is in
+/// OptionTable<SfgmpOptions<D>> below, from which the CLI options, the Python attributes, the
+/// MRPT `.ini` keys and the JSON are generated.
 ///
 /// Objective: U(xi) = U_obs(xi) + lambda U_dyn(xi) (Eq. (4)) with c(x) = the field's occupancy
 /// (§III-C-1) and U_dyn = 1/2 int ||xi'||^2 dt (Eq. (6)); with normalizeLambda (the default)
-/// U_dyn is that of the path rescaled to unit length, U_dyn / L0^2.
-///
-/// The defaults were tuned (bench/compare, bench/planning) on the Intel-Lab map (sparse
-/// features, gamma 60; 24 start-goal pairs of 5-35 m) and on the simulated worlds of
-/// simulation.hpp: 20 samples per iteration conditioned one by one (Algorithm 1), eta_0 = 0.05
-/// halving by iteration 50, lambda = 0.25 per unit length, steps clipped to 0.1 m, P_safe = 0.6,
-/// converged when the path moves less than 5 mm for 10 iterations, at most 300 iterations.
-/// On Intel, lambda 0.15 leaves paths 2-3 % longer than RRT*'s, 0.5 pulls some through door
-/// frames; the raw lambda (normalizeLambda false) that works on a 6 m path pulls a 20-30 m one
-/// through walls. P_safe close to 1 lets samples inside obstacles follow the gradient into their
-/// unobserved (p ~ 0.5) interiors; a constant step keeps the path jittering at sharp walls.
-/// Known limitation (shared with the RKHS baseline and any local optimiser): when the initial
-/// path crosses an obstacle nearly through its centre, or a block of rooms whose inside is
-/// above P_safe, the boundary gradients push along the path rather than sideways and the run
-/// can end in collision (ApproximateSolution); give it a coarse initial path (§III-C-2; the OMPL
-/// plugin's coarsePath, `sfgmp plan --init coarse`).
+/// U_dyn is that of the path rescaled to unit length, U_dyn / L0^2. How the defaults were
+/// chosen, and what the alternatives measured, is in bench/planning/README.md.
 template <int D>
 struct SfgmpOptions {
-  int batchSize = 20;               ///< (t*, u*) samples per iteration (mini-batch)
-  /// true (Algorithm 1): the GP is conditioned on each moved point before the next sample is
-  /// evaluated; false: one joint conditioning on the whole mini-batch (with the boundary).
+  int batchSize = 20;
   bool sequential = true;
-  double stepSize = 0.05;           ///< eta_0 of Eq. (14) (m^2 per unit of occupancy gradient)
-  double stepDecay = 50;            ///< eta_n = eta_0 / (1 + n / stepDecay)^power; 0: constant
-  double stepDecayPower = 1.0;      ///< exponent of the step-size decay
-  double lambda = 0.25;             ///< weight of U_dyn (Eq. (4)); the update uses +lambda xi''
-  /// true: lambda weights the U_dyn of the path rescaled to unit length, i.e. the update uses
-  /// +(lambda / L0^2) xi'' with L0 the length of the initial path (after the boundary
-  /// conditions). xi'' of a path traversed at constant speed over t in [0, 1] is L^2 times its
-  /// curvature, so with the raw lambda (false, the paper's Eq. (4)) the smoothness pull on a
-  /// 30 m path is 25 times that on a 6 m one; normalised, one lambda fits paths of any length.
+  double stepSize = 0.05;
+  double stepDecay = 50;
+  double stepDecayPower = 1.0;
+  double lambda = 0.25;
   bool normalizeLambda = true;
-  /// Largest move of one sample at the initial step size (m), scaled by eta_n / eta_0 as the
-  /// step decays; longer steps are shortened to it (gradient clipping, not in the paper:
-  /// occupancy gradients at sharp walls are large). 0: no clipping.
   double maxStep = 0.1;
-  /// Preconditioner A of Eq. (14) (symmetric positive definite, D x D); identity by default.
   Eigen::Matrix<double, D, D> preconditioner = Eigen::Matrix<double, D, D>::Identity();
-  double safeThreshold = 0.6;       ///< P_safe: only samples with P_occ <= P_safe update
-  int maxIterations = 300;          ///< upper bound on iterations
-  double tolerance = 0.005;         ///< converged when the path moves less than this (m) ...
-  int toleranceIterations = 10;     ///< ... over the convergence grid for this many iterations
-  double timeBudget = 0;            ///< wall-time budget (s); 0: none
-  std::uint64_t seed = 0;           ///< seeds the mini-batch sampler (same seed, same path)
-  /// Robot body points u (offsets from the reference point, m); x(xi, u) = xi + u, J = I.
-  /// Default: a point robot {0}.
+  double safeThreshold = 0.6;
+  int maxIterations = 300;
+  double tolerance = 0.005;
+  int toleranceIterations = 10;
+  double timeBudget = 0;
+  std::uint64_t seed = 0;
   std::vector<Vec<D>> bodyPoints = {Vec<D>::Zero()};
-  double observationNoise = 1e-4;   ///< noise variance of the moved-point observations (m^2)
-  double boundaryNoise = 1e-12;     ///< noise variance of the start / goal observations (m^2)
-  std::optional<Vec<D>> startHeading;  ///< optional xi'(0) (m per unit t) held at every step
-  std::optional<Vec<D>> goalHeading;   ///< optional xi'(1) (m per unit t) held at every step
-  double headingNoise = 1e-6;       ///< noise variance of the heading observations
-  GPPathOptions<D> path;            ///< kernel K = k B and the compaction scheme
-  int convergenceSamples = 101;     ///< uniform t grid for the convergence test and the trace
-  /// Return xi_min (Algorithm 1's output): of the iterates, the initial path included, the one
-  /// with the lowest objective estimate among those whose convergence grid stays below
-  /// metrics.successThreshold (if none does: the lowest maximum occupancy on the grid), when it
-  /// beats the final iterate under the dense path metrics (success first, then the objective).
-  /// Needs recordTrace; false: the last iterate.
+  double observationNoise = 1e-4;
+  double boundaryNoise = 1e-12;
+  std::optional<Vec<D>> startHeading;
+  std::optional<Vec<D>> goalHeading;
+  double headingNoise = 1e-6;
+  GPPathOptions<D> path;
+  int convergenceSamples = 101;
   bool keepBest = true;
-  bool recordTrace = true;          ///< fill the per-iteration trace (max occupancy costs queries)
-  PathMetricsOptions metrics;       ///< the success check of the final path
-  /// Rows of the output polyline; 0 picks enough for a spacing of at most
-  /// min(0.02 m, resolution / 2) along the path.
+  bool recordTrace = true;
+  PathMetricsOptions metrics;
   int outputSamples = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
+};
+
+/// \brief The fields of SfgmpOptions: meaning, unit and range.
+template <int D>
+struct OptionTable<SfgmpOptions<D>> {
+  static constexpr const char* name = "SfgmpOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = SfgmpOptions<D>;
+    v(field("batchSize", &O::batchSize, "", "(t*, u*) samples per iteration (mini-batch)")
+          .atLeast(1));
+    v(field("sequential", &O::sequential, "",
+            "true (Algorithm 1): the GP is conditioned on each moved point before the next "
+            "sample is evaluated; false: one joint conditioning on the whole mini-batch"));
+    v(field("stepSize", &O::stepSize, "m^2", "eta_0 of Eq. (14), per unit of occupancy gradient")
+          .positive());
+    v(field("stepDecay", &O::stepDecay, "",
+            "eta_n = eta_0 / (1 + n / stepDecay)^stepDecayPower; 0: constant")
+          .nonNegative());
+    v(field("stepDecayPower", &O::stepDecayPower, "", "exponent of the step-size decay")
+          .positive());
+    v(field("lambda", &O::lambda, "",
+            "weight of U_dyn (Eq. (4)); the update uses +lambda xi'' (see normalizeLambda)")
+          .nonNegative());
+    v(field("normalizeLambda", &O::normalizeLambda, "",
+            "true: lambda weights the U_dyn of the path rescaled to unit length (the update "
+            "uses +(lambda / L0^2) xi'', L0 the initial path's length), so one lambda fits "
+            "paths of any length; false: the paper's raw lambda"));
+    v(field("maxStep", &O::maxStep, "m",
+            "largest move of one sample at the initial step size, scaled by eta_n / eta_0 "
+            "(gradient clipping, not in the paper); 0: no clipping")
+          .nonNegative());
+    v(field("preconditioner", &O::preconditioner, "",
+            "preconditioner A of Eq. (14) (D x D, symmetric positive definite)"));
+    v(field("safeThreshold", &O::safeThreshold, "",
+            "P_safe: only samples with occupancy <= P_safe update")
+          .inRange(0, 1));
+    v(field("maxIterations", &O::maxIterations, "", "upper bound on iterations").nonNegative());
+    v(field("tolerance", &O::tolerance, "m",
+            "converged when the path moves less than this over the convergence grid ...")
+          .nonNegative());
+    v(field("toleranceIterations", &O::toleranceIterations, "",
+            "... for this many consecutive iterations")
+          .atLeast(1));
+    v(field("timeBudget", &O::timeBudget, "s", "wall-time budget; 0: none").nonNegative());
+    v(field("seed", &O::seed, "", "seeds the mini-batch sampler (same seed, same path)"));
+    v(field("bodyPoints", &O::bodyPoints, "m",
+            "robot body points u: offsets from the reference point, x(xi, u) = xi + u; "
+            "default a point robot {0}"));
+    v(field("observationNoise", &O::observationNoise, "m^2",
+            "noise variance of the moved-point observations")
+          .positive());
+    v(field("boundaryNoise", &O::boundaryNoise, "m^2",
+            "noise variance of the start and goal observations")
+          .positive());
+    v(field("startHeading", &O::startHeading, "m per unit t",
+            "optional xi'(0), held at every step; none: free"));
+    v(field("goalHeading", &O::goalHeading, "m per unit t",
+            "optional xi'(1), held at every step; none: free"));
+    v(field("headingNoise", &O::headingNoise, "(m per unit t)^2",
+            "noise variance of the heading observations")
+          .positive());
+    v(field("path", &O::path, "", "the GP path: kernel K = k B and the compaction scheme"));
+    v(field("convergenceSamples", &O::convergenceSamples, "",
+            "uniform t grid for the convergence test and the trace")
+          .atLeast(2));
+    v(field("keepBest", &O::keepBest, "",
+            "return xi_min (Algorithm 1's output): of the iterates, the initial path included, "
+            "the one with the lowest objective among those whose convergence grid stays below "
+            "metrics.successThreshold (else the lowest max occupancy), when it beats the last "
+            "iterate under the dense metrics; needs recordTrace; false: the last iterate"));
+    v(field("recordTrace", &O::recordTrace, "",
+            "fill the per-iteration trace (its max occupancy costs queries)"));
+    v(field("metrics", &O::metrics, "", "the success check of the final path"));
+    v(field("outputSamples", &O::outputSamples, "",
+            "rows of the output polyline; 0: a spacing of at most min(0.02 m, resolution / 2)")
+          .atLeast(2)
+          .orZero());
+  }
 };
 
 /// \brief Result of SfgmpPlanner::solve: the common result plus the GP path itself.
