@@ -164,7 +164,7 @@ def test_options_defaults_repr_and_kwargs():
     assert o2.to_dict()["gamma"] == 80.0
     with pytest.raises(TypeError, match="unexpected keyword argument 'gama'"):
         sfgmp.HilbertMapOptions(gama=1.0)
-    with pytest.raises(ValueError, match="unknown feature type"):
+    with pytest.raises(ValueError, match="expected sparse, fourier or nystrom"):
         sfgmp.HilbertMapOptions(features="wavelets")
     bad = sfgmp.HilbertMapOptions(gamma=-1.0)
     with pytest.raises(ValueError, match="gamma"):

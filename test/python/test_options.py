@@ -181,3 +181,29 @@ def test_array_fields_are_checked():
         o.start_fraction = [0.2, 0.3, 0.4]
     with pytest.raises(ValueError, match="finite"):
         o.goal_fraction = [np.nan, 0.5]
+
+
+TABLED = [s[2] for s in STRUCTS if hasattr(s[2], "FIELDS")]
+
+
+@pytest.mark.parametrize("cls", TABLED, ids=[c.__name__ for c in TABLED])
+def test_generated_from_the_option_table(cls):
+    """The class is generated from its C++ option table: one attribute per table field, in
+    table order, each documented with the table's doc and unit; out-of-range values are refused
+    by validate() with the table's range."""
+    names = [f[0] for f in cls.FIELDS]
+    assert list(cls().to_dict()) == names
+    for py_name, cxx_name, unit, doc, rng in cls.FIELDS:
+        attr_doc = getattr(cls, py_name).__doc__
+        assert doc in attr_doc and (not unit or unit in attr_doc), (py_name, attr_doc)
+        assert f"{py_name} :" in cls.__doc__
+    assert len(TABLED) >= 10
+
+
+def test_validate_reports_the_table_range():
+    o = sfgmp.SfgmpOptions2D(batch_size=0)
+    with pytest.raises(ValueError, match=r"SfgmpOptions::batchSize must be >= 1, got 0"):
+        o.validate()
+    o = sfgmp.HilbertMapOptions(gamma=-1)
+    with pytest.raises(ValueError, match=r"HilbertMapOptions::gamma must be > 0, got -1$"):
+        o.validate()

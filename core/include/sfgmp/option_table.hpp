@@ -97,6 +97,8 @@ struct Field {
   Field& atLeast(double lo) { return bound(lo, false, std::numeric_limits<double>::infinity(), false); }
   /// \brief Values must be in [lo, hi].
   Field& inRange(double lo, double hi) { return bound(lo, false, hi, false); }
+  /// \brief Values must be in [lo, hi).
+  Field& inRightOpenRange(double lo, double hi) { return bound(lo, false, hi, true); }
   /// \brief Values must be in (lo, hi].
   Field& inLeftOpenRange(double lo, double hi) { return bound(lo, true, hi, false); }
   /// \brief Values must be in (lo, hi).

@@ -2,7 +2,7 @@
 /// \brief sfgmp::mrpt::CHilbertMap's options (insertion, likelihood, rendering) and its map
 /// definition: .ini load / save / dump, validation.
 
-#include "config_parsing.hpp"
+#include "config_fields.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 
 #include <mrpt/config/CConfigFileBase.h>
@@ -16,61 +16,16 @@ namespace {
 using ::mrpt::config::CConfigFileBase;
 using namespace detail;  // strict .ini readers
 
-constexpr double kPi = 3.14159265358979323846;
-
-std::string centresName(NystromCentres c) { return c == NystromCentres::Grid ? "grid" : "kmeans"; }
-
-NystromCentres centresFromName(const std::string& section, const std::string& v) {
-  if (v == "kmeans") return NystromCentres::KMeans;
-  if (v == "grid") return NystromCentres::Grid;
-  throw InvalidArgument(where(section, "centres") + " = '" + v + "': expected kmeans or grid");
-}
-
 void loadHilbertOptions(const CConfigFileBase& s, const std::string& sec, HilbertMapOptions& o) {
-  const std::string kind = rawValue(s, sec, "features");
+  // The kind of features picks the defaults of the other keys (HilbertMapOptions::defaultsFor).
+  const std::string kind = iniValue(s, sec, "features");
   if (!kind.empty()) {
     FeatureKind k = FeatureKind::Sparse;
-    try {
-      k = featureKindFromString(kind);
-    } catch (const InvalidArgument&) {
-      throw InvalidArgument(where(sec, "features") + " = '" + kind +
-                            "': expected sparse, fourier or nystrom");
-    }
-    // The keys below override the defaults that suit this kind of features.
+    fromText(kind, k, where(sec, "features"));
     if (k != o.features) o = HilbertMapOptions::defaultsFor(k);
   }
-  o.gamma = readDouble(s, sec, "gamma", o.gamma);
-  o.spacing = readDouble(s, sec, "spacing", o.spacing);
-  o.cutoff = readDouble(s, sec, "cutoff", o.cutoff);
-  o.components = readInt(s, sec, "components", o.components);
-  const std::string centres = rawValue(s, sec, "centres");
-  if (!centres.empty()) o.centres = centresFromName(sec, centres);
-  o.margin = readDouble(s, sec, "margin", o.margin);
-  o.l2 = readDouble(s, sec, "l2", o.l2);
-  o.l1 = readDouble(s, sec, "l1", o.l1);
-  o.learningRate = readDouble(s, sec, "learningRate", o.learningRate);
-  o.decaySteps = readDouble(s, sec, "decaySteps", o.decaySteps);
-  o.decayPower = readDouble(s, sec, "decayPower", o.decayPower);
-  o.epochs = readInt(s, sec, "epochs", o.epochs);
-  o.seed = readSeed(s, sec, "seed", o.seed);
+  loadFields(s, sec, o, {"features"});
   inSection(sec, [&] { o.validate(); });
-}
-
-void dumpHilbertOptions(std::ostream& out, const HilbertMapOptions& o) {
-  out << "features                                = " << toString(o.features) << "\n"
-      << "gamma                                   = " << o.gamma << "\n"
-      << "spacing                                 = " << o.spacing << "\n"
-      << "cutoff                                  = " << o.cutoff << "\n"
-      << "components                              = " << o.components << "\n"
-      << "centres                                 = " << centresName(o.centres) << "\n"
-      << "margin                                  = " << o.margin << "\n"
-      << "l2                                      = " << o.l2 << "\n"
-      << "l1                                      = " << o.l1 << "\n"
-      << "learningRate                            = " << o.learningRate << "\n"
-      << "decaySteps                              = " << o.decaySteps << "\n"
-      << "decayPower                              = " << o.decayPower << "\n"
-      << "epochs                                  = " << o.epochs << "\n"
-      << "seed                                    = " << o.seed << "\n";
 }
 
 }  // namespace
@@ -79,61 +34,23 @@ void dumpHilbertOptions(std::ostream& out, const HilbertMapOptions& o) {
 
 void CHilbertMap::TInsertionOptions::loadFromConfigFile(const CConfigFileBase& s,
                                                         const std::string& sec) {
-  rangeLimit = readDouble(s, sec, "rangeLimit", rangeLimit);
-  freePerMetre = readDouble(s, sec, "freePerMetre", freePerMetre);
-  noReturnCutoff = readDouble(s, sec, "noReturnCutoff", noReturnCutoff);
-  freeMargin = readDouble(s, sec, "freeMargin", freeMargin);
-  seed = readSeed(s, sec, "seed", seed);
-  passes = readInt(s, sec, "passes", passes);
-  horizontalTolerance = readDouble(s, sec, "horizontalTolerance", horizontalTolerance);
-  inSection(sec, [&] { validate(); });
+  loadFields(s, sec, *this);
 }
 
 void CHilbertMap::TInsertionOptions::saveToConfigFile(CConfigFileBase& t,
                                                       const std::string& sec) const {
-  writeDouble(t, sec, "rangeLimit", rangeLimit, "returns farther than this are dropped (m)");
-  writeDouble(t, sec, "freePerMetre", freePerMetre, "free samples per metre of beam (1/m)");
-  writeDouble(t, sec, "noReturnCutoff", noReturnCutoff,
-          "free samples along no-return beams up to this range (m)");
-  writeDouble(t, sec, "freeMargin", freeMargin, "free samples stay this far before a return (m)");
-  t.write(sec, "seed", std::to_string(seed), -1, -1, "seed of the free-point sampler");
-  t.write(sec, "passes", passes, -1, -1, "SGD passes over each scan's points");
-  writeDouble(t, sec, "horizontalTolerance", horizontalTolerance,
-          "scans tilted more than this are ignored (rad)");
+  saveFields(t, sec, *this);
 }
 
 void CHilbertMap::TInsertionOptions::dumpToTextStream(std::ostream& out) const {
-  out << "\n----------- [CHilbertMap::TInsertionOptions] ------------\n\n"
-      << "rangeLimit                              = " << rangeLimit << "\n"
-      << "freePerMetre                            = " << freePerMetre << "\n"
-      << "noReturnCutoff                          = " << noReturnCutoff << "\n"
-      << "freeMargin                              = " << freeMargin << "\n"
-      << "seed                                    = " << seed << "\n"
-      << "passes                                  = " << passes << "\n"
-      << "horizontalTolerance                     = " << horizontalTolerance << "\n";
+  out << "\n----------- [CHilbertMap::TInsertionOptions] ------------\n\n";
+  dumpFields(out, *this);
 }
 
-void CHilbertMap::TInsertionOptions::validate() const {
-  if (!(rangeLimit > 0))
-    throw InvalidArgument("rangeLimit must be > 0, got " + std::to_string(rangeLimit));
-  if (!(freePerMetre >= 0))
-    throw InvalidArgument("freePerMetre must be >= 0, got " + std::to_string(freePerMetre));
-  if (!(noReturnCutoff >= 0))
-    throw InvalidArgument("noReturnCutoff must be >= 0, got " + std::to_string(noReturnCutoff));
-  if (!(freeMargin >= 0))
-    throw InvalidArgument("freeMargin must be >= 0, got " + std::to_string(freeMargin));
-  if (passes < 1) throw InvalidArgument("passes must be >= 1, got " + std::to_string(passes));
-  if (!(horizontalTolerance >= 0 && horizontalTolerance < 0.5 * kPi))
-    throw InvalidArgument("horizontalTolerance must lie in [0, pi/2), got " +
-                          std::to_string(horizontalTolerance));
-}
+void CHilbertMap::TInsertionOptions::validate() const { validateFields(*this); }
 
 ScanSamplingOptions CHilbertMap::TInsertionOptions::sampling(std::int64_t k) const {
-  ScanSamplingOptions s;
-  s.rangeLimit = rangeLimit;
-  s.freePerMetre = freePerMetre;
-  s.noReturnCutoff = noReturnCutoff;
-  s.freeMargin = freeMargin;
+  ScanSamplingOptions s = *this;
   s.seed = seed + static_cast<std::uint64_t>(k);
   return s;
 }
@@ -194,29 +111,20 @@ void CHilbertMap::TLikelihoodOptions::validate() const {
 
 void CHilbertMap::TRenderOptions::loadFromConfigFile(const CConfigFileBase& s,
                                                      const std::string& sec) {
-  pixelSize = readDouble(s, sec, "pixelSize", pixelSize);
-  maxPixels = readInt(s, sec, "maxPixels", maxPixels);
-  inSection(sec, [&] { validate(); });
+  loadFields(s, sec, *this);
 }
 
 void CHilbertMap::TRenderOptions::saveToConfigFile(CConfigFileBase& t,
                                                    const std::string& sec) const {
-  writeDouble(t, sec, "pixelSize", pixelSize, "metres per pixel (m)");
-  t.write(sec, "maxPixels", maxPixels, -1, -1, "largest image side (pixels)");
+  saveFields(t, sec, *this);
 }
 
 void CHilbertMap::TRenderOptions::dumpToTextStream(std::ostream& out) const {
-  out << "\n----------- [CHilbertMap::TRenderOptions] ------------\n\n"
-      << "pixelSize                               = " << pixelSize << "\n"
-      << "maxPixels                               = " << maxPixels << "\n";
+  out << "\n----------- [CHilbertMap::TRenderOptions] ------------\n\n";
+  dumpFields(out, *this);
 }
 
-void CHilbertMap::TRenderOptions::validate() const {
-  if (!(pixelSize > 0))
-    throw InvalidArgument("pixelSize must be > 0, got " + std::to_string(pixelSize));
-  if (maxPixels < 16)
-    throw InvalidArgument("maxPixels must be >= 16, got " + std::to_string(maxPixels));
-}
+void CHilbertMap::TRenderOptions::validate() const { validateFields(*this); }
 
 // ============================== map definition (.ini) ==============================
 
@@ -245,7 +153,7 @@ void CHilbertMap::TMapDefinition::dumpToTextStream_map_specific(std::ostream& ou
       << "max_x                                   = " << max_x << "\n"
       << "min_y                                   = " << min_y << "\n"
       << "max_y                                   = " << max_y << "\n";
-  dumpHilbertOptions(out, hilbertOptions);
+  dumpFields(out, hilbertOptions);
   insertionOpts.dumpToTextStream(out);
   likelihoodOpts.dumpToTextStream(out);
   renderOpts.dumpToTextStream(out);

@@ -39,9 +39,10 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
   DEFINE_SERIALIZABLE(CHilbertMap, sfgmp::mrpt)
 
  public:
-  /// \brief How an inserted scan becomes training data (sfgmp::ScanSamplingOptions) and how
-  /// long it is trained on.
-  class TInsertionOptions : public mrpt::config::CLoadableOptions {
+  /// \brief How an inserted scan becomes training data (the ScanSamplingOptions it derives
+  /// from; scan k is sampled with seed + k) and how long it is trained on. Fields:
+  /// OptionTable<CHilbertMap::TInsertionOptions>.
+  class TInsertionOptions : public mrpt::config::CLoadableOptions, public ScanSamplingOptions {
    public:
     /// \brief Reads the fields present in `section` (names as the members); throws
     /// InvalidArgument naming section, key and value on a malformed or out-of-range value.
@@ -57,13 +58,8 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
     /// \brief The sampling options for the k-th inserted scan (seed + k).
     ScanSamplingOptions sampling(std::int64_t k) const;
 
-    double rangeLimit = 40.0;      ///< returns farther than this are dropped (m)
-    double freePerMetre = 0.5;     ///< free samples per metre of beam (1/m), at least one
-    double noReturnCutoff = 0.0;   ///< free samples along no-return beams up to this range (m)
-    double freeMargin = 0.0;       ///< free samples stay this far before the return (m)
-    std::uint64_t seed = 0;        ///< seed of the free-point sampler (scan k uses seed + k)
-    int passes = 1;                ///< SGD passes over each scan's points
-    double horizontalTolerance = 0.01;  ///< scans tilted more than this are ignored (rad)
+    int passes = 1;
+    double horizontalTolerance = 0.01;
   };
   /// \brief Options used by insertObservation.
   TInsertionOptions insertionOptions;
@@ -93,6 +89,7 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
   TLikelihoodOptions likelihoodOptions;
 
   /// \brief How the map is drawn (getVisualizationInto, saveMetricMapRepresentationToFile).
+  /// Fields: OptionTable<CHilbertMap::TRenderOptions>.
   class TRenderOptions : public mrpt::config::CLoadableOptions {
    public:
     /// \brief Reads the fields present in `section`; throws InvalidArgument on bad values.
@@ -106,8 +103,8 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
     /// \brief Throws InvalidArgument naming the first field out of range.
     void validate() const;
 
-    double pixelSize = 0.05;   ///< metres per pixel / texel (m)
-    int maxPixels = 4096;      ///< larger images are drawn with coarser pixels (pixels per side)
+    double pixelSize = 0.05;
+    int maxPixels = 4096;
   };
   /// \brief Options used when drawing the map.
   TRenderOptions renderOptions;
@@ -195,3 +192,38 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
 };
 
 }  // namespace sfgmp::mrpt
+
+namespace sfgmp {
+
+/// \brief The fields of CHilbertMap::TInsertionOptions (`insertOpts` in the .ini): the scan
+/// sampling of ScanSamplingOptions, then the training.
+template <>
+struct OptionTable<mrpt::CHilbertMap::TInsertionOptions> {
+  static constexpr const char* name = "CHilbertMap::TInsertionOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::CHilbertMap::TInsertionOptions;
+    OptionTable<ScanSamplingOptions>::visit(v);
+    v(field("passes", &O::passes, "", "SGD passes over each scan's points").atLeast(1));
+    v(field("horizontalTolerance", &O::horizontalTolerance, "rad",
+            "scans tilted more than this from the horizontal plane are ignored")
+          .inRightOpenRange(0, 1.5707963267948966));
+  }
+};
+
+/// \brief The fields of CHilbertMap::TRenderOptions (`renderOpts` in the .ini).
+template <>
+struct OptionTable<mrpt::CHilbertMap::TRenderOptions> {
+  static constexpr const char* name = "CHilbertMap::TRenderOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::CHilbertMap::TRenderOptions;
+    v(field("pixelSize", &O::pixelSize, "m", "metres per pixel / texel").positive());
+    v(field("maxPixels", &O::maxPixels, "",
+            "larger images are drawn with coarser pixels (pixels per side)")
+          .atLeast(16));
+  }
+};
+
+}  // namespace sfgmp
+
