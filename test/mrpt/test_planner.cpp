@@ -224,12 +224,12 @@ TEST(CSfgmpPathPlanner, NotFoundCasesFollowPlannerSimple2D) {
 
 TEST(CSfgmpPathPlanner, OptionsFromIni) {
   mrpt::config::CConfigFileMemory cfg(std::string(
-      "[PLANNER]\nrobotRadius = 0.2\nbodyPoints = 6\nmaxIterations = 50\nseed = 9\n"
+      "[PLANNER]\nrobotRadius = 0.2\nrimPoints = 6\nmaxIterations = 50\nseed = 9\n"
       "useHeadings = true\nwaypointAllowSkip = false\n"));
   CSfgmpPathPlanner::TOptions o;
   o.loadFromConfigFile(cfg, "PLANNER");
   EXPECT_DOUBLE_EQ(o.robotRadius, 0.2);
-  EXPECT_EQ(o.bodyPoints, 6);
+  EXPECT_EQ(o.rimPoints, 6);
   EXPECT_EQ(o.maxIterations, 50);
   EXPECT_EQ(o.seed, 9u);
   EXPECT_TRUE(o.useHeadings);

@@ -3,7 +3,7 @@
 
 #include "sfgmp/mrpt/CSfgmpPathPlanner.h"
 
-#include "config_parsing.hpp"
+#include "config_fields.hpp"
 #include "sfgmp/footprint_field.hpp"
 
 #include <algorithm>
@@ -33,127 +33,26 @@ bool segmentFree(const OccupancyField<2>& field, const Vec<2>& a, const Vec<2>& 
 
 void CSfgmpPathPlanner::TOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& s,
                                                      const std::string& sec) {
-  occupancyThreshold = readDouble(s, sec, "occupancyThreshold", occupancyThreshold);
-  minStepInReturnedPath = readDouble(s, sec, "minStepInReturnedPath", minStepInReturnedPath);
-  robotRadius = readDouble(s, sec, "robotRadius", robotRadius);
-  bodyPoints = readInt(s, sec, "bodyPoints", bodyPoints);
-  batchSize = readInt(s, sec, "batchSize", batchSize);
-  sequential = readBool(s, sec, "sequential", sequential);
-  stepSize = readDouble(s, sec, "stepSize", stepSize);
-  maxStep = readDouble(s, sec, "maxStep", maxStep);
-  stepDecay = readDouble(s, sec, "stepDecay", stepDecay);
-  stepDecayPower = readDouble(s, sec, "stepDecayPower", stepDecayPower);
-  lambda = readDouble(s, sec, "lambda", lambda);
-  normalizeLambda = readBool(s, sec, "normalizeLambda", normalizeLambda);
-  safeThreshold = readDouble(s, sec, "safeThreshold", safeThreshold);
-  maxIterations = readInt(s, sec, "maxIterations", maxIterations);
-  tolerance = readDouble(s, sec, "tolerance", tolerance);
-  toleranceIterations = readInt(s, sec, "toleranceIterations", toleranceIterations);
-  timeBudget = readDouble(s, sec, "timeBudget", timeBudget);
-  seed = readSeed(s, sec, "seed", seed);
-  observationNoise = readDouble(s, sec, "observationNoise", observationNoise);
-  kernelLengthScale = readDouble(s, sec, "kernelLengthScale", kernelLengthScale);
-  kernelVariance = readDouble(s, sec, "kernelVariance", kernelVariance);
-  useHeadings = readBool(s, sec, "useHeadings", useHeadings);
-  requireCollisionFree = readBool(s, sec, "requireCollisionFree", requireCollisionFree);
-  waypointAllowedDistance =
-      readDouble(s, sec, "waypointAllowedDistance", waypointAllowedDistance);
-  waypointAllowSkip = readBool(s, sec, "waypointAllowSkip", waypointAllowSkip);
-  waypointSpeedRatio = readDouble(s, sec, "waypointSpeedRatio", waypointSpeedRatio);
+  loadFields(s, sec, *this);
   inSection(sec, [&] { validate(); });
 }
 
 void CSfgmpPathPlanner::TOptions::saveToConfigFile(mrpt::config::CConfigFileBase& t,
                                                    const std::string& sec) const {
-  t.write(sec, "occupancyThreshold", occupancyThreshold, -1, -1,
-          "free where 1 - p exceeds this (PlannerSimple2D)");
-  t.write(sec, "minStepInReturnedPath", minStepInReturnedPath, -1, -1,
-          "spacing of returned points (m)");
-  t.write(sec, "robotRadius", robotRadius, -1, -1, "disc robot radius (m), 0 = point");
-  t.write(sec, "bodyPoints", bodyPoints, -1, -1, "points on the disc rim, 0 = automatic");
-  t.write(sec, "batchSize", batchSize, -1, -1, "SFGMP mini-batch size");
-  t.write(sec, "sequential", sequential, -1, -1, "condition the GP after each sample");
-  t.write(sec, "maxStep", maxStep, -1, -1, "largest move of one sample (m), 0 = any");
-  t.write(sec, "stepSize", stepSize, -1, -1, "SFGMP step size eta_0");
-  t.write(sec, "stepDecay", stepDecay, -1, -1, "step-size decay horizon, 0 = constant");
-  t.write(sec, "stepDecayPower", stepDecayPower, -1, -1, "step-size decay exponent");
-  t.write(sec, "lambda", lambda, -1, -1, "weight of the smoothness term");
-  t.write(sec, "normalizeLambda", normalizeLambda, -1, -1, "lambda / (initial path length)^2");
-  t.write(sec, "safeThreshold", safeThreshold, -1, -1, "P_safe");
-  t.write(sec, "maxIterations", maxIterations, -1, -1, "iteration cap");
-  t.write(sec, "tolerance", tolerance, -1, -1, "convergence tolerance (m)");
-  t.write(sec, "toleranceIterations", toleranceIterations, -1, -1,
-          "iterations the tolerance must hold");
-  t.write(sec, "timeBudget", timeBudget, -1, -1, "wall-time budget (s), 0 = none");
-  t.write(sec, "seed", std::to_string(seed), -1, -1, "mini-batch sampler seed");
-  t.write(sec, "observationNoise", observationNoise, -1, -1, "moved-point noise variance (m^2)");
-  t.write(sec, "kernelLengthScale", kernelLengthScale, -1, -1, "GP kernel length scale");
-  t.write(sec, "kernelVariance", kernelVariance, -1, -1, "GP kernel variance (m^2)");
-  t.write(sec, "useHeadings", useHeadings, -1, -1, "hold origin/target headings");
-  t.write(sec, "requireCollisionFree", requireCollisionFree, -1, -1,
-          "notFound unless collision-free");
-  t.write(sec, "waypointAllowedDistance", waypointAllowedDistance, -1, -1,
-          "waypoint allowed distance (m)");
-  t.write(sec, "waypointAllowSkip", waypointAllowSkip, -1, -1, "intermediate waypoints skippable");
-  t.write(sec, "waypointSpeedRatio", waypointSpeedRatio, -1, -1, "waypoint speed ratio");
+  saveFields(t, sec, *this);
 }
 
 void CSfgmpPathPlanner::TOptions::dumpToTextStream(std::ostream& out) const {
-  out << "\n----------- [CSfgmpPathPlanner::TOptions] ------------\n\n"
-      << "occupancyThreshold                      = " << occupancyThreshold << "\n"
-      << "minStepInReturnedPath                   = " << minStepInReturnedPath << "\n"
-      << "robotRadius                             = " << robotRadius << "\n"
-      << "bodyPoints                              = " << bodyPoints << "\n"
-      << "batchSize                               = " << batchSize << "\n"
-      << "sequential                              = " << (sequential ? "true" : "false") << "\n"
-      << "maxStep                                 = " << maxStep << "\n"
-      << "stepSize                                = " << stepSize << "\n"
-      << "stepDecay                               = " << stepDecay << "\n"
-      << "stepDecayPower                          = " << stepDecayPower << "\n"
-      << "lambda                                  = " << lambda << "\n"
-      << "normalizeLambda                         = " << (normalizeLambda ? "true" : "false")
-      << "\n"
-      << "safeThreshold                           = " << safeThreshold << "\n"
-      << "maxIterations                           = " << maxIterations << "\n"
-      << "tolerance                               = " << tolerance << "\n"
-      << "toleranceIterations                     = " << toleranceIterations << "\n"
-      << "timeBudget                              = " << timeBudget << "\n"
-      << "seed                                    = " << seed << "\n"
-      << "observationNoise                        = " << observationNoise << "\n"
-      << "kernelLengthScale                       = " << kernelLengthScale << "\n"
-      << "kernelVariance                          = " << kernelVariance << "\n"
-      << "useHeadings                             = " << (useHeadings ? "true" : "false") << "\n"
-      << "requireCollisionFree                    = " << (requireCollisionFree ? "true" : "false")
-      << "\n"
-      << "waypointAllowedDistance                 = " << waypointAllowedDistance << "\n"
-      << "waypointAllowSkip                       = " << (waypointAllowSkip ? "true" : "false")
-      << "\n"
-      << "waypointSpeedRatio                      = " << waypointSpeedRatio << "\n";
+  out << "\n----------- [CSfgmpPathPlanner::TOptions] ------------\n\n";
+  dumpFields(out, *this);
 }
 
 void CSfgmpPathPlanner::TOptions::validate() const {
-  if (!(occupancyThreshold > 0 && occupancyThreshold < 1))
-    throw InvalidArgument("occupancyThreshold must lie in (0, 1), got " +
-                          std::to_string(occupancyThreshold));
-  if (!(minStepInReturnedPath >= 0))
-    throw InvalidArgument("minStepInReturnedPath must be >= 0, got " +
-                          std::to_string(minStepInReturnedPath));
-  if (!(robotRadius >= 0))
-    throw InvalidArgument("robotRadius must be >= 0, got " + std::to_string(robotRadius));
-  if (bodyPoints != 0 && bodyPoints < 3)
-    throw InvalidArgument("bodyPoints must be 0 (automatic) or >= 3, got " +
-                          std::to_string(bodyPoints));
-  if (!(waypointAllowedDistance > 0))
-    throw InvalidArgument("waypointAllowedDistance must be > 0, got " +
-                          std::to_string(waypointAllowedDistance));
-  if (!(waypointSpeedRatio > 0 && waypointSpeedRatio <= 1))
-    throw InvalidArgument("waypointSpeedRatio must lie in (0, 1], got " +
-                          std::to_string(waypointSpeedRatio));
-  // The SFGMP fields are checked by SfgmpOptions::validate (headings do not change validity).
-  TOptions copy = *this;
-  copy.useHeadings = false;
+  validateFields(*this);
+  // The SFGMP fields' own checks (headings do not change validity).
   CSfgmpPathPlanner probe;
-  probe.options = copy;
+  probe.options = *this;
+  probe.options.useHeadings = false;
   probe.sfgmpOptions(mrpt::poses::CPose2D(), mrpt::poses::CPose2D(1, 0, 0)).validate();
 }
 
@@ -163,24 +62,7 @@ CSfgmpPathPlanner::CSfgmpPathPlanner(const TOptions& o) : options(o) { options.v
 
 SfgmpOptions<2> CSfgmpPathPlanner::sfgmpOptions(const mrpt::poses::CPose2D& origin,
                                                 const mrpt::poses::CPose2D& target) const {
-  SfgmpOptions<2> s;
-  s.batchSize = options.batchSize;
-  s.sequential = options.sequential;
-  s.maxStep = options.maxStep;
-  s.stepSize = options.stepSize;
-  s.stepDecay = options.stepDecay;
-  s.stepDecayPower = options.stepDecayPower;
-  s.lambda = options.lambda;
-  s.normalizeLambda = options.normalizeLambda;
-  s.safeThreshold = options.safeThreshold;
-  s.maxIterations = options.maxIterations;
-  s.tolerance = options.tolerance;
-  s.toleranceIterations = options.toleranceIterations;
-  s.timeBudget = options.timeBudget;
-  s.seed = options.seed;
-  s.observationNoise = options.observationNoise;
-  s.path.kernel.lengthScale = options.kernelLengthScale;
-  s.path.kernel.variance = options.kernelVariance;
+  SfgmpOptions<2> s = options;
   // PlannerSimple2D: free where P(free) = 1 - p > occupancyThreshold.
   s.metrics.successThreshold = 1.0 - options.occupancyThreshold;
   if (options.useHeadings) {
@@ -200,7 +82,7 @@ void CSfgmpPathPlanner::computePath(const CHilbertMap& map, const mrpt::poses::C
 
 std::vector<Vec<2>> CSfgmpPathPlanner::footprint(double resolution) const {
   if (options.robotRadius <= 0) return {Vec<2>::Zero()};
-  if (options.bodyPoints > 0) return discFootprint<2>(options.robotRadius, options.bodyPoints);
+  if (options.rimPoints > 0) return discFootprint<2>(options.robotRadius, options.rimPoints);
   return discBody<2>(options.robotRadius, 0.5 * resolution);
 }
 

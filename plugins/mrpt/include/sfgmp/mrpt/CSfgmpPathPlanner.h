@@ -40,12 +40,15 @@ namespace sfgmp::mrpt {
 ///   longer than maxSearchPathLength. Misuse still throws (a non-finite origin or target).
 class CSfgmpPathPlanner {
  public:
-  /// \brief Planner options, loadable from an .ini section (keys named as the fields).
-  ///
-  /// The SFGMP fields map one to one onto sfgmp::SfgmpOptions<2> (see there for their meaning);
-  /// the robot is a disc of robotRadius (bodyPoints points on its rim plus the centre), or a
-  /// point when robotRadius = 0.
-  class TOptions : public mrpt::config::CLoadableOptions {
+  /// \brief Planner options, loadable from an .ini section (keys named as the fields; every
+  /// field in OptionTable<CSfgmpPathPlanner::TOptions>): PlannerSimple2D's, then every field of
+  /// the SfgmpOptions<2> the options derive from (the same keys as everywhere else, nested ones
+  /// dotted, e.g. `path.kernel.lengthScale`), then the waypoints'. The robot is a disc of
+  /// robotRadius (rimPoints on its rim plus the centre) applied through the field; the
+  /// SfgmpOptions bodyPoints are evaluated on that field, so robotRadius 0 with a polygon of
+  /// bodyPoints plans for a polygonal robot. metrics.successThreshold is set from
+  /// occupancyThreshold.
+  class TOptions : public mrpt::config::CLoadableOptions, public SfgmpOptions<2> {
    public:
     /// \brief Reads the fields present in `section`; throws InvalidArgument naming section,
     /// key and value on a malformed or out-of-range value.
@@ -59,47 +62,16 @@ class CSfgmpPathPlanner {
     /// \brief Throws InvalidArgument naming the first field out of range.
     void validate() const;
 
-    // --- as mrpt::nav::PlannerSimple2D ---
-    /// Free where the probability of being free, 1 - p, exceeds this (PlannerSimple2D's reading
-    /// on a grid); a path is collision-free when p < 1 - occupancyThreshold under the footprint.
     double occupancyThreshold = 0.5;
-    double minStepInReturnedPath = 0.4;  ///< least spacing of the returned points (m)
-    double robotRadius = 0.35;         ///< disc robot radius (m); 0: a point robot
-    /// Points on the disc's rim (besides its centre); 0: enough to be at most half the field's
-    /// resolution apart.
-    int bodyPoints = 0;
-    // --- SFGMP (sfgmp::SfgmpOptions<2>) ---
-    // Defaults are SfgmpOptions<2>'s, so the adapter plans exactly like the core planner.
-    int batchSize = SfgmpOptions<2>{}.batchSize;        ///< (t*, u*) samples per iteration
-    bool sequential = SfgmpOptions<2>{}.sequential;     ///< condition after each sample (Alg. 1)
-    double stepSize = SfgmpOptions<2>{}.stepSize;       ///< eta_0 of Eq. (14)
-    double stepDecay = SfgmpOptions<2>{}.stepDecay;     ///< decay horizon (iterations); 0: constant
-    double stepDecayPower = SfgmpOptions<2>{}.stepDecayPower;  ///< exponent of the decay
-    double lambda = SfgmpOptions<2>{}.lambda;           ///< weight of U_dyn (Eq. (4))
-    /// lambda per unit path length (SfgmpOptions::normalizeLambda)
-    bool normalizeLambda = SfgmpOptions<2>{}.normalizeLambda;
-    double maxStep = SfgmpOptions<2>{}.maxStep;         ///< largest move of one sample (m); 0: any
-    double safeThreshold = SfgmpOptions<2>{}.safeThreshold;  ///< P_safe
-    int maxIterations = SfgmpOptions<2>{}.maxIterations;     ///< iteration cap
-    double tolerance = SfgmpOptions<2>{}.tolerance;          ///< convergence tolerance (m)
-    int toleranceIterations = SfgmpOptions<2>{}.toleranceIterations;  ///< iterations it must hold
-    double timeBudget = 0.0;           ///< wall-time budget (s); 0: none
-    std::uint64_t seed = 0;            ///< seeds the mini-batch sampler
-    double observationNoise = 1e-4;    ///< noise variance of moved-point observations (m^2)
-    double kernelLengthScale = 0.1;    ///< GP path kernel length scale (path-time units)
-    double kernelVariance = 1.0;       ///< GP path kernel variance (m^2)
-    /// Hold the origin's and the target's headings as path derivatives at t = 0, 1 (their
-    /// magnitude the straight-line distance); PlannerSimple2D ignores headings, so off by default.
+    double minStepInReturnedPath = 0.4;
+    double robotRadius = 0.35;
+    int rimPoints = 0;
     bool useHeadings = false;
-    /// notFound unless SFGMP's status is ExactSolution (collision-free, ends at origin and
-    /// target); when false, any path SFGMP returns counts as found.
     bool requireCollisionFree = true;
-    // --- waypoints (toWaypointSequence) ---
-    double waypointAllowedDistance = 0.4;  ///< TWaypoint::allowed_distance (m)
-    bool waypointAllowSkip = true;         ///< TWaypoint::allow_skip of intermediate waypoints
-    double waypointSpeedRatio = 1.0;       ///< TWaypoint::speed_ratio
+    double waypointAllowedDistance = 0.4;
+    bool waypointAllowSkip = true;
+    double waypointSpeedRatio = 1.0;
   };
-
   /// \brief The options used by computePath and toWaypointSequence.
   TOptions options;
 
@@ -158,3 +130,48 @@ class CSfgmpPathPlanner {
 };
 
 }  // namespace sfgmp::mrpt
+
+namespace sfgmp {
+
+/// \brief The fields of CSfgmpPathPlanner::TOptions.
+template <>
+struct OptionTable<mrpt::CSfgmpPathPlanner::TOptions> {
+  static constexpr const char* name = "CSfgmpPathPlanner::TOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::CSfgmpPathPlanner::TOptions;
+    // As mrpt::nav::PlannerSimple2D.
+    v(field("occupancyThreshold", &O::occupancyThreshold, "",
+            "free where the probability of being free, 1 - p, exceeds this (PlannerSimple2D's "
+            "reading on a grid): a path is collision-free when p < 1 - occupancyThreshold "
+            "under the footprint")
+          .inOpenRange(0, 1));
+    v(field("minStepInReturnedPath", &O::minStepInReturnedPath, "m",
+            "least spacing of the returned points")
+          .nonNegative());
+    v(field("robotRadius", &O::robotRadius, "m", "disc robot radius; 0: a point robot")
+          .nonNegative());
+    v(field("rimPoints", &O::rimPoints, "",
+            "points on the disc's rim besides its centre; 0: enough to be at most half the "
+            "field's resolution apart")
+          .atLeast(3)
+          .orZero());
+    OptionTable<SfgmpOptions<2>>::visit(v);
+    v(field("useHeadings", &O::useHeadings, "",
+            "hold the origin's and the target's headings as path derivatives at t = 0, 1 "
+            "(magnitude the straight-line distance); PlannerSimple2D ignores headings"));
+    v(field("requireCollisionFree", &O::requireCollisionFree, "",
+            "notFound unless SFGMP's path is collision-free and ends at origin and target; "
+            "false: any path SFGMP returns counts as found"));
+    v(field("waypointAllowedDistance", &O::waypointAllowedDistance, "m",
+            "TWaypoint::allowed_distance of every waypoint")
+          .positive());
+    v(field("waypointAllowSkip", &O::waypointAllowSkip, "",
+            "TWaypoint::allow_skip of the intermediate waypoints"));
+    v(field("waypointSpeedRatio", &O::waypointSpeedRatio, "", "TWaypoint::speed_ratio")
+          .inLeftOpenRange(0, 1));
+  }
+};
+
+}  // namespace sfgmp
+
