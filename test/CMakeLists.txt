@@ -10,6 +10,8 @@ function(sfgmp_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main sfgmp_warnings)
+  # The one fixture module: #include "fixtures/worlds.hpp".
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE
     SFGMP_TEST_DATA_DIR="${SFGMP_TEST_DATA_DIR}"
     SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,6 @@
 # Table I comparison (and `sfgmp compare` end to end).
 sfgmp_add_gtest(test_experiments SOURCES test_planners.cpp test_simulation.cpp
   LIBS sfgmp_experiments)
-target_include_directories(test_experiments PRIVATE ${PROJECT_SOURCE_DIR}/test/ompl)
 
 if(NOT TARGET sfgmp_ompl)
   return()
@@ -10,8 +9,7 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 sfgmp_add_gtest(test_experiments_comparison SOURCES test_comparison.cpp
   LIBS sfgmp_experiments sfgmp_io sfgmp_core nlohmann_json::nlohmann_json)
-# The OMPL suite's fixture worlds; stb_image.h decodes the figures.
-target_include_directories(test_experiments_comparison PRIVATE ${PROJECT_SOURCE_DIR}/test/ompl)
+# stb_image.h decodes the map raster.
 target_include_directories(test_experiments_comparison SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 # The `sfgmp compare` end-to-end test runs the CLI built in this tree.
 if(TARGET sfgmp_cli)

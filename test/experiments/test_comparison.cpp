@@ -3,7 +3,7 @@
 /// recomputation, the JSON layout of the issue, the markdown table, the figures; and the
 /// `sfgmp compare` command end to end on a Hilbert map fitted to the fixture.
 
-#include "fixture_world.hpp"
+#include "fixtures/worlds.hpp"
 
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/map_file.hpp"
@@ -55,7 +55,7 @@ std::string readText(const fs::path& path) {
 class ComparisonTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    field_ = new test::BoxWorld<2>(test::wallWorld2());
+    field_ = new test::GeometryField<2>(test::wallWorld2());
     ComparisonOptions<2> options;
     options.planners = {"sfgmp", "rrtstar", "prmstar", "rrtconnect", "rkhs"};
     options.repetitions = 2;
@@ -78,11 +78,11 @@ class ComparisonTest : public ::testing::Test {
     delete comparison_;
     delete field_;
   }
-  static test::BoxWorld<2>* field_;
+  static test::GeometryField<2>* field_;
   static Comparison<2>* comparison_;
   static std::vector<StartGoal<2>> pairs_;
 };
-test::BoxWorld<2>* ComparisonTest::field_ = nullptr;
+test::GeometryField<2>* ComparisonTest::field_ = nullptr;
 Comparison<2>* ComparisonTest::comparison_ = nullptr;
 std::vector<StartGoal<2>> ComparisonTest::pairs_;
 

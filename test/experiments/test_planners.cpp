@@ -1,10 +1,14 @@
 /// \file test_planners.cpp
-/// \brief Planner selection by name: the one table of names and its errors, and plan() by name
-/// giving exactly what the planner gives when called directly.
+/// \brief Every planner, selected by name: the one table of names and its errors, plan() by name
+/// giving exactly what the planner gives when called directly, and one parametrised test that
+/// runs every planner on the same fixture worlds (2D and 3D) and asserts what any planner must
+/// deliver (as OMPL's planner tests do): exact ends, a path clear of the true geometry, an
+/// objective that decreases, the same path for the same seed.
 
-#include "fixture_world.hpp"
+#include "fixtures/worlds.hpp"
 
 #include "sfgmp/experiments/planners.hpp"
+#include "sfgmp/path_metrics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -81,6 +85,76 @@ TEST(PlanByName, CoarseInitialisationAndOmplPlanners) {
   }
 }
 #endif
+
+// --- every planner, one test -------------------------------------------------------------------
+
+class EveryPlanner : public ::testing::TestWithParam<std::string> {
+ protected:
+  template <int D>
+  static PlannerOptions<D> options() {
+    PlannerOptions<D> o;
+    o.sfgmp.seed = 11;
+#ifdef SFGMP_EXPERIMENTS_WITH_OMPL
+    o.ompl.seed = 11;
+    o.ompl.timeBudget = 0.5;
+#endif
+    return o;
+  }
+
+  // What any planner must deliver on a world of known geometry.
+  template <int D>
+  static void checkPlan(const test::GeometryField<D>& field, const PlanOutcome<D>& out,
+                        const PlannerOptions<D>& o) {
+    const World<D>& w = field.world();
+    const std::string name = toString(out.planner);
+    ASSERT_EQ(out.result.status, PlannerStatus::ExactSolution) << name;
+    const PointSet<D>& path = out.result.path;
+    ASSERT_GE(path.rows(), 2) << name;
+    // Boundary conditions: the path starts at the start and ends at the goal.
+    EXPECT_LT((path.row(0).transpose() - w.start).norm(), 1e-6) << name;
+    EXPECT_LT((path.row(path.rows() - 1).transpose() - w.goal).norm(), 1e-6) << name;
+    // Collision-free: clear of the true obstacles everywhere along the path (dense check).
+    const PathMetrics m =
+        evaluatePath<D>(field, path, w.start, w.goal, {}, w.signedDistanceFunction());
+    EXPECT_TRUE(m.success) << name;
+    EXPECT_GT(m.minClearance, 0.0) << name;
+    EXPECT_GE(m.length, (w.goal - w.start).norm() - 1e-9) << name;
+    // The reported metrics are the dense metric's.
+    EXPECT_DOUBLE_EQ(out.result.metrics.maxOccupancy, m.maxOccupancy) << name;
+    // The iterative planners lower their objective; they keep one record per iteration.
+    if (!isOmpl(out.planner)) {
+      ASSERT_FALSE(out.result.trace.empty()) << name;
+      EXPECT_EQ(out.result.iterations, static_cast<int>(out.result.trace.size())) << name;
+      EXPECT_LT(out.result.trace.back().objective, out.result.trace.front().objective) << name;
+    }
+    // Same options, same seed: the same path (OMPL's RRT* and PRM* end on a wall-clock budget,
+    // so they are reproducible only in distribution).
+    if (out.planner != PlannerId::RrtStar && out.planner != PlannerId::PrmStar) {
+      const PlanOutcome<D> again = plan<D>(out.planner, field, w.start, w.goal, o);
+      EXPECT_EQ(again.result.path, path) << name;
+    }
+  }
+};
+
+TEST_P(EveryPlanner, PlansOnThePlanningWorld) {
+  // A disc just off the straight line and a box beside it (test/fixtures/worlds.hpp).
+  const test::GeometryField<2> field(test::fixtureWorld(), 0.1, 0.05);
+  const PlannerOptions<2> o = options<2>();
+  const World<2>& w = field.world();
+  checkPlan<2>(field, plan<2>(plannerFromName(GetParam()), field, w.start, w.goal, o), o);
+}
+
+TEST_P(EveryPlanner, PlansIn3D) {
+  const test::GeometryField<3> field(test::fixtureWorld3(), 0.1, 0.05);
+  const PlannerOptions<3> o = options<3>();
+  const World<3>& w = field.world();
+  checkPlan<3>(field, plan<3>(plannerFromName(GetParam()), field, w.start, w.goal, o), o);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPlanners, EveryPlanner, ::testing::ValuesIn(availablePlanners()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 }  // namespace
 }  // namespace sfgmp::experiments

@@ -35,5 +35,22 @@ TEST(SimulationStudy, ReducedStudyIsConsistent) {
   EXPECT_THROW(runSimulationStudy(bad), InvalidArgument);
 }
 
+TEST(SimulationStudy, RkhsSuccessDependsOnTheSupportSize) {
+  // The paper's Fig. 3 claim: with too few support points (N = 5) the RKHS path cannot bend
+  // round the obstacles and crosses them; with N = 50 it succeeds on the same world and map.
+  // (The reference run of bench_planning gives N = 5: max p 1.00, N = 50: 0.07.)
+  SimulationOptions o;
+  o.seeds = 1;
+  o.sfgmp.maxIterations = 50;
+  o.rkhsSupport = {5, 50};
+  const SimulationReport r = runSimulationStudy(o);
+  ASSERT_EQ(r.rkhsMap.size(), 2u);
+  EXPECT_FALSE(r.rkhsMap[0].success()) << "N = 5";
+  EXPECT_GE(r.rkhsMap[0].onMap.maxOccupancy, 0.5);
+  EXPECT_TRUE(r.rkhsMap[1].success()) << "N = 50";
+  EXPECT_LT(r.rkhsMap[1].onMap.maxOccupancy, 0.5);
+  EXPECT_EQ(r.rkhsMapSuccesses, 1);
+}
+
 }  // namespace
 }  // namespace sfgmp::experiments

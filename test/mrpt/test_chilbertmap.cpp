@@ -2,7 +2,7 @@
 /// \brief CHilbertMap: .ini creation through MRPT's registry, MRPT-archive round trip, training
 /// by inserted scans in a known room, likelihood, matching and drawing.
 
-#include "room.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 #include "sfgmp/mrpt/scan_conversion.hpp"

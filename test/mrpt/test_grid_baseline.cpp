@@ -2,7 +2,7 @@
 /// \brief MRPT's occupancy grid fed sfgmp scans: occupied at walls, free in observed space,
 /// 0.5 where nothing was seen; MRPT's beam layout and no-return handling as documented.
 
-#include "room.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/mrpt/grid_baseline.hpp"
 
 #include <gtest/gtest.h>

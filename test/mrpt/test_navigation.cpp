@@ -5,7 +5,7 @@
 /// reports the collision; the collision figures agree with the footprint on the map.
 
 #include "sfgmp/mrpt/navigation.hpp"
-#include "walled_room.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/world.hpp"
 
 #include <gtest/gtest.h>

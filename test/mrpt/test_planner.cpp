@@ -5,7 +5,7 @@
 /// the threshold's sense, notFound), waypoints for navigation.
 
 #include "sfgmp/mrpt/CSfgmpPathPlanner.h"
-#include "walled_room.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/world.hpp"
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 /// \brief Rawlog import (both formats) and export: round trips against known poses and
 /// ranges, and malformed files rejected with a message naming them.
 
-#include "room.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/mrpt/rawlog.hpp"
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 /// \brief OMPL baselines on fixture worlds: the validity checker against the field, motion
 /// resolution, paths valid under the dense metric, seeding, coarse paths, input errors.
 
-#include "fixture_world.hpp"
+#include "fixtures/worlds.hpp"
 
 #include "sfgmp/ompl/baselines.hpp"
 #include "sfgmp/ompl/space.hpp"
@@ -78,8 +78,8 @@ TEST(OmplValidity, CheckerAgreesWithTheFieldsOccupancy) {
 
 TEST(OmplValidity, MotionsAreCheckedAtTheDenseMetricSpacing) {
   // A 3 cm thick wall: a motion through it is caught only with checks < 3 cm apart.
-  const test::BoxWorld<2> thin(test::makeBox<2>({0, 0}, {10, 10}),
-                               {test::makeBox<2>({4.985, 0}, {5.015, 10})}, 0.002, 0.1);
+  const auto thin = test::boxField<2>(test::makeBox<2>({0, 0}, {10, 10}),
+                                      {test::makeBox<2>({4.985, 0}, {5.015, 10})}, 0.002, 0.1);
   const Body2& none = kPoint;
   const auto si = makeSpaceInformation<2>(thin, none, 0.5);
   const double segment = si->getStateSpace()->getLongestValidSegmentLength();
@@ -241,7 +241,7 @@ TEST(OmplPlanner, UnreachableGoalGivesNoExactSolution) {
   const std::vector<Box<2>> walls = {
       test::makeBox<2>({6, 0.5}, {9.5, 1}), test::makeBox<2>({6, 3}, {9.5, 3.5}),
       test::makeBox<2>({6, 0.5}, {6.5, 3.5}), test::makeBox<2>({9, 0.5}, {9.5, 3.5})};
-  const test::BoxWorld<2> field(test::makeBox<2>({0, 0}, {10, 10}), walls, 0.05, 0.1);
+  const auto field = test::boxField<2>(test::makeBox<2>({0, 0}, {10, 10}), walls, 0.05, 0.1);
   for (PlannerKind kind : {PlannerKind::RrtStar, PlannerKind::RrtConnect, PlannerKind::PrmStar}) {
     OmplOptions<2> options;
     options.timeBudget = 0.15;

@@ -1,8 +1,9 @@
 /// \file test_cli_plan.cpp
 /// \brief `sfgmp plan` and `sfgmp simulate` end to end: exit codes, JSON, files.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/io/map_file.hpp"
+#include "sfgmp/rkhs_planner.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -49,7 +50,7 @@ class PlanCli : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::path(::testing::TempDir()) / "sfgmp_plan_cli";
     fs::create_directories(dir_);
-    io::saveMap(testing::fixtureMap(), (dir_ / "world.hmap").string());
+    io::saveMap(test::fixtureMap(), (dir_ / "world.hmap").string());
   }
   static std::string map() { return (dir_ / "world.hmap").string(); }
   static fs::path dir_;
@@ -84,10 +85,21 @@ TEST_F(PlanCli, PathInCollisionExitsThreeWithJson) {
   EXPECT_GE(j["max_occupancy"].get<double>(), 0.5);
 }
 
-TEST_F(PlanCli, RkhsPlannerRuns) {
+TEST_F(PlanCli, RkhsPlannerFindsTheCollisionFreePath) {
+  // RKHS is deterministic: with N = 50 support points it bends round the disc on this map (as
+  // on the §IV-A world, Fig. 3), so it exits 0 with the same figures as RkhsPlanner itself.
   const CliRun r = cli("plan " + map() + " --start 0.7,2 --goal 5.3,2 --planner rkhs --json");
-  ASSERT_TRUE(r.code == 0 || r.code == 3) << lastStderr();
-  EXPECT_EQ(nlohmann::json::parse(r.out)["planner"], "rkhs");
+  ASSERT_EQ(r.code, 0) << r.out << lastStderr();
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["planner"], "rkhs");
+  EXPECT_EQ(j["support"], 50);
+  EXPECT_EQ(j["status"], "exact_solution");
+  EXPECT_TRUE(j["success"].get<bool>());
+  RkhsPlanner<2> planner(test::fixtureMap());
+  const RkhsResult<2> direct = planner.solve(Vec<2>(0.7, 2), Vec<2>(5.3, 2));
+  EXPECT_EQ(j["iterations"].get<int>(), direct.iterations);
+  EXPECT_NEAR(j["max_occupancy"].get<double>(), direct.metrics.maxOccupancy, 1e-12);
+  EXPECT_NEAR(j["length"].get<double>(), direct.metrics.length, 1e-9);
 }
 
 TEST_F(PlanCli, BadStartsAreClearErrors) {

@@ -1,7 +1,7 @@
 /// \file test_path_metrics.cpp
 /// \brief Path metrics against brute force and known geometry.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/path_metrics.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 namespace sfgmp {
 namespace {
 
-using testing::LogisticDisc;
+using test::LogisticDisc;
 
 PointSet<2> zigzag() {
   PointSet<2> p(4, 2);

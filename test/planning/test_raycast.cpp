@@ -4,7 +4,7 @@
 /// range must equal the analytic ray-obstacle distance; on a fitted Hilbert map it must equal
 /// the first crossing found by brute-force sampling.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/cost_field.hpp"
 #include "sfgmp/raycast.hpp"
 #include "sfgmp/world.hpp"
@@ -19,44 +19,8 @@ using sfgmp::Vec;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Exact distance along the unit ray o + r u to the first disc or box (inf when none); `chord`
-// gets the length of the ray inside that obstacle.
-double exactRange(const sfgmp::World<2>& w, const Vec<2>& o, const Vec<2>& u, double* chord) {
-  double best = kInf;
-  *chord = 0;
-  for (const auto& d : w.discs) {
-    const Vec<2> c = o - d.centre;
-    const double b = c.dot(u), disc = b * b - (c.squaredNorm() - d.radius * d.radius);
-    if (disc < 0) continue;
-    const double r = -b - std::sqrt(disc);
-    if (r >= 0 && r < best) {
-      best = r;
-      *chord = 2 * std::sqrt(disc);
-    }
-  }
-  for (const auto& bx : w.boxes) {
-    double t0 = 0, t1 = kInf;
-    bool miss = false;
-    for (int k = 0; k < 2; ++k) {
-      const double lo = bx.centre[k] - bx.halfSize[k], hi = bx.centre[k] + bx.halfSize[k];
-      if (std::abs(u[k]) < 1e-12) {
-        if (o[k] < lo || o[k] > hi) miss = true;
-        continue;
-      }
-      double a = (lo - o[k]) / u[k], b = (hi - o[k]) / u[k];
-      if (a > b) std::swap(a, b);
-      t0 = std::max(t0, a);
-      t1 = std::min(t1, b);
-    }
-    if (!miss && t0 <= t1 && t0 < best) {
-      best = t0;
-      *chord = t1 - t0;
-    }
-  }
-  return best;
-}
+using sfgmp::test::exactRange;
+using sfgmp::test::kInf;
 
 // Discs, thick boxes and two thin walls (5 cm) in a 10 m x 8 m room.
 sfgmp::World<2> discsAndWalls() {
@@ -162,8 +126,8 @@ TEST(CastRay, RangeLimitStartInsideAndBadInput) {
 }
 
 TEST(CastRay, FirstCrossingOnAHilbertMapMatchesBruteForce) {
-  const auto& map = sfgmp::testing::fixtureMap();
-  const sfgmp::World<2> world = sfgmp::testing::fixtureWorld();
+  const auto& map = sfgmp::test::fixtureMap();
+  const sfgmp::World<2> world = sfgmp::test::fixtureWorld();
   sfgmp::RayCastOptions o;
   o.maxRange = 8.0;
   o.tolerance = 1e-5;

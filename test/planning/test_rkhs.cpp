@@ -1,7 +1,7 @@
 /// \file test_rkhs.cpp
 /// \brief The RKHS baseline (Marinho et al. 2016) on the fixture world.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 namespace sfgmp {
 namespace {
 
-using testing::fixtureWorld;
+using test::fixtureWorld;
 
 TEST(Rkhs, SolvesTheCostFieldWorldWithExactEndpoints) {
   const World<2> w = fixtureWorld();
@@ -39,7 +39,7 @@ TEST(Rkhs, RunsForEverySupportSizeOfThePaper) {
     RkhsOptions<2> o;
     o.supportPoints = n;
     o.maxIterations = 100;
-    RkhsPlanner<2> planner(testing::fixtureMap(), o);
+    RkhsPlanner<2> planner(test::fixtureMap(), o);
     const RkhsResult<2> r = planner.solve(w.start, w.goal);
     EXPECT_TRUE(hasPath(r.status)) << "N " << n;
     EXPECT_LT(r.metrics.startError, 1e-12);
@@ -51,7 +51,7 @@ TEST(Rkhs, RunsForEverySupportSizeOfThePaper) {
 
 TEST(Rkhs, RegulariserPullsTowardsTheLine) {
   // With no obstacle force the path stays the straight line (a = 0 is the optimum).
-  const testing::ZeroField<2> field({Vec<2>(-1, -1), Vec<2>(5, 5)});
+  const test::ConstantField<2> field({Vec<2>(-1, -1), Vec<2>(5, 5)});
   RkhsPlanner<2> planner(field, {});
   const RkhsResult<2> r = planner.solve(Vec<2>(0, 0), Vec<2>(4, 4));
   EXPECT_LT(r.coefficients.norm(), 1e-12);
@@ -62,29 +62,11 @@ TEST(Rkhs, RegulariserPullsTowardsTheLine) {
 TEST(Rkhs, RejectsBadInput) {
   RkhsOptions<2> o;
   o.supportPoints = 0;
-  EXPECT_THROW(RkhsPlanner<2>(testing::fixtureMap(), o), InvalidArgument);
-  RkhsPlanner<2> planner(testing::fixtureMap());
+  EXPECT_THROW(RkhsPlanner<2>(test::fixtureMap(), o), InvalidArgument);
+  RkhsPlanner<2> planner(test::fixtureMap());
   EXPECT_THROW(planner.solve(Vec<2>(NAN, 0), Vec<2>(1, 1)), InvalidArgument);
 }
 
 }  // namespace
 }  // namespace sfgmp
 
-namespace sfgmp {
-namespace {
-
-TEST(Rkhs, PlansIn3DOnACostField) {
-  const World<3> w = testing::fixtureWorld3();
-  const DistanceCostField<3> field(w, {0.5, 0.0});
-  RkhsOptions<3> o;
-  o.metrics.successThreshold = 0.25;
-  RkhsPlanner<3> planner(field, o);
-  const RkhsResult<3> r = planner.solve(w.start, w.goal);
-  EXPECT_EQ(r.status, PlannerStatus::ExactSolution);
-  const PathMetrics m =
-      evaluatePath<3>(field, r.path, w.start, w.goal, o.metrics, w.signedDistanceFunction());
-  EXPECT_GT(m.minClearance, 0.0);
-}
-
-}  // namespace
-}  // namespace sfgmp

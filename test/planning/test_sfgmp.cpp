@@ -1,7 +1,7 @@
 /// \file test_sfgmp.cpp
 /// \brief SFGMP (Algorithm 1) on fixture worlds: properties, not magic numbers.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -11,8 +11,8 @@
 namespace sfgmp {
 namespace {
 
-using testing::fixtureMap;
-using testing::fixtureWorld;
+using test::fixtureMap;
+using test::fixtureWorld;
 
 TEST(Sfgmp, LowersTheObjectiveAndEndsCollisionFree) {
   const World<2> w = fixtureWorld();
@@ -88,7 +88,7 @@ TEST(Sfgmp, HeadingConstraintsHold) {
 TEST(Sfgmp, PureSmoothnessRunLowersDynamicsCost) {
   // Field = 0: only the smoothness term acts; U_dyn = 1/2 int ||xi'||^2 must fall. (With the
   // sign printed in Eq. (18) it would grow.)
-  const testing::ZeroField<2> field({Vec<2>(-1, -3), Vec<2>(11, 3)});
+  const test::ConstantField<2> field({Vec<2>(-1, -3), Vec<2>(11, 3)});
   PointSet<2> wiggly(7, 2);
   wiggly << 0, 0, 1.5, 1.5, 3, -1.5, 5, 1.5, 7, -1.5, 8.5, 1.5, 10, 0;
   SfgmpOptions<2> o;
@@ -315,20 +315,6 @@ TEST(Sfgmp, DiscFootprintRobotKeepsItsRadius) {
   square << -0.2, -0.1, 0.2, -0.1, 0.2, 0.1, -0.2, 0.1;
   const auto poly = polygonFootprint(square, 0.05);
   EXPECT_EQ(poly.size(), 1u + 8 + 4 + 8 + 4);
-}
-
-TEST(Sfgmp, PlansIn3DOnACostField) {
-  const World<3> w = testing::fixtureWorld3();
-  const DistanceCostField<3> field(w, {0.5, 0.0});
-  SfgmpOptions<3> o;
-  o.metrics.successThreshold = 0.25;  // c = epsilon / 2 on the boundary (Eq. (19))
-  o.safeThreshold = 1.0;              // the cost field's gradient is informative everywhere
-  SfgmpPlanner<3> planner(field, o);
-  const SfgmpResult<3> r = planner.solve(w.start, w.goal);
-  EXPECT_EQ(r.status, PlannerStatus::ExactSolution);
-  const PathMetrics m =
-      evaluatePath<3>(field, r.path, w.start, w.goal, o.metrics, w.signedDistanceFunction());
-  EXPECT_GT(m.minClearance, 0.0);
 }
 
 }  // namespace

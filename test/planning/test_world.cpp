@@ -1,7 +1,7 @@
 /// \file test_world.cpp
 /// \brief Worlds and the Eq. (19) cost field against analytic geometry and finite differences.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/cost_field.hpp"
 #include "sfgmp/world.hpp"
 
@@ -30,7 +30,7 @@ TEST(World, SignedDistanceMatchesGeometry) {
 }
 
 TEST(World, SignedDistanceGradientMatchesFiniteDifferences) {
-  const World<2> w = testing::fixtureWorld();
+  const World<2> w = test::fixtureWorld();
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> ux(0.1, 5.9), uy(0.1, 3.9);
   const double h = 1e-6;
@@ -75,7 +75,7 @@ TEST(DistanceCostField, MatchesEquation19AndIsC1) {
 }
 
 TEST(DistanceCostField, GradientMatchesFiniteDifferences) {
-  const DistanceCostField<2> field(testing::fixtureWorld(), {0.5, 0.0});
+  const DistanceCostField<2> field(test::fixtureWorld(), {0.5, 0.0});
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> ux(0.1, 5.9), uy(0.1, 3.9);
   const double h = 1e-6;
@@ -96,7 +96,7 @@ TEST(DistanceCostField, GradientMatchesFiniteDifferences) {
   }
   EXPECT_GT(checked, 250);
   EXPECT_DOUBLE_EQ(field.resolution(), 0.125);
-  EXPECT_THROW(DistanceCostField<2>(testing::fixtureWorld(), {0.0, 0.0}), InvalidArgument);
+  EXPECT_THROW(DistanceCostField<2>(test::fixtureWorld(), {0.0, 0.0}), InvalidArgument);
 }
 
 TEST(RandomWorld, IsDeterministicAndKeepsItsPromises) {
@@ -133,7 +133,7 @@ TEST(RandomWorld, IsDeterministicAndKeepsItsPromises) {
 }
 
 TEST(TrainingData, OccupiedOnBoundariesFreeOutsideNoneInside) {
-  const World<2> w = testing::fixtureWorld();
+  const World<2> w = test::fixtureWorld();
   WorldSamplingOptions o;
   o.seed = 9;
   const LabelledPoints<2> data = sampleTrainingData(w, o);

@@ -65,7 +65,7 @@ def ring_map(ring):
 
 @pytest.fixture(scope="session")
 def fixture_world():
-    """The C++ planning tests' fixture world (test/planning/fixtures.hpp): 6 m x 4 m, one disc
+    """The C++ planning tests' fixture world (test/fixtures/worlds.hpp): 6 m x 4 m, one disc
     slightly off the start-goal line and one box beside it."""
     return sfgmp.World2D(
         bounds=((0.0, 0.0), (6.0, 4.0)),
