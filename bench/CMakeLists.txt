@@ -1,5 +1,5 @@
 # Benchmarks: each prints every figure beside its baseline, measured in the same run.
-# They are built with the project and run individually; never by ctest.
+# They are built with the project and run individually (bench/README.md); never by ctest.
 add_subdirectory(common)
 file(GLOB SFGMP_BENCH_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${SFGMP_BENCH_DIRS})

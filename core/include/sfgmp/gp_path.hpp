@@ -21,10 +21,9 @@
 /// grid of 4 (supportSize - 1) + 1 uniform times. Compaction runs before the new observations
 /// are added, so the observations of the same condition() call (e.g. start and goal) hold
 /// exactly as after any conditioning. Its error, the max over the check grid of
-/// ||old(t) - new(t)|| (m), is recorded (lastCompactionError(), maxCompactionError()).
-/// Measured (test/planning, l = 0.1, 2000 random observations, deformations of 1-2 m): SE with
-/// the automatic support (spacing l / 4) 4e-11 m; Matérn 5/2 with its automatic support
-/// (spacing l / 16) 2e-5 m (the Matérn error falls like spacing^5). Memory and the cost of one
+/// ||old(t) - new(t)|| (m), is recorded (lastCompactionError(), maxCompactionError()); the
+/// automatic support spacing (l / 4 for SE, l / 16 for Matérn 5/2, whose error falls like
+/// spacing^5) keeps it far below a millimetre (bench/README.md). Memory and the cost of one
 /// evaluation stay O(maxTerms) however many iterations run.
 ///
 /// Variance. variance(t) is the posterior covariance of xi(t) given the observations of the

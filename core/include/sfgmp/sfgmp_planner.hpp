@@ -15,22 +15,15 @@
 
 namespace sfgmp {
 
-/// \brief Everything that configures SfgmpPlanner (one struct; the CLI and the Python bindings
-/// expose the same fields under the same names).
+/// \brief Everything that configures SfgmpPlanner (one struct; the Python bindings expose the
+/// same fields under the same names).
 ///
 /// Objective: U(xi) = U_obs(xi) + lambda U_dyn(xi) (Eq. (4)) with c(x) = the field's occupancy
 /// (§III-C-1) and U_dyn = 1/2 int ||xi'||^2 dt (Eq. (6)); with normalizeLambda (the default)
 /// U_dyn is that of the path rescaled to unit length, U_dyn / L0^2.
 ///
-/// The defaults were tuned (bench/compare, bench/planning) on the Intel-Lab map (sparse
-/// features, gamma 60; 24 start-goal pairs of 5-35 m) and on the simulated worlds of
-/// simulation.hpp: 20 samples per iteration conditioned one by one (Algorithm 1), eta_0 = 0.05
-/// halving by iteration 50, lambda = 0.25 per unit length, steps clipped to 0.1 m, P_safe = 0.6,
-/// converged when the path moves less than 5 mm for 10 iterations, at most 300 iterations.
-/// On Intel, lambda 0.15 leaves paths 2-3 % longer than RRT*'s, 0.5 pulls some through door
-/// frames; the raw lambda (normalizeLambda false) that works on a 6 m path pulls a 20-30 m one
-/// through walls. P_safe close to 1 lets samples inside obstacles follow the gradient into their
-/// unobserved (p ~ 0.5) interiors; a constant step keeps the path jittering at sharp walls.
+/// The defaults suit building-sized maps and paths of 5-35 m (how they were chosen, and what
+/// other values do: bench/README.md).
 /// Known limitation (shared with the RKHS baseline and any local optimiser): when the initial
 /// path crosses an obstacle nearly through its centre, or a block of rooms whose inside is
 /// above P_safe, the boundary gradients push along the path rather than sideways and the run

@@ -89,11 +89,9 @@ struct OmplOptions {
 template <int D>
 struct CoarsePathOptions {
   /// Independent RRT-Connect runs (each to its first path, then simplified); the shortest is
-  /// kept. SFGMP keeps the homotopy class of its initial path, so this choice decides its
-  /// length: on the Intel map one run ends in a detour round a block of rooms (> 1.25 x the
-  /// shortest length) for about a quarter of the queries, up to 70 % for some pairs. With 8
-  /// runs, 3 of the 24 pairs x 10 seeds of datasets/intel_pairs.csv still got one (SFGMP 1.03-
-  /// 1.12 x RRT*'s mean length there); with 16, none did, at about 1.5 ms per run.
+  /// kept. SFGMP keeps the homotopy class of its initial path, so more attempts make a detour
+  /// (and a long SFGMP path) less likely, at the cost of one RRT-Connect run each
+  /// (bench/README.md has the measurements behind the default).
   int attempts = 16;
   /// Stop the attempts early once a collision-free path is at most this times the straight-line
   /// distance (it cannot be much improved); 0: always run every attempt.
