@@ -5,7 +5,8 @@
 #   simulation/ the simulation study of §IV-A (RKHS vs SFGMP on a random world)
 #   compare/    SFGMP against OMPL's RRT* and PRM* on the Intel map (Table I, Fig. 6)
 #   README.md   the summary tables
-# Data come from --data-dir / $SFGMP_DATA (default ../shared/datasets).
+# Data come from --data-dir / $SFGMP_DATA (default ../shared/datasets); a missing file is
+# downloaded there from its public origin, and every file is checked (scripts/fetch_data.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$PWD"
@@ -17,12 +18,16 @@ for a in "$@"; do
   case "$a" in
     --quick) QUICK=1 ;;
     --data-dir=*) export SFGMP_DATA="${a#--data-dir=}" ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
     *) echo "reproduce: unknown argument '$a'" >&2; exit 2 ;;
   esac
 done
 
 bash scripts/setup.sh
+bash scripts/fetch_data.sh --data-dir "$SFGMP_DATA" intel/intel.gfs.log || {
+  echo "reproduce: the Intel-Lab log is not in $SFGMP_DATA (see the message above)" >&2
+  exit 1
+}
 bash scripts/build.sh
 SFGMP="$ROOT/$BUILD_DIR/apps/sfgmp"
 PYTHON="${PYTHON:-python3}"
