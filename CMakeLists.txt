@@ -26,7 +26,7 @@ option(SFGMP_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP)
-find_package(Threads REQUIRED)
+find_package(Threads REQUIRED)  # the MRPT plugin's parallel grid look-ups (std::thread)
 
 add_library(sfgmp_warnings INTERFACE)
 target_compile_options(sfgmp_warnings INTERFACE -Wall -Wextra)

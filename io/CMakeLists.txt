@@ -1,6 +1,6 @@
-# sfgmp::io — the project's own file formats (maps, datasets), CSV, the CARMEN log reader and
-# PNG rendering. Everything that touches a file lives here, not in core.
-find_package(nlohmann_json 3 QUIET)
+# sfgmp::io — the project's own file formats (maps, datasets, CSV pairs and polylines), the
+# CARMEN log reader, the byte and text readers the plugins reuse, the data folder, PNG rasters.
+# Everything that touches a file lives here, not in core.
 file(GLOB SFGMP_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(sfgmp_io ${SFGMP_IO_SOURCES})
 add_library(sfgmp::io ALIAS sfgmp_io)

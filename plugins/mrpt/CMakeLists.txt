@@ -23,7 +23,7 @@ target_include_directories(sfgmp_mrpt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sfgmp_mrpt
   PUBLIC sfgmp_core mrpt::maps mrpt::obs mrpt::nav
-  PRIVATE sfgmp_io $<BUILD_INTERFACE:sfgmp_warnings>)
+  PRIVATE sfgmp_io Threads::Threads $<BUILD_INTERFACE:sfgmp_warnings>)
 
 install(TARGETS sfgmp_mrpt EXPORT sfgmpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

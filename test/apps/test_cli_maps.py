@@ -40,6 +40,15 @@ def test_help_and_version(run):
     assert run("--version").code == 0
 
 
+@pytest.mark.parametrize("args", [["bogus"], ["bogus", "--help"], ["-q", "bogus", "x.hmap"]])
+def test_an_unknown_command_is_named_and_is_a_usage_error(run, args):
+    r = run(*args)
+    assert r.code == 2, (r.out, r.err)
+    assert "unknown command 'bogus'" in r.err
+    assert "plan" in r.err and "convert" in r.err  # the commands there are
+    assert r.out == ""  # no help text when the command line is wrong
+
+
 def test_convert_fit_eval_render_end_to_end(run, room):
     log, d = room
     r = run("convert", log, "-o", d / "train.hds", "--holdout-every", 4, "--block-size", 5,
