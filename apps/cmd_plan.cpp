@@ -3,6 +3,7 @@
 /// the OMPL plugin RRT*, PRM*, RRT-Connect), the planner chosen by name (experiments/planners.hpp).
 
 #include "command.hpp"
+#include "option_args.hpp"
 
 #include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
@@ -23,11 +24,8 @@ namespace {
 struct PlanOptions {
   CommonOptions common;
   std::string map, start, goal, planner = "sfgmp", init = "straight", output, png;
-  std::uint64_t seed = 0;
-  int support = 50;
   double radius = 0;
-  double budget = 0;
-  std::optional<int> maxIterations;
+  OptionArgs planners;  // every SfgmpOptions field, and every RkhsOptions field as --rkhs.*
 };
 
 /// A point of D coordinates from "x,y[,z]"; a malformed or non-finite point is an input error
@@ -81,20 +79,19 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
     throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
 #endif
   experiments::PlannerOptions<D> po;
-  po.sfgmp.seed = o.seed;
-  po.sfgmp.timeBudget = o.budget;
-  po.rkhs.supportPoints = o.support;
-  po.rkhs.timeBudget = o.budget;
-  if (o.maxIterations) po.sfgmp.maxIterations = po.rkhs.maxIterations = *o.maxIterations;
   if (o.radius > 0)
     po.sfgmp.bodyPoints = po.rkhs.bodyPoints = discFootprint<D>(o.radius, 8, true);
+  o.planners.apply(po.sfgmp);
+  o.planners.apply(po.rkhs, "rkhs.");
 #ifdef SFGMP_HAVE_OMPL
   // --init coarse: a short simplified RRT-Connect path as SFGMP's prior mean (§III-C-2); its
   // time is part of plan_seconds. Without a complete coarse path SFGMP starts from the line.
-  po.coarse.seed = po.ompl.seed = ompl::omplSeed(o.seed);
+  // The OMPL planners take SFGMP's seed, body points, and time budget and iteration cap when
+  // they are given.
+  po.coarse.seed = po.ompl.seed = ompl::omplSeed(po.sfgmp.seed);
   po.coarse.bodyPoints = po.ompl.bodyPoints = po.sfgmp.bodyPoints;
-  if (o.budget > 0) po.ompl.timeBudget = o.budget;
-  if (o.maxIterations) po.ompl.maxIterations = *o.maxIterations;
+  if (po.sfgmp.timeBudget > 0) po.ompl.timeBudget = po.sfgmp.timeBudget;
+  if (o.planners.given("maxIterations")) po.ompl.maxIterations = po.sfgmp.maxIterations;
 #endif
   if (o.init == "coarse")
     po.sfgmpInit = experiments::SfgmpInit::Coarse;
@@ -119,7 +116,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
                     {"coarse_status", toString(outcome.coarse->status)},
                     {"coarse_used", outcome.coarseUsed}});
   } else if (const auto& r = outcome.rkhs) {
-    extra = {{"converged", r->converged}, {"support", o.support}};
+    extra = {{"converged", r->converged}, {"support", po.rkhs.supportPoints}};
   }
 
   auto text = [](const Vec<D>& p) {
@@ -203,20 +200,16 @@ const Register reg("plan", [](CLI::App& app) {
                   "Initial path: 'straight' (default), 'coarse' (a simplified RRT-Connect path;\n"
                   "OMPL plugin) or a CSV file of vertices x,y[,z]")
       ->default_val("straight");
-  cmd->add_option("--seed", o->seed, "Seed of SFGMP's sampler (and of the OMPL planners)")
-      ->default_val(0);
-  cmd->add_option("--radius", o->radius, "Disc robot of this radius (m; 0: a point robot)")
+  cmd->add_option("--radius", o->radius,
+                  "Disc robot of this radius: 8 body points on its rim and the centre (m; 0: the "
+                  "body points option)")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
-  cmd->add_option("--support", o->support, "rkhs: number of support points N")
-      ->default_val(50)->check(CLI::PositiveNumber);
-  cmd->add_option("--budget", o->budget, "Time budget (s; 0: none, for OMPL planners 1 s)")
-      ->default_val(0.0)->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-iterations", o->maxIterations, "Iteration cap (default: the planner's)")
-      ->check(CLI::NonNegativeNumber);
   cmd->add_option("-o,--output", o->output, "Write the path as CSV (x,y[,z])");
   cmd->add_option("--png", o->png, "Write the map image around the path with the path (2D maps)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
+  o->planners.add<SfgmpOptions<2>>(*cmd, "SFGMP options (SfgmpOptions; 3D maps take 3D points)");
+  o->planners.add<RkhsOptions<2>>(*cmd, "RKHS options (--planner rkhs; RkhsOptions)", "rkhs.");
   cmd->callback([o] { run(*o); });
 });
 

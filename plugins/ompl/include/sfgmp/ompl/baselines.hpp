@@ -91,7 +91,7 @@ struct CoarsePathOptions {
   /// Independent RRT-Connect runs (each to its first path, then simplified); the shortest is
   /// kept. SFGMP keeps the homotopy class of its initial path, so more attempts make a detour
   /// (and a long SFGMP path) less likely, at the cost of one RRT-Connect run each
-  /// (bench/README.md has the measurements behind the default).
+  /// (bench/planning/README.md has the measurements behind the default).
   int attempts = 16;
   /// Stop the attempts early once a collision-free path is at most this times the straight-line
   /// distance (it cannot be much improved); 0: always run every attempt.
