@@ -3,6 +3,7 @@
 
 #include "sfgmp/dataset.hpp"
 
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
 #include <algorithm>
@@ -82,11 +83,12 @@ LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
   if (!(options.noReturnCutoff >= 0) || !(options.freeMargin >= 0))
     throw InvalidArgument("scansToPoints: noReturnCutoff and freeMargin must be >= 0");
 
-  auto freeCount = [&](double d) {
-    return std::max<long>(1, static_cast<long>(std::floor(d * options.freePerMetre)));
-  };
+  // Counted in floating point: an absurd range or density must reach the memory check below,
+  // not overflow an integer.
+  auto freeCountOf = [&](double d) { return std::max(1.0, std::floor(d * options.freePerMetre)); };
+  auto freeCount = [&](double d) { return static_cast<long>(freeCountOf(d)); };
   // Count first so that the output is allocated once.
-  Eigen::Index total = 0;
+  double total = 0;
   for (size_t s = 0; s < scans.size(); ++s) {
     const LaserScan& scan = scans[s];
     if (scan.angles.size() != scan.ranges.size())
@@ -102,15 +104,19 @@ LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
                               std::to_string(b) + " is not finite");
       if (d <= 0) continue;
       if (d >= scan.maxRange) {
-        if (options.noReturnCutoff > 0) total += freeCount(options.noReturnCutoff);
+        if (options.noReturnCutoff > 0) total += freeCountOf(options.noReturnCutoff);
       } else if (d <= options.rangeLimit) {
-        total += 1 + freeCount(d);
+        total += 1 + freeCountOf(d);
       }
     }
   }
+  checkMemory(total, 2 * 8.0 + 2 * 4.0,
+              "scansToPoints: labelled points of " + std::to_string(scans.size()) +
+                  " scans (freePerMetre = " + std::to_string(options.freePerMetre) +
+                  " per m, rangeLimit = " + std::to_string(options.rangeLimit) + " m)");
 
   LabelledPoints<2> out;
-  out.resize(total);
+  out.resize(static_cast<Eigen::Index>(total));
   Eigen::Index k = 0;
   for (size_t s = 0; s < scans.size(); ++s) {
     const LaserScan& scan = scans[s];

@@ -3,6 +3,7 @@
 
 #include "sfgmp/features.hpp"
 
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -233,6 +234,8 @@ RandomFourierFeatures<D>::RandomFourierFeatures(int components, double gamma, st
     throw InvalidArgument("fourier features: components must be > 0, got " +
                           std::to_string(components));
   requirePositive(gamma, "fourier features: gamma");
+  checkMemory(components, (D + 1) * 8.0,
+              "fourier features: components = " + std::to_string(components));
   Rng rng(seed);
   omega_.resize(components, D);
   phase_.resize(components);
@@ -309,6 +312,9 @@ NystromFeatures<D>::NystromFeatures(const PointSet<D>& centres, double gamma)
   if (!centres.allFinite()) throw InvalidArgument("nystrom features: non-finite inducing points");
   requirePositive(gamma, "nystrom features: gamma");
   const Eigen::Index m = centres.rows();
+  // K, its eigenvectors, the solver's workspace, the normalisation and a product: ~5 M x M.
+  checkMemory(static_cast<double>(m), 5 * 8.0 * static_cast<double>(m),
+              "nystrom features: " + std::to_string(m) + " inducing points (M x M matrices)");
   Eigen::MatrixXd k(m, m);
   for (Eigen::Index a = 0; a < m; ++a)
     for (Eigen::Index b = a; b < m; ++b)

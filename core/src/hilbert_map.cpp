@@ -3,15 +3,20 @@
 
 #include "sfgmp/hilbert_map.hpp"
 
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <string>
 
 namespace sfgmp {
 namespace {
+
+// Points whose dense features (Fourier, Nystrom) are computed at once in trainDenseEpoch.
+constexpr Eigen::Index kDenseChunk = 1024;
 
 double sigmoid(double z) {
   if (z >= 0) return 1.0 / (1.0 + std::exp(-z));
@@ -23,6 +28,13 @@ double sigmoid(double z) {
 double softplus(double z) { return z > 0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z)); }
 
 std::string num(double v) { return std::to_string(v); }
+
+// A value as a person would write it in an option ("0.0001", "12.5").
+std::string shortNum(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 }  // namespace
 
@@ -74,6 +86,8 @@ HilbertMap<D>::HilbertMap(std::unique_ptr<FeatureMap<D>> features,
   if (!features_) throw InvalidArgument("HilbertMap: no feature map");
   options_.validate();
   const int m = features_->size();
+  checkMemory(m, kBytesPerFeature,
+              "Hilbert map of " + toString(features_->kind()) + " features: weights and state");
   weights_ = Eigen::VectorXd::Zero(m);
   lastLogShrink_.assign(static_cast<size_t>(m), 0.0);
   l1Received_.assign(static_cast<size_t>(m), 0.0);
@@ -100,18 +114,51 @@ HilbertMap<D>& HilbertMap<D>::operator=(const HilbertMap& o) {
 }
 
 template <int D>
+void HilbertMap<D>::checkMemoryFor(const HilbertMapOptions& options, const Box<D>& bounds) {
+  const double m = options.components;
+  switch (options.features) {
+    case FeatureKind::Sparse: {
+      double nodes = 1;
+      std::string extent;
+      for (int i = 0; i < D; ++i) {
+        nodes *= std::floor((bounds.hi[i] - bounds.lo[i]) / options.spacing) + 2;
+        extent += (i ? " x " : "") + shortNum(bounds.hi[i] - bounds.lo[i]);
+      }
+      checkMemory(nodes, kBytesPerFeature,
+                  "option spacing = " + shortNum(options.spacing) + " m (sparse features over " +
+                      extent + " m: " + formatCount(nodes) + " grid nodes)");
+      return;
+    }
+    case FeatureKind::Fourier:
+      // Frequencies and phases, the map's state, and the SGD's block of feature rows.
+      checkMemory(m, (D + 1) * 8.0 + kBytesPerFeature + 8.0 * (kDenseChunk + 1),
+                  "option components = " + std::to_string(options.components) +
+                      " (fourier features: frequencies, weights and " +
+                      std::to_string(kDenseChunk) + "-point feature blocks)");
+      return;
+    case FeatureKind::Nystrom:
+      // About five M x M matrices while K_mm^{-1/2} is computed (K, its eigenvectors, the
+      // solver's workspace, the normalisation and a product), plus two feature-row blocks.
+      checkMemory(m, 5 * 8.0 * m + D * 8.0 + kBytesPerFeature + 2 * 8.0 * kDenseChunk,
+                  "option components = " + std::to_string(options.components) +
+                      " (nystrom features: M x M kernel matrices)");
+      return;
+  }
+}
+
+template <int D>
 std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& points,
                                                            const HilbertMapOptions& options) {
   options.validate();
   if (points.rows() == 0) throw InvalidArgument("HilbertMap: no training points");
+  Box<D> extent;
+  extent.lo = points.colwise().minCoeff().transpose().array() - options.margin;
+  extent.hi = points.colwise().maxCoeff().transpose().array() + options.margin;
+  checkMemoryFor(options, extent);
   switch (options.features) {
-    case FeatureKind::Sparse: {
-      Box<D> b;
-      b.lo = points.colwise().minCoeff().transpose().array() - options.margin;
-      b.hi = points.colwise().maxCoeff().transpose().array() + options.margin;
-      return std::make_unique<SparseFeatures<D>>(b, options.spacing, options.gamma,
+    case FeatureKind::Sparse:
+      return std::make_unique<SparseFeatures<D>>(extent, options.spacing, options.gamma,
                                                  options.cutoff);
-    }
     case FeatureKind::Fourier:
       return std::make_unique<RandomFourierFeatures<D>>(options.components, options.gamma,
                                                         options.seed);
@@ -208,7 +255,7 @@ void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
   // w = scale * u, so a step costs O(M) without touching every weight twice.
   const Eigen::Index n = data.size();
   const int m = features_->size();
-  const Eigen::Index chunk = 1024;
+  const Eigen::Index chunk = kDenseChunk;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> phi(chunk, m);
   PointSet<D> x(chunk, D);
   for (int j = 0; j < m; ++j)

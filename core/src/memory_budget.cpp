@@ -29,6 +29,8 @@ std::uint64_t physicalMemory() {
 }
 
 std::uint64_t defaultMemoryBudget() {
+  if (const char* env = std::getenv("SFGMP_MAX_MEMORY"); env != nullptr && *env != '\0')
+    return parseByteSize(env, "SFGMP_MAX_MEMORY");
   const std::uint64_t ram = physicalMemory();
   return ram > 0 ? ram / 2 : (std::uint64_t{8} << 30);
 }
@@ -102,7 +104,8 @@ void checkMemory(double count, double elementBytes, const std::string& what) {
   if (!(count >= 0) || !(bytes <= budget))
     throw ResourceLimit(what + ": " + formatCount(count) + " x " + formatBytes(elementBytes) +
                         " = " + formatBytes(bytes) + " would exceed the memory budget of " +
-                        formatBytes(budget) + " (--max-memory)");
+                        formatBytes(budget) +
+                        " (--max-memory, SFGMP_MAX_MEMORY or sfgmp.set_memory_budget)");
 }
 
 ScopedMemoryBudget::ScopedMemoryBudget(std::uint64_t bytes)

@@ -5,6 +5,8 @@
 
 #include "text.hpp"
 
+#include "sfgmp/memory_budget.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -280,6 +282,13 @@ class Reader {
   }
 
   void push(LaserScan scan, long lineNo) {
+    // The scans so far (ranges and angles, and the vectors' doubling): checked at every doubling.
+    scanBytes_ += sizeof(LaserScan) + sizeof(long) + 16.0 * static_cast<double>(scan.ranges.size());
+    if (scanBytes_ >= nextCheck_) {
+      checkMemory(2 * scanBytes_, 1,
+                  name_ + ":" + std::to_string(lineNo) + ": the scans read so far");
+      nextCheck_ = 2 * scanBytes_;
+    }
     log_.scans.push_back(std::move(scan));
     log_.scanLines.push_back(lineNo);
   }
@@ -291,6 +300,7 @@ class Reader {
   std::optional<double> paramFov_, paramResolution_, paramMaxRange_;
   std::map<std::string, long> ignoredCounts_;
   bool geometryNoted_ = false;
+  double scanBytes_ = 0, nextCheck_ = 1 << 20;
   std::size_t droppedWarnings_ = 0;
 };
 

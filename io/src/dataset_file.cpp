@@ -5,6 +5,7 @@
 
 #include "binary.hpp"
 #include "sfgmp/io/atomic_file.hpp"
+#include "sfgmp/memory_budget.hpp"
 #include "text.hpp"
 
 #include <algorithm>
@@ -28,6 +29,9 @@ constexpr char kMagic[8] = {'S', 'F', 'G', 'M', 'P', 'H', 'D', 'S'};
 constexpr std::uint32_t kVersion = 1;
 constexpr std::size_t kHeaderBytes = 24;
 constexpr std::size_t kChecksumBytes = 8;
+// Memory of one point of LabelledPoints<D>: D coordinates, a label and a scan id.
+template <int D>
+constexpr double kPointBytes = 8.0 * D + 2 * sizeof(int);
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -208,6 +212,8 @@ LabelledPoints<D> decodeNative(std::string_view bytes, const std::string& path) 
   if (h.count > static_cast<std::uint64_t>(std::numeric_limits<Eigen::Index>::max()))
     r.fail("too many points");
 
+  checkMemory(static_cast<double>(h.count), kPointBytes<D>,
+              path + ": " + std::to_string(h.count) + " points");
   const auto n = static_cast<Eigen::Index>(h.count);
   LabelledPoints<D> data;
   data.points.resize(n, D);
@@ -321,6 +327,9 @@ LabelledPoints<D> readDatasetCsv(std::istream& in, const std::string& name) {
     ++lineNo;
     if (skippable(line)) continue;
     auto where = [&] { return name + ":" + std::to_string(lineNo) + ": "; };
+    if (labels.size() == labels.capacity())  // the vectors double, then the dataset is built
+      checkMemory(3.0 * static_cast<double>(labels.size() + 1), kPointBytes<D>,
+                  where() + "the CSV rows read so far");
     if (!splitCsv(line, fields)) throw std::runtime_error(where() + "unterminated quote");
     if (fields.size() != h.columns)
       throw std::runtime_error(where() + "expected " + std::to_string(h.columns) +

@@ -20,6 +20,7 @@
 
 #include "binary.hpp"
 #include "sfgmp/io/atomic_file.hpp"
+#include "sfgmp/memory_budget.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -178,6 +179,8 @@ std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kin
       if (total > r.remaining() / 8)
         r.fail("sparse grid of " + std::to_string(total) +
                " nodes needs more weights than the file holds");
+      checkMemory(static_cast<double>(total), 8 + HilbertMap<D>::kBytesPerFeature,
+                  r.name() + ": sparse grid of " + std::to_string(total) + " nodes");
       features = std::make_unique<SparseFeatures<D>>(origin, counts, spacing, gamma, cutoff);
       expectedWeights = total;
       break;
@@ -186,6 +189,8 @@ std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kin
       const double gamma = r.finite("fourier gamma");
       const std::uint64_t m = r.count("fourier component count", (D + 2) * 8, kMaxDense);
       if (m == 0) r.fail("fourier features with no components");
+      checkMemory(static_cast<double>(m), (D + 2) * 8 + HilbertMap<D>::kBytesPerFeature,
+                  r.name() + ": " + std::to_string(m) + " fourier components");
       PointSet<D> omega = readPoints<D>(r, m, "fourier frequency");
       Eigen::VectorXd phase(static_cast<Eigen::Index>(m));
       for (Eigen::Index i = 0; i < phase.size(); ++i) phase[i] = r.finite("fourier phase");
@@ -197,6 +202,9 @@ std::unique_ptr<HilbertMap<D>> decodeBody(detail::ByteReader& r, FeatureKind kin
       const double gamma = r.finite("nystrom gamma");
       const std::uint64_t m = r.count("nystrom centre count", (D + 1) * 8, kMaxNystrom);
       if (m == 0) r.fail("nystrom features with no centres");
+      checkMemory(static_cast<double>(m), 5 * 8.0 * static_cast<double>(m) + (D + 1) * 8 +
+                                              HilbertMap<D>::kBytesPerFeature,
+                  r.name() + ": " + std::to_string(m) + " nystrom centres (M x M matrices)");
       PointSet<D> centres = readPoints<D>(r, m, "nystrom centre");
       features = std::make_unique<NystromFeatures<D>>(centres, gamma);
       expectedWeights = m;
@@ -264,6 +272,8 @@ MapFile loadMap(const std::string& path) {
       file.map2 = decodeBody<2>(r, static_cast<FeatureKind>(kind));
     else
       file.map3 = decodeBody<3>(r, static_cast<FeatureKind>(kind));
+  } catch (const ResourceLimit&) {
+    throw;  // already names the file and the size
   } catch (const InvalidArgument& e) {
     // Stored parameters the core rejects: the file is corrupt (or from an incompatible build).
     throw std::runtime_error(path + ": invalid map contents: " + e.what());

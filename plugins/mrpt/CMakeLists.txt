@@ -6,6 +6,7 @@
 # creation and deserialisation), so `mrpt::system::loadPluginModule("libsfgmp_mrpt.so")` makes the
 # map available to any MRPT application without relinking it.
 # The MRPT targets come from the top-level find_package(MRPT 2.5 COMPONENTS maps nav obs).
+find_package(ZLIB REQUIRED)  # rawlogs are gzip-compressed (read in budget-checked chunks)
 file(GLOB SFGMP_MRPT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(sfgmp_mrpt SHARED ${SFGMP_MRPT_SOURCES})
 add_library(sfgmp::mrpt ALIAS sfgmp_mrpt)
@@ -16,7 +17,7 @@ target_include_directories(sfgmp_mrpt PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sfgmp_mrpt
   PUBLIC sfgmp_core mrpt::maps mrpt::obs mrpt::nav
-  PRIVATE sfgmp_io $<BUILD_INTERFACE:sfgmp_warnings>)
+  PRIVATE sfgmp_io ZLIB::ZLIB $<BUILD_INTERFACE:sfgmp_warnings>)
 
 install(TARGETS sfgmp_mrpt EXPORT sfgmpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -29,6 +29,7 @@ Stochastic functional gradient motion planning on continuous occupancy (Hilbert)
 #endif
 
   registerFormatError(m);
+  bindMemoryBudget(m);
   bindTypes(m);
   bindFeatures(m);
   bindOccupancyField(m);

@@ -14,6 +14,8 @@ namespace sfgmp::python {
 /// \brief Parses "kmeans" / "grid" (defined in bind_features.cpp; the C++ library has no parser).
 NystromCentres nystromCentresFromString(const std::string& s);
 
+/// \brief set_memory_budget, memory_budget, ResourceLimit (memory_budget.hpp).
+void bindMemoryBudget(pybind11::module_& m);
 /// \brief Box2D / Box3D (types.hpp).
 void bindTypes(pybind11::module_& m);
 /// \brief Feature maps (features.hpp).

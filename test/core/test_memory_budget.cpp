@@ -16,7 +16,9 @@ TEST(MemoryBudget, ParsesUnitsAndPercentages) {
   EXPECT_EQ(parseByteSize("6GiB"), 6ull << 30);
   EXPECT_EQ(parseByteSize("1.5gb"), 3ull << 29);
   EXPECT_EQ(parseByteSize(" 1T "), 1ull << 40);
-  if (physicalMemory() > 0) EXPECT_EQ(parseByteSize("100%"), physicalMemory());
+  if (physicalMemory() > 0) {
+    EXPECT_EQ(parseByteSize("100%"), physicalMemory());
+  }
   for (const char* bad : {"", "x", "-1G", "5Q", "nan", "1e30", "200%"})
     EXPECT_THROW(parseByteSize(bad, "--max-memory"), InvalidArgument) << bad;
   try {

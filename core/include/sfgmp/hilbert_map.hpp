@@ -54,8 +54,12 @@ struct HilbertMapOptions {
 using ProgressCallback = std::function<void(double, const char*)>;
 
 /// \brief A continuous occupancy map p(x) = sigma(w^T phi(x)) (Eq. (2)).
+///
+/// Concurrency (as the standard containers): const members (queries, batch queries, objective,
+/// copying) may run at once from any number of threads; train(), partialFit(), setWeights()
+/// and setSteps() must not overlap any other call on the same map.
 template <int D>
-class HilbertMap final : public OccupancyField<D> {
+class HilbertMap : public OccupancyField<D> {
  public:
   using Point = Vec<D>;
 
@@ -67,8 +71,19 @@ class HilbertMap final : public OccupancyField<D> {
   HilbertMap(HilbertMap&&) noexcept = default;
   HilbertMap& operator=(HilbertMap&&) noexcept = default;
 
+  /// \brief Bytes a map holds per feature: weights, query weights and the lazy regulariser's
+  /// two records per coordinate.
+  static constexpr double kBytesPerFeature = 4 * sizeof(double);
+
+  /// \brief Checks (sfgmp::checkMemory) that the features `options` describe over `bounds`, the
+  /// map's weights and the training scratch fit the memory budget before any of it is built;
+  /// throws ResourceLimit naming the option (spacing for sparse features, components otherwise),
+  /// the memory it would need and the budget.
+  static void checkMemoryFor(const HilbertMapOptions& options, const Box<D>& bounds);
+
   /// \brief The features `options` describe for data spread like `points` (the sparse grid
-  /// covers their bounding box plus the margin; Nystrom centres come from them).
+  /// covers their bounding box plus the margin; Nystrom centres come from them). Checks the
+  /// memory first (checkMemoryFor).
   static std::unique_ptr<FeatureMap<D>> makeFeatures(const PointSet<D>& points,
                                                      const HilbertMapOptions& options);
 

@@ -7,7 +7,9 @@
 /// checkMemory() with the element count they are about to allocate; when it would not fit, the
 /// call throws ResourceLimit naming the input, the size and the budget, instead of letting the
 /// allocator end in std::bad_alloc or the OOM killer. The faces set the budget: the CLI from
-/// `--max-memory` (or SFGMP_MAX_MEMORY), Python from `sfgmp.set_memory_budget`.
+/// `--max-memory`, Python from `sfgmp.set_memory_budget`; without either, the environment
+/// variable SFGMP_MAX_MEMORY (any process: CLI, Python, an MRPT application with the plugin),
+/// else half of the machine's memory.
 
 #include "sfgmp/types.hpp"
 
@@ -26,7 +28,8 @@ class ResourceLimit : public InvalidArgument {
 /// \brief Physical memory of the machine (bytes), 0 when unknown.
 std::uint64_t physicalMemory();
 
-/// \brief The default budget: half of physicalMemory() (8 GiB when that is unknown).
+/// \brief The default budget: SFGMP_MAX_MEMORY when set (parseByteSize; a malformed value throws
+/// InvalidArgument naming the variable), else half of physicalMemory() (8 GiB when unknown).
 std::uint64_t defaultMemoryBudget();
 
 /// \brief The current process-wide budget (bytes).
@@ -49,7 +52,7 @@ std::string formatCount(double count);
 /// \brief Throws ResourceLimit when count * elementBytes exceeds the budget (computed in floating
 /// point, so absurd counts cannot overflow). `what` names the input and the quantity, e.g.
 /// "geb079.bt: sparse features (spacing 0.01 m)"; the message reads
-/// "<what>: 1.44e+09 x 8 B = 10.7 GiB would exceed the memory budget of 6 GiB (--max-memory)".
+/// "<what>: 1.44e+09 x 8 B = 10.7 GiB would exceed the memory budget of 6 GiB (--max-memory, ...)".
 void checkMemory(double count, double elementBytes, const std::string& what);
 
 /// \brief Scoped budget for tests and for the faces: sets `bytes`, restores the previous one.

@@ -4,6 +4,8 @@
 
 #include "sfgmp/mrpt/CHilbertMap.h"
 
+#include "sfgmp/memory_budget.hpp"
+
 #include "config_parsing.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/mrpt/scan_conversion.hpp"
@@ -109,6 +111,7 @@ HilbertMap<2> makeEmptyMap(const HilbertMapOptions& options, const Box<2>& exten
   if (!extent.lo.allFinite() || !extent.hi.allFinite() ||
       !(extent.hi.array() > extent.lo.array()).all())
     throw InvalidArgument("CHilbertMap: the extent must satisfy min_x < max_x and min_y < max_y");
+  HilbertMap<2>::checkMemoryFor(options, extent);
   std::unique_ptr<FeatureMap<2>> features;
   switch (options.features) {
     case FeatureKind::Sparse:
@@ -165,6 +168,9 @@ std::uint32_t readCount(::mrpt::serialization::CArchive& in, const char* what) {
   if (n == 0 || n > kMaxFeatures)
     throw std::runtime_error(std::string("CHilbertMap: corrupt archive (") + what + " = " +
                              std::to_string(n) + ")");
+  // Per feature: up to two coordinates, a phase, the weight read back and the map's state.
+  checkMemory(n, 4 * 8.0 + HilbertMap<2>::kBytesPerFeature,
+              std::string("CHilbertMap archive: ") + what + " = " + std::to_string(n));
   return n;
 }
 
@@ -679,6 +685,9 @@ void CHilbertMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t versi
         if (nx <= 0 || ny <= 0 || cells > static_cast<int64_t>(kMaxFeatures))
           throw std::runtime_error("CHilbertMap: corrupt archive (grid of " + std::to_string(nx) +
                                    " x " + std::to_string(ny) + " features)");
+        checkMemory(static_cast<double>(cells), 8 + HilbertMap<2>::kBytesPerFeature,
+                    "CHilbertMap archive: grid of " + std::to_string(nx) + " x " +
+                        std::to_string(ny) + " features");
         const double spacing = readFinite(in, "spacing");
         const double gamma = readFinite(in, "gamma");
         const double cutoff = readFinite(in, "cutoff");

@@ -4,6 +4,7 @@
 #include "sfgmp/mrpt/rawlog.hpp"
 
 #include "sfgmp/io/atomic_file.hpp"
+#include "sfgmp/memory_budget.hpp"
 
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/io/zip.h>
@@ -16,6 +17,8 @@
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/serialization/CArchive.h>
+
+#include <zlib.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -53,6 +56,38 @@ std::string gist(const std::exception& e) {
   const std::string hint = " (Perhaps it's a gz-compressed stream? Use a GZ-stream for reading)";
   for (size_t p = g.find(hint); p != std::string::npos; p = g.find(hint)) g.erase(p, hint.size());
   return g;
+}
+
+// The file's bytes, gunzipped when compressed (zlib reads a plain file as it is). Read in
+// chunks so that the decompressed size is checked against the memory budget as it grows: a
+// small corrupt or hostile .gz can expand without bound.
+std::vector<uint8_t> readDecompressed(const std::string& path) {
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (in == nullptr) throw std::runtime_error("rawlog " + path + ": cannot be opened");
+  std::vector<uint8_t> bytes;
+  constexpr std::size_t kChunk = 1 << 20;
+  try {
+    while (true) {
+      if (bytes.size() + kChunk > bytes.capacity())  // growing: the vector may double
+        checkMemory(2.0 * static_cast<double>(bytes.size() + kChunk), 1,
+                    "rawlog " + path + ": decompressed bytes");
+      const std::size_t done = bytes.size();
+      bytes.resize(done + kChunk);
+      const int n = gzread(in, bytes.data() + done, static_cast<unsigned>(kChunk));
+      if (n < 0) {
+        int code = 0;
+        const std::string why = gzerror(in, &code);
+        throw std::runtime_error("rawlog " + path + ": cannot be decompressed: " + why);
+      }
+      bytes.resize(done + static_cast<std::size_t>(n));
+      if (n == 0) break;
+    }
+  } catch (...) {
+    gzclose(in);
+    throw;
+  }
+  gzclose(in);
+  return bytes;
 }
 
 enum class Format { Unknown, ActionsObservations, ObservationsOnly };
@@ -148,14 +183,7 @@ std::vector<LaserScan> readRawlogScans(const std::string& path,
     throw std::runtime_error("rawlog " + path + ": no such file");
   if (!std::filesystem::is_regular_file(path, ec))
     throw std::runtime_error("rawlog " + path + ": not a regular file");
-  std::vector<uint8_t> bytes;
-  bool ok = false;
-  try {
-    ok = ::mrpt::io::zip::decompress_gz_file(path, bytes);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("rawlog " + path + ": cannot be read: " + gist(e));
-  }
-  if (!ok) throw std::runtime_error("rawlog " + path + ": cannot be read or decompressed");
+  std::vector<uint8_t> bytes = readDecompressed(path);
 
   std::vector<LaserScan> scans;
   RawlogScanReader reader(options, scans);

@@ -3,6 +3,8 @@
 
 #include "sfgmp/octomap/import.hpp"
 
+#include "sfgmp/memory_budget.hpp"
+
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
@@ -39,6 +41,7 @@ std::string readAll(const std::string& path, const char* kind) {
   const std::streamoff size = in.tellg();
   if (size < 0 || static_cast<std::uint64_t>(size) > kMaxFileBytes)
     fail(path, std::string("cannot read ") + kind + " (not a regular file, or too large)");
+  checkMemory(static_cast<double>(size), 1, path + ": the file's bytes");
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.seekg(0);
   in.read(bytes.data(), size);
@@ -229,6 +232,9 @@ LoadedTree loadTree(const std::string& path) {
   if (nodes != h.size)
     fail(path, "corrupt OctoMap tree: the header says " + std::to_string(h.size) +
                    " nodes, the data holds " + std::to_string(nodes));
+  // An OctoMap node with its share of its parent's child-pointer array and the allocator's
+  // overhead; a ColorOcTree node adds its colour.
+  checkMemory(static_cast<double>(nodes), 64, path + ": octree of " + std::to_string(nodes) + " nodes");
 
   std::istringstream in(bytes);
   const QuietCerr quiet;
@@ -330,6 +336,9 @@ LabelledPoints<3> treeToPoints(const Tree& tree, const OctomapImportOptions& o,
   }
 
   // Pass 2: selection sampling (Knuth's Algorithm S) per class, in leaf order.
+  checkMemory(static_cast<double>(keep[0] + keep[1]), 3 * 8 + 2 * 4,
+              path + ": " + std::to_string(keep[0] + keep[1]) +
+                  " labelled points (set maxPoints, crop the tree or turn off subdividePruned)");
   LabelledPoints<3> out;
   const auto n = static_cast<Eigen::Index>(keep[0] + keep[1]);
   out.points.resize(n, 3);
@@ -498,6 +507,7 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
   std::vector<double> coords;
   std::vector<int> labels, scans;
   std::mt19937_64 rng(options.seed);
+  double nextCheck = 1 << 16;  // point count at which the memory is checked next
   auto emit = [&](const Vec<3>& p, int label, int scan) {
     if (options.crop && !options.crop->contains(p)) return;
     coords.insert(coords.end(), {p[0], p[1], p[2]});
@@ -529,13 +539,26 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
       pr.vector(local, 3, "scan point");
       const Vec<3> ray = rot * Vec<3>(local[0], local[1], local[2]);
       const double d = ray.norm();
+      if (!std::isfinite(d))
+        fail(path, "corrupt scan graph: point " + std::to_string(i) + " of scan " +
+                       std::to_string(s) + " is at an infinite distance");
       if (options.maxRange > 0 && d > options.maxRange) continue;
       emit(origin + ray, 1, static_cast<int>(s));
       if (!(d > 0)) continue;
       const double reach = d - options.freeMargin;
       if (!(reach > 0)) continue;
-      const auto nFree = std::max<std::int64_t>(
-          1, static_cast<std::int64_t>(std::floor(d * options.freePerMetre)));
+      // Counted in floating point so that an absurd density reaches the memory check.
+      const double nFreeD = std::max(1.0, std::floor(d * options.freePerMetre));
+      // Coordinates, label and scan id in the vectors, then in the dataset: checked when the
+      // count doubles.
+      const double pointsAfter = static_cast<double>(labels.size()) + 1 + nFreeD;
+      if (pointsAfter >= nextCheck) {
+        checkMemory(2 * pointsAfter, 2 * (3 * 8 + 2 * 4),
+                    path + ": labelled points up to scan " + std::to_string(s) +
+                        " (freePerMetre = " + std::to_string(options.freePerMetre) + " per m)");
+        nextCheck = 2 * pointsAfter;
+      }
+      const auto nFree = static_cast<std::int64_t>(nFreeD);
       for (std::int64_t k = 0; k < nFree; ++k)
         emit(origin + ray * (uniform01(rng) * reach / d), 0, static_cast<int>(s));
     }
