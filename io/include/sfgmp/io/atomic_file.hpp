@@ -46,9 +46,31 @@ class AtomicFileWriter {
   std::string path_;
   std::string tempPath_;
   int fd_ = -1;
+  int slot_ = -1;  // entry in the registry of temporary files (removeTemporaryFiles)
   bool committed_ = false;
   std::string buffer_;
 };
+
+/// \brief Groups the writes of one command so that its outputs appear together or not at all.
+///
+/// While a group is open (one per process), AtomicFileWriter::commit() completes the temporary
+/// file but defers its rename; commit() renames every file of the group with SIGINT and SIGTERM
+/// blocked, so a signal lands before the first rename or after the last. A group destroyed
+/// uncommitted (an exception, an error exit) removes its temporary files: no output is changed.
+class OutputGroup {
+ public:
+  /// \brief Opens the group; throws std::logic_error when one is open already.
+  OutputGroup();
+  ~OutputGroup();
+  OutputGroup(const OutputGroup&) = delete;
+  OutputGroup& operator=(const OutputGroup&) = delete;
+  /// \brief Renames every completed file over its destination (in the order written).
+  void commit();
+};
+
+/// \brief Removes every temporary file a writer or an open OutputGroup holds. Async-signal-safe:
+/// for a SIGINT / SIGTERM handler that then ends the process (the CLI's).
+void removeTemporaryFiles() noexcept;
 
 /// \brief Writes `size` bytes to `path` atomically (see the file comment).
 void writeFileAtomic(const std::string& path, const void* data, std::size_t size);
