@@ -17,7 +17,7 @@ function(sfgmp_add_gtest name)
     PROPERTIES ENVIRONMENT "SFGMP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(area core io planning mrpt octomap ompl apps install)
+foreach(area core io planning concurrency mrpt octomap ompl apps install)
   # A plugin's suite is built only when the plugin is (its dependency was found).
   if(area MATCHES "^(mrpt|octomap|ompl)$" AND NOT TARGET sfgmp_${area})
     continue()

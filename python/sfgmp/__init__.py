@@ -17,7 +17,12 @@ Conventions
 * A missing or unreadable file raises ``OSError`` (``FileNotFoundError`` ...); a file whose
   content is malformed raises :class:`FormatError`, a ``ValueError``.
 * A planner's failure is a status (``result.status``), not an exception.
-* Computations release the GIL and batch queries run on all cores.
+* Computations release the GIL and batch queries run on all cores. Threads may share a map:
+  each call takes the map's reader-writer lock once (queries and planners together,
+  ``partial_fit`` / ``train`` alone), so every point of one call sees one version of the map.
+* Sizes read from files and options are checked against :func:`set_memory_budget` before
+  allocating; what would not fit raises :class:`ResourceLimit` (a ``ValueError`` and a
+  ``MemoryError``) naming the input, the memory it needs and the budget.
 
 Examples
 --------

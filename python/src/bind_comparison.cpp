@@ -5,6 +5,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #ifdef SFGMP_HAVE_OMPL
 #include "sfgmp/ompl/comparison.hpp"
@@ -148,7 +149,11 @@ void bindComparisonDim(py::module_& m) {
           const std::string d = toPath(dir, "dir");
           const ompl::FigureOptions o = options.value_or(ompl::FigureOptions{});
           return withFile(d, FileAccess::Write,
-                          [&] { return ompl::writeComparisonFigures(c, field, d, o); });
+                          [&] {
+                            py::gil_scoped_release release;
+                            const ReadLock lock(field);
+                            return ompl::writeComparisonFigures(c, field, d, o);
+                          });
         },
         py::arg("field"), py::arg("dir"), py::arg("options") = py::none(),
         "Writes pair_<i>_<planner>.png (the map with paths, Fig. 6a-c) and "
@@ -169,6 +174,7 @@ void bindComparisonDim(py::module_& m) {
         Comp result;
         {
           py::gil_scoped_release release;
+          const ReadLock lock(field);
           result = ompl::runComparison<D>(field, p, o, cb);
         }
         return result;

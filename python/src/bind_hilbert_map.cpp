@@ -3,6 +3,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/hilbert_map.hpp"
 
@@ -11,11 +12,12 @@ namespace sfgmp::python {
 namespace {
 
 template <int D>
-py::object logits(const HilbertMap<D>& map, ArrayLike points) {
+py::object logits(const GuardedHilbertMap<D>& map, ArrayLike points) {
   PointsIn<D> in(points, "points", /*allowSingle=*/true);
   auto z = newVector(in.rows());
   {
     py::gil_scoped_release release;
+    const ReadLock lock(map);
     auto out = mapVector(z);
     const Eigen::Index n = in.rows();
     const auto view = in.view();
@@ -28,7 +30,8 @@ py::object logits(const HilbertMap<D>& map, ArrayLike points) {
 
 template <int D>
 void bindMap(py::module_& m) {
-  using Map = HilbertMap<D>;
+  using Base = HilbertMap<D>;
+  using Map = GuardedHilbertMap<D>;  // the map and its lock (map_guard.hpp)
   const std::string name = dimName("HilbertMap", D);
   const std::string fieldName = dimName("OccupancyField", D);
   const std::string doc = R"doc(A continuous occupancy map p(x) = sigma(w^T phi(x)) (Eq. (2); Ramos & Ott, RSS 2015).
@@ -55,7 +58,10 @@ Examples
 >>> m = sfgmp.HilbertMap2D.fit(points, labels, sfgmp.HilbertMapOptions(gamma=60.0))
 >>> p, grad = m.occupancy_and_gradient(np.array([[1.0, 2.0]]))
 )doc";
-  py::class_<Map, OccupancyField<D>> cls(m, name.c_str());
+  // The C++ map type, so that bindings taking a HilbertMap accept the Python objects; every
+  // method lives on the guarded class below.
+  py::class_<Base, OccupancyField<D>>(m, ("_" + name + "Base").c_str());
+  py::class_<Map, Base> cls(m, name.c_str());
   cls.attr("__doc__") = doc;
   cls.def(py::init([](const FeatureMap<D>& features, const Box<D>& bounds,
                       const std::optional<HilbertMapOptions>& options) {
@@ -69,7 +75,7 @@ Examples
         LabelledPoints<D> data = toDataset<D>(points, labels, scan);
         const HilbertMapOptions o = options.value_or(HilbertMapOptions{});
         py::gil_scoped_release release;
-        return Map::fit(data, o);
+        return Map(Base::fit(data, o));
       },
       py::arg("points"), py::arg("labels") = py::none(), py::arg("options") = py::none(),
       py::arg("scan") = py::none(),
@@ -105,7 +111,7 @@ ValueError
         PointSet<D> copy = in.copy();
         const HilbertMapOptions o = options.value_or(HilbertMapOptions{});
         py::gil_scoped_release release;
-        return Map::makeFeatures(copy, o);
+        return Base::makeFeatures(copy, o);
       },
       py::arg("points"), py::arg("options") = py::none(),
       "The features `options` describe for data spread like `points` (the sparse grid covers "
@@ -115,6 +121,7 @@ ValueError
       [](Map& map, ArrayLike points, ArrayLike labels, int epochs, ArrayLike scan) {
         LabelledPoints<D> data = toDataset<D>(points, labels, scan);
         py::gil_scoped_release release;
+        const WriteLock lock(map);
         map.train(data, epochs);
       },
       py::arg("points"), py::arg("labels") = py::none(), py::arg("epochs") = 1,
@@ -126,6 +133,7 @@ ValueError
       [](Map& map, ArrayLike points, ArrayLike labels, ArrayLike scan) {
         LabelledPoints<D> data = toDataset<D>(points, labels, scan);
         py::gil_scoped_release release;
+        const WriteLock lock(map);
         map.partialFit(data);
       },
       py::arg("points"), py::arg("labels") = py::none(), py::arg("scan") = py::none(),
@@ -143,6 +151,7 @@ scan : array_like of int, shape (N,), optional
       [](const Map& map, ArrayLike points, ArrayLike labels) {
         LabelledPoints<D> data = toDataset<D>(points, labels, py::none());
         py::gil_scoped_release release;
+        const ReadLock lock(map);
         return map.objective(data);
       },
       py::arg("points"), py::arg("labels") = py::none(),
@@ -153,22 +162,54 @@ scan : array_like of int, shape (N,), optional
   cls.def_property(
       "weights",
       [](const Map& map) {
-        auto out = newVector(map.weights().size());
-        mapVector(out) = map.weights();
+        auto out = newVector(map.weights().size());  // the size never changes after construction
+        {
+          py::gil_scoped_release release;
+          const ReadLock lock(map);
+          mapVector(out) = map.weights();
+        }
         return out;
       },
-      [](Map& map, ArrayLike w) { map.setWeights(toVector(w, "weights", map.weights().size())); },
+      [](Map& map, ArrayLike w) {
+        const Eigen::VectorXd weights = toVector(w, "weights", map.features().size());
+        py::gil_scoped_release release;
+        const WriteLock lock(map);
+        map.setWeights(weights);
+      },
       "Trained weights w (M,) (a copy); assigning replaces them (size M, finite).");
   cls.def_property_readonly("features", &Map::features, py::return_value_policy::reference_internal,
                             "The feature map (FeatureMapND).");
   cls.def_property_readonly("options", [](const Map& map) { return HilbertMapOptions(map.options()); },
                             "The options the map was built with (a copy).");
-  cls.def_property("steps", &Map::steps, &Map::setSteps,
-                   "SGD steps taken so far (drives the step-size schedule).");
-  cls.def("copy", [](const Map& map) { return Map(map); }, "A deep copy.");
-  cls.def("__copy__", [](const Map& map) { return Map(map); });
-  cls.def("__deepcopy__", [](const Map& map, py::handle) { return Map(map); }, py::arg("memo"));
+  cls.def_property(
+      "steps",
+      [](const Map& map) {
+        py::gil_scoped_release release;
+        const ReadLock lock(map);
+        return map.steps();
+      },
+      [](Map& map, std::int64_t steps) {
+        py::gil_scoped_release release;
+        const WriteLock lock(map);
+        map.setSteps(steps);
+      },
+      "SGD steps taken so far (drives the step-size schedule).");
+  const auto copy = [](const Map& map) {
+    py::gil_scoped_release release;
+    const ReadLock lock(map);
+    return Map(map);
+  };
+  cls.def("copy", copy, "A deep copy.");
+  cls.def("__copy__", copy);
+  cls.def("__deepcopy__", [copy](const Map& map, py::handle) { return copy(map); },
+          py::arg("memo"));
   cls.def("__repr__", [name](const Map& map) {
+    std::int64_t steps = 0;
+    {
+      py::gil_scoped_release release;
+      const ReadLock lock(map);
+      steps = map.steps();
+    }
     const Box<D> b = map.bounds();
     auto list = [](const Vec<D>& v) {
       return py::cast<std::string>(py::repr(toNumpy<D>(v).attr("tolist")()));
@@ -177,7 +218,7 @@ scan : array_like of int, shape (N,), optional
            ", size=" + std::to_string(map.features().size()) + ", bounds=(" + list(b.lo) + ", " +
            list(b.hi) + "), resolution=" +
            py::cast<std::string>(py::repr(py::float_(map.resolution()))) +
-           ", steps=" + std::to_string(map.steps()) + ")";
+           ", steps=" + std::to_string(steps) + ")";
   });
 }
 

@@ -5,6 +5,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/io/dataset_file.hpp"
@@ -26,13 +27,17 @@ sfgmp.FormatError
 
 template <int D>
 void addMapFileMethods(py::module_& m) {
-  using Map = HilbertMap<D>;
+  using Map = GuardedHilbertMap<D>;
   auto cls = py::reinterpret_borrow<py::class_<Map>>(m.attr(dimName("HilbertMap", D).c_str()));
   cls.def(
       "save",
       [](const Map& map, PathLike path) {
         const std::string p = toPath(path);
-        withFile(p, FileAccess::Write, [&] { io::saveMap<D>(map, p); });
+        withFile(p, FileAccess::Write, [&] {
+          py::gil_scoped_release release;
+          const ReadLock lock(map);
+          io::saveMap<D>(map, p);
+        });
       },
       py::arg("path"),
       R"doc(Writes the map to a versioned, checksummed binary file (.hmap), atomically (a
@@ -50,7 +55,7 @@ OSError
       "load",
       [](PathLike path) {
         const std::string p = toPath(path);
-        return withFile(p, FileAccess::Read, [&] { return io::loadMapAs<D>(p); });
+        return withFile(p, FileAccess::Read, [&] { return Map(io::loadMapAs<D>(p)); });
       },
       py::arg("path"), loadDoc.c_str());
 }
@@ -94,8 +99,8 @@ void bindIo(py::module_& m) {
       [](PathLike path) -> py::object {
         const std::string p = toPath(path);
         io::MapFile file = withFile(p, FileAccess::Read, [&] { return io::loadMap(p); });
-        if (file.dimension == 2) return py::cast(std::move(*file.map2));
-        return py::cast(std::move(*file.map3));
+        if (file.dimension == 2) return py::cast(GuardedHilbertMap<2>(std::move(*file.map2)));
+        return py::cast(GuardedHilbertMap<3>(std::move(*file.map3)));
       },
       py::arg("path"),
       (std::string("Reads a map file written by HilbertMapND.save: a HilbertMap2D or HilbertMap3D, "

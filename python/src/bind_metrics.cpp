@@ -4,6 +4,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/classification_metrics.hpp"
 #include "sfgmp/path_metrics.hpp"
@@ -47,11 +48,13 @@ void bindEvaluatePath(py::module_& m, const char* doc) {
         const PathMetricsOptions o = options.value_or(PathMetricsOptions{});
         if (signedDistance.is_none()) {
           py::gil_scoped_release release;
+          const ReadLock lock(field);
           return evaluatePath<D>(field, polyline, s, g, o);
         }
         if (py::isinstance<World<D>>(signedDistance)) {
           const SignedDistance<D> sd = py::cast<const World<D>&>(signedDistance).signedDistanceFunction();
           py::gil_scoped_release release;
+          const ReadLock lock(field);
           return evaluatePath<D>(field, polyline, s, g, o, sd);
         }
         // A Python callable: called with the GIL held, one (D,) point at a time.

@@ -4,6 +4,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/occupancy_field.hpp"
 
@@ -28,6 +29,7 @@ take (N, D) float64 arrays (other dtypes / orders are converted with a copy).
             auto p = newVector(in.rows());
             {
               py::gil_scoped_release release;
+              const ReadLock lock(f);
               f.occupancyBatch(in.view(), mapVector(p));
             }
             if (in.single()) return py::float_(p.data()[0]);
@@ -58,6 +60,7 @@ ValueError
             auto g = newMatrix(in.rows(), D);
             {
               py::gil_scoped_release release;
+              const ReadLock lock(f);
               f.occupancyBatch(in.view(), mapVector(p), mapPoints<D>(g));
             }
             if (in.single())
@@ -84,6 +87,7 @@ gradient : numpy.ndarray, shape (N, D) ((D,) for a single point)
             auto g = newMatrix(in.rows(), D);
             {
               py::gil_scoped_release release;
+              const ReadLock lock(f);
               f.occupancyBatch(in.view(), mapVector(p), mapPoints<D>(g));
             }
             if (in.single()) return g.attr("reshape")(D);

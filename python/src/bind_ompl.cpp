@@ -5,6 +5,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #ifdef SFGMP_HAVE_OMPL
 #include "sfgmp/ompl/baselines.hpp"
@@ -103,6 +104,7 @@ options : OmplOptionsND, optional
         const Vec<D> s = toPoint<D>(start, "start");
         const Vec<D> g = toPoint<D>(goal, "goal");
         py::gil_scoped_release release;
+        const ReadLock lock(planner.field());
         return planner.solve(s, g);
       },
       py::arg("start"), py::arg("goal"),
@@ -127,6 +129,7 @@ ValueError
         py::array_t<bool> out(static_cast<py::ssize_t>(in.rows()));
         {
           py::gil_scoped_release release;
+          const ReadLock lock(planner.field());
           bool* o = out.mutable_data();
           for (Eigen::Index i = 0; i < in.rows(); ++i)
             o[i] = planner.isValid(in.view().row(i).transpose());
@@ -144,6 +147,7 @@ ValueError
         auto out = newVector(in.rows());
         {
           py::gil_scoped_release release;
+          const ReadLock lock(planner.field());
           auto o = mapVector(out);
           for (Eigen::Index i = 0; i < in.rows(); ++i)
             o[i] = planner.bodyOccupancy(in.view().row(i).transpose());
@@ -169,6 +173,7 @@ ValueError
         const Vec<D> g = toPoint<D>(goal, "goal");
         const Coarse o = options.value_or(Coarse{});
         py::gil_scoped_release release;
+        const ReadLock lock(field);
         return ompl::coarsePath<D>(field, s, g, o);
       },
       py::arg("field"), py::arg("start"), py::arg("goal"), py::arg("options") = py::none(),

@@ -4,6 +4,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/io/render.hpp"
 
@@ -125,6 +126,7 @@ void bindRender(py::module_& m) {
         const Box<2> w = window.value_or(field.bounds());
         const io::RenderOptions o = options.value_or(io::RenderOptions{});
         py::gil_scoped_release release;
+        const ReadLock lock(field);
         return io::renderOccupancy(field, w, o);
       },
       py::arg("field"), py::arg("window") = py::none(), py::arg("options") = py::none(),

@@ -4,6 +4,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/rkhs_planner.hpp"
 
@@ -83,6 +84,7 @@ options : RkhsOptionsND, optional
         const ScopedPlannerCallback<Planner, PointSet<D>> scoped(
             planner, callback, "callback (record, path) -> None");
         py::gil_scoped_release release;
+        const ReadLock lock(planner.field());
         return planner.solve(s, g);
       },
       py::arg("start"), py::arg("goal"), py::arg("callback") = py::none(),

@@ -4,6 +4,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/sfgmp_planner.hpp"
 
@@ -121,15 +122,18 @@ Examples
                                                                "callback (record, gp) -> None");
         if (initial.is_none()) {
           py::gil_scoped_release release;
+          const ReadLock lock(planner.field());
           return planner.solve(s, g);
         }
         if (py::isinstance<GPPath<D>>(initial)) {
           const GPPath<D> path = py::cast<GPPath<D>>(initial);
           py::gil_scoped_release release;
+          const ReadLock lock(planner.field());
           return planner.solve(s, g, path);
         }
         const PointSet<D> polyline = PointsIn<D>(initial, "initial").copy();
         py::gil_scoped_release release;
+        const ReadLock lock(planner.field());
         return planner.solve(s, g, polyline);
       },
       py::arg("start"), py::arg("goal"), py::arg("initial") = py::none(),

@@ -3,6 +3,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/simulation.hpp"
 
@@ -58,7 +59,7 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly(
           "map", [](const R& r) -> py::object {
             if (!r.map) return py::none();
-            return py::cast(HilbertMap<2>(*r.map));
+            return py::cast(GuardedHilbertMap<2>(HilbertMap<2>(*r.map)));
           },
           "the fitted Hilbert map (HilbertMap2D, a copy)")
       .def_readonly("map_agreement", &R::mapAgreement,

@@ -81,6 +81,8 @@ class RkhsPlanner {
   void setCallback(RkhsCallback<D> callback) { callback_ = std::move(callback); }
   /// \brief The options (validated at construction).
   const RkhsOptions<D>& options() const { return options_; }
+  /// \brief The field planned on.
+  const OccupancyField<D>& field() const { return field_; }
 
  private:
   const OccupancyField<D>& field_;

@@ -148,6 +148,8 @@ class OmplPlanner {
 
   /// \brief The planner kind.
   PlannerKind kind() const { return kind_; }
+  /// \brief The field planned on.
+  const OccupancyField<D>& field() const { return *field_; }
   /// \brief The options.
   const OmplOptions<D>& options() const { return options_; }
   /// \brief Replaces the options (validated) — e.g. a new seed per repetition.

@@ -1,0 +1,5 @@
+# What may run at once (README "Concurrency"): const calls on one map from many threads (batch
+# queries on all cores, planners sharing a map). scripts/test.sh's tsan stage runs this suite
+# under ThreadSanitizer; the unit and asan stages run it as any other.
+sfgmp_add_gtest(test_concurrency SOURCES test_concurrency.cpp LIBS sfgmp_core Threads::Threads)
+target_include_directories(test_concurrency PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../planning)
