@@ -23,6 +23,7 @@ option(SFGMP_WITH_PYTHON "Build the pybind11 module sfgmp._core" ON)
 option(SFGMP_BUILD_APPS "Build the sfgmp command-line tool" ON)
 option(SFGMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SFGMP_BUILD_BENCH "Build the benchmarks" ON)
+option(SFGMP_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP)
@@ -74,6 +75,9 @@ if(SFGMP_BUILD_TESTS)
 endif()
 if(SFGMP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SFGMP_BUILD_TESTS OR SFGMP_BUILD_FUZZ)
+  add_subdirectory(fuzz)  # replayed by ctest; libFuzzer targets with SFGMP_BUILD_FUZZ
 endif()
 
 # --- install / export: find_package(sfgmp) from an outside project --------------------------

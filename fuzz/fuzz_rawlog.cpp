@@ -1,0 +1,20 @@
+/// \file fuzz_rawlog.cpp
+/// \brief MRPT rawlogs, gzip-compressed or plain, both formats (mrpt::readRawlogScans).
+
+#include "fuzz_support.hpp"
+
+#include "sfgmp/mrpt/rawlog.hpp"
+
+using namespace sfgmp;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::init();
+  const std::string path = fuzz::writeInput(data, size, ".rawlog");
+  fuzz::expectNoCrash([&] {
+    const std::vector<LaserScan> scans = mrpt::readRawlogScans(path);
+    for (const LaserScan& s : scans)
+      fuzz::require(s.ranges.size() == s.angles.size(), "an angle per range");
+    scansToPoints(scans, ScanSamplingOptions{});
+  });
+  return 0;
+}

@@ -1,0 +1,71 @@
+#pragma once
+/// \file fuzz_support.hpp
+/// \brief What every fuzz target shares: the input written to a file for readers that take a
+/// path, the memory budget, and the rule that a reader may reject an input with an exception
+/// but never crash, hang, or allocate without checking (std::bad_alloc is a finding).
+
+#include "sfgmp/memory_budget.hpp"
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+namespace sfgmp::fuzz {
+
+/// \brief Budget of every target: far below libFuzzer's -rss_limit_mb (2 GiB), so a size that
+/// escaped checkMemory shows up as an out-of-memory finding, not as a slow pass.
+constexpr std::uint64_t kBudget = std::uint64_t(256) << 20;
+
+/// \brief Sets the budget once per process (called by every target's first input).
+inline void init() {
+  static const bool done = [] {
+    setMemoryBudget(kBudget);
+    return true;
+  }();
+  (void)done;
+}
+
+/// \brief Writes the input to a per-process file ending in `suffix` (on a RAM disk when there is
+/// one) and returns its path: for readers whose API takes a path.
+inline std::string writeInput(const std::uint8_t* data, std::size_t size, const char* suffix) {
+  static const std::string dir = [] {
+    if (const char* t = std::getenv("SFGMP_FUZZ_TMP")) return std::string(t);
+    return std::string(::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp");
+  }();
+  const std::string path =
+      dir + "/sfgmp-fuzz-" + std::to_string(::getpid()) + suffix;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) std::abort();
+  if (size > 0 && std::fwrite(data, 1, size, f) != size) std::abort();
+  std::fclose(f);
+  return path;
+}
+
+/// \brief Runs `read`: rejected inputs (any std::exception but std::bad_alloc) are fine;
+/// std::bad_alloc means a size reached the allocator unchecked, and aborts as a finding.
+template <class F>
+void expectNoCrash(F&& read) {
+  try {
+    read();
+  } catch (const std::bad_alloc&) {
+    std::fputs("finding: std::bad_alloc (a size reached the allocator unchecked)\n", stderr);
+    std::abort();
+  } catch (const std::exception&) {
+  }
+}
+
+/// \brief Aborts with a message when a property a successful read must have does not hold.
+inline void require(bool ok, const char* what) {
+  if (!ok) {
+    std::fprintf(stderr, "finding: %s\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace sfgmp::fuzz
