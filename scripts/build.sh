@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
 # Configures and builds everything (core, io, plugins, CLI, Python module, tests, benchmarks) into
 # ${BUILD_DIR:-build}, Release.
+#
+# SFGMP_SANITIZER selects a checked build instead (clang; scripts/test.sh's stages use them):
+#   address  ASan + UBSan, plus libFuzzer's coverage so that the same objects serve the
+#            sanitizer test suite and the fuzz targets (SFGMP_BUILD_FUZZ); no benchmarks;
+#   thread   TSan, with LLVM's OpenMP (its Archer tool makes TSan see OpenMP's synchronisation).
+# SFGMP_TARGETS (space-separated) builds only those targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR="${BUILD_DIR:-build}"
@@ -9,6 +15,31 @@ PYTHON="${PYTHON:-python3}"
 # nearly free; the build does not need it.
 LAUNCHER=()
 command -v ccache >/dev/null 2>&1 && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" \
+KIND=()
+case "${SFGMP_SANITIZER:-}" in
+  "") ;;
+  address)
+    # -gline-tables-only: symbolised reports at a fraction of -g's compile and link time.
+    flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link"
+    flags+=" -fno-omit-frame-pointer -gline-tables-only"
+    KIND=(-DCMAKE_CXX_COMPILER=clang++ "-DCMAKE_CXX_FLAGS=$flags"
+          "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+          "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
+          "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined"
+          -DSFGMP_BUILD_FUZZ=ON -DSFGMP_BUILD_BENCH=OFF)
+    ;;
+  thread)
+    flags="-fsanitize=thread -fno-omit-frame-pointer -gline-tables-only"
+    KIND=(-DCMAKE_CXX_COMPILER=clang++ "-DCMAKE_CXX_FLAGS=$flags"
+          "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread"
+          "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread"
+          "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=thread"
+          -DSFGMP_BUILD_BENCH=OFF)
+    ;;
+  *) echo "build: SFGMP_SANITIZER must be address or thread, got '$SFGMP_SANITIZER'" >&2; exit 2 ;;
+esac
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" "${KIND[@]}" \
   -DPYBIND11_FINDPYTHON=ON -DPython_EXECUTABLE="$(command -v "$PYTHON")" >/dev/null
-cmake --build "$BUILD_DIR" -j"$(nproc)"
+TARGETS=()
+for t in ${SFGMP_TARGETS:-}; do TARGETS+=(--target "$t"); done
+cmake --build "$BUILD_DIR" -j"$(nproc)" "${TARGETS[@]}"

@@ -12,6 +12,10 @@ DEBIAN_PACKAGES=(
   libgtest-dev libbenchmark-dev
   pybind11-dev libcli11-dev nlohmann-json3-dev libstb-dev
   python3 python3-pip python3-venv
+  zlib1g-dev
+  # The checked builds of scripts/test.sh (SFGMP_STAGES): clang with its sanitizer runtimes and
+  # libFuzzer, and LLVM's OpenMP (whose Archer tool lets TSan follow OpenMP's synchronisation).
+  clang libclang-rt-14-dev libomp-14-dev
 )
 PYTHON_PACKAGES=(numpy scikit-learn pytest pybind11 scikit-build-core)
 

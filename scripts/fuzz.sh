@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target of fuzz/ for a bounded time and reports executions and findings.
+#
+#   BUILD_DIR=build-asan bash scripts/fuzz.sh [TARGET...]
+#
+# Builds the targets in ${BUILD_DIR:-build-asan} (an SFGMP_SANITIZER=address build, which
+# configures SFGMP_BUILD_FUZZ), then runs each for FUZZ_SECONDS (25) from a working copy of its
+# seed corpus (fuzz/corpus/NAME plus fuzz/regressions/NAME), FUZZ_JOBS (nproc) targets at a time.
+# Prints a table (target, executions, exec/s, findings) and writes it as JSON to
+# $BUILD_DIR/fuzz/report.json. A finding (crash, sanitizer report, leak, timeout, out-of-memory)
+# leaves its input in $BUILD_DIR/fuzz/artifacts/NAME/ and makes the script fail: fix the reader,
+# then copy the input to fuzz/regressions/NAME/ so ctest replays it from then on.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR="${BUILD_DIR:-build-asan}"
+SECONDS_EACH="${FUZZ_SECONDS:-25}"
+JOBS="${FUZZ_JOBS:-$(nproc)}"
+if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+  BUILD_DIR="$BUILD_DIR" SFGMP_SANITIZER=address SFGMP_TARGETS=sfgmp_fuzzers bash scripts/build.sh
+else
+  cmake --build "$BUILD_DIR" -j"$(nproc)" --target sfgmp_fuzzers
+fi
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  for exe in "$BUILD_DIR"/fuzz/fuzz_*; do
+    name="$(basename "$exe")"
+    [[ "$name" == *_replay ]] && continue
+    [ -x "$exe" ] && targets+=("${name#fuzz_}")
+  done
+fi
+out="$BUILD_DIR/fuzz"
+mkdir -p "$out"
+# Leaks are findings too; libFuzzer's own limits bound each input: 10 s, 2 GiB of RSS, and no
+# single allocation above it (the targets set a memory budget of 256 MiB, see fuzz_support.hpp).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export SFGMP_FUZZ_TMP="${SFGMP_FUZZ_TMP:-$(mktemp -d)}"
+
+run_one() {
+  local name="$1" work="$out/corpus/$1" art="$out/artifacts/$1/"
+  rm -rf "$work" "$art"
+  mkdir -p "$work" "$art"
+  cp fuzz/corpus/"$name"/* "$work"/ 2>/dev/null || true
+  [ -d fuzz/regressions/"$name" ] && cp fuzz/regressions/"$name"/* "$work"/ 2>/dev/null || true
+  local rc=0
+  "$BUILD_DIR/fuzz/fuzz_$name" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$art" "$work" \
+    >"$out/$name.log" 2>&1 || rc=$?
+  echo "$rc" >"$out/$name.rc"
+}
+
+pids=()
+for name in "${targets[@]}"; do
+  run_one "$name" &
+  pids+=($!)
+  if [ ${#pids[@]} -ge "$JOBS" ]; then
+    wait "${pids[0]}"
+    pids=("${pids[@]:1}")
+  fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+rm -rf "$SFGMP_FUZZ_TMP"
+
+total=0
+failed=0
+json="["
+printf '%-22s %12s %10s %9s\n' target executions exec/s findings
+for name in "${targets[@]}"; do
+  log="$out/$name.log"
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  findings=$(find "$out/artifacts/$name" -type f | wc -l)
+  rc=$(cat "$out/$name.rc")
+  [ "$rc" -ne 0 ] && [ "$findings" -eq 0 ] && findings=1  # e.g. a crash before any stats
+  execs=${execs:-0}
+  rate=${rate:-0}
+  total=$((total + execs))
+  [ "$findings" -gt 0 ] && failed=$((failed + 1))
+  printf '%-22s %12s %10s %9s\n' "$name" "$execs" "$rate" "$findings"
+  json+="{\"target\":\"$name\",\"executions\":$execs,\"exec_per_sec\":$rate,\"findings\":$findings},"
+done
+json="${json%,}]"
+printf '%-22s %12s\n' total "$total"
+echo "{\"seconds_per_target\":$SECONDS_EACH,\"total_executions\":$total,\"targets\":$json}" \
+  >"$out/report.json"
+if [ "$failed" -gt 0 ]; then
+  echo "fuzz: findings in $failed target(s); inputs in $out/artifacts/, logs in $out/*.log" >&2
+  for name in "${targets[@]}"; do
+    [ "$(cat "$out/$name.rc")" -ne 0 ] && { echo "--- $name"; grep -m20 -E "ERROR|SUMMARY|finding|runtime error|==[0-9]+==" "$out/$name.log" >&2 || true; }
+  done
+  exit 1
+fi
+echo "fuzz: no findings in ${#targets[@]} targets, $total executions"
