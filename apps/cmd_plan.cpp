@@ -3,8 +3,8 @@
 
 #include "command.hpp"
 
-#include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/map_file.hpp"
+#include "sfgmp/io/polyline.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
@@ -49,56 +49,6 @@ Vec<D> point(const std::string& text, const std::string& what) {
   Vec<D> p;
   for (int i = 0; i < D; ++i) p[i] = v[static_cast<std::size_t>(i)];
   return p;
-}
-
-/// A polyline from a CSV file: optional header line, then one vertex "x,y[,z]" per line.
-template <int D>
-PointSet<D> readPolyline(const std::string& path) {
-  std::istringstream in(io::readFile(path, std::size_t(1) << 28));
-  std::vector<Vec<D>> rows;
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
-    if (rows.empty() && line.find_first_of("xyzXYZ") != std::string::npos) continue;  // header
-    std::vector<double> v;
-    std::stringstream ss(line);
-    for (std::string item; std::getline(ss, item, ',');) {
-      char* end = nullptr;
-      const double x = std::strtod(item.c_str(), &end);
-      if (end == item.c_str() || !std::isfinite(x))
-        throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": '" + item +
-                                 "' is not a finite number");
-      v.push_back(x);
-    }
-    if (static_cast<int>(v.size()) < D)
-      throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": expected " +
-                               std::to_string(D) + " coordinates, got " +
-                               std::to_string(v.size()));
-    Vec<D> p;
-    for (int i = 0; i < D; ++i) p[i] = v[static_cast<std::size_t>(i)];
-    rows.push_back(p);
-  }
-  if (rows.size() < 2)
-    throw std::runtime_error(path + ": an initial path needs at least 2 vertices, got " +
-                             std::to_string(rows.size()));
-  PointSet<D> out(static_cast<Eigen::Index>(rows.size()), D);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    out.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
-  return out;
-}
-
-template <int D>
-void writePolyline(const PointSet<D>& path, const std::string& file) {
-  io::writeFileAtomic(file, [&](std::ostream& out) {
-    out << (D == 2 ? "x,y\n" : "x,y,z\n") << std::setprecision(10);
-    for (Eigen::Index i = 0; i < path.rows(); ++i) {
-      for (int k = 0; k < D; ++k) out << (k ? "," : "") << path(i, k);
-      out << "\n";
-    }
-  });
 }
 
 void writeFigure(const OccupancyField<2>& map, const PointSet<2>& path, const Vec<2>& start,
@@ -160,7 +110,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
         throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
 #endif
       } else {
-        r = planner.solve(start, goal, readPolyline<D>(resolveInput(o.init, o.common)));
+        r = planner.solve(start, goal, io::readPolyline<D>(resolveInput(o.init, o.common)));
       }
       extra = {{"converged", r.converged},
                {"mean_query_seconds", r.meanQuerySeconds},
@@ -201,7 +151,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
         << std::setprecision(3) << map.occupancy(p) << " >= 0.5)";
     throw std::runtime_error(msg.str());
   }
-  if (!o.output.empty()) writePolyline<D>(result.path, o.output);
+  if (!o.output.empty()) io::writePolyline<D>(result.path, o.output);
   if (!o.png.empty()) {
     if constexpr (D == 2)
     {

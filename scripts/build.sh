@@ -6,6 +6,8 @@
 #   address  ASan + UBSan, plus libFuzzer's coverage so that the same objects serve the
 #            sanitizer test suite and the fuzz targets (SFGMP_BUILD_FUZZ); no benchmarks;
 #   thread   TSan, with LLVM's OpenMP (its Archer tool makes TSan see OpenMP's synchronisation).
+# Both skip the Python module's link-time optimisation (pybind11's default): minutes of linking
+# that a checked build does not need.
 # SFGMP_TARGETS (space-separated) builds only those targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +28,7 @@ case "${SFGMP_SANITIZER:-}" in
           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
           "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
           "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined"
-          -DSFGMP_BUILD_FUZZ=ON -DSFGMP_BUILD_BENCH=OFF)
+          -DSFGMP_BUILD_FUZZ=ON -DSFGMP_BUILD_BENCH=OFF -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF)
     ;;
   thread)
     flags="-fsanitize=thread -fno-omit-frame-pointer -gline-tables-only"
@@ -34,7 +36,7 @@ case "${SFGMP_SANITIZER:-}" in
           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread"
           "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread"
           "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=thread"
-          -DSFGMP_BUILD_BENCH=OFF)
+          -DSFGMP_BUILD_BENCH=OFF -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF)
     ;;
   *) echo "build: SFGMP_SANITIZER must be address or thread, got '$SFGMP_SANITIZER'" >&2; exit 2 ;;
 esac

@@ -87,7 +87,10 @@ if has tsan; then
   [ -f "$archer" ] || archer=/usr/lib/llvm-14/lib/libarcher.so
   export OMP_TOOL_LIBRARIES="$archer"
   build-tsan/test/concurrency/test_concurrency
-  env PYTHONPATH="$PWD/build-tsan/python" LD_PRELOAD="$(runtime tsan)" \
+  # The interpreter and numpy are not instrumented: TSan ignores what they do on their own
+  # (ignore_noninstrumented_modules), and numpy's BLAS runs on the calling thread.
+  env PYTHONPATH="$PWD/build-tsan/python" LD_PRELOAD="$(runtime tsan)" OPENBLAS_NUM_THREADS=1 \
+    TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" \
     "$PYTHON" -m pytest -q -W error -p no:cacheprovider test/python/test_threads.py
 fi
 echo "test: all suites passed (stages: $STAGES)"

@@ -149,8 +149,7 @@ void bindComparisonDim(py::module_& m) {
           const std::string d = toPath(dir, "dir");
           const ompl::FigureOptions o = options.value_or(ompl::FigureOptions{});
           return withFile(d, FileAccess::Write,
-                          [&] {
-                            py::gil_scoped_release release;
+                          [&] {  // runs with the GIL released
                             const ReadLock lock(field);
                             return ompl::writeComparisonFigures(c, field, d, o);
                           });

@@ -33,8 +33,7 @@ void addMapFileMethods(py::module_& m) {
       "save",
       [](const Map& map, PathLike path) {
         const std::string p = toPath(path);
-        withFile(p, FileAccess::Write, [&] {
-          py::gil_scoped_release release;
+        withFile(p, FileAccess::Write, [&] {  // runs with the GIL released
           const ReadLock lock(map);
           io::saveMap<D>(map, p);
         });

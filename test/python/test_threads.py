@@ -65,28 +65,30 @@ def test_each_query_sees_one_version_of_a_map_being_trained(streaming_map):
     hmap, points, labels = streaming_map
     # The same point repeated: within one call every copy must get the same value, which holds
     # only if no SGD step lands in the middle of the call.
-    x = np.tile([[2.0, 2.0]], (50000, 1))
+    x = np.tile([[2.0, 2.0]], (20000, 1))
     done = threading.Event()
     seen = []
 
     def train():
         try:
-            for k in range(40):
+            for k in range(100):
                 i = slice(k * 25 % len(points), k * 25 % len(points) + 200)
                 hmap.partial_fit(points[i], labels[i])
         finally:
             done.set()
 
     def query():
-        while not done.is_set():
+        for k in range(1_000_000):
+            if k >= 5 and done.is_set():
+                break
             p = hmap.occupancy(x)
             assert np.all(p == p[0]), "one query saw several versions of the map"
             seen.append(p[0])
 
+    steps = hmap.steps
     run_threads(train, query, query)
-    assert len(seen) > 0
-    # Training changed the map while it was queried: not every query saw the same version.
-    assert hmap.steps > 0
+    assert len(seen) >= 10
+    assert hmap.steps > steps
 
 
 def test_planning_while_the_map_is_trained(streaming_map):
