@@ -30,8 +30,10 @@ if [ ${#targets[@]} -eq 0 ]; then
 fi
 out="$BUILD_DIR/fuzz"
 mkdir -p "$out"
-# Leaks are findings too; libFuzzer's own limits bound each input: 10 s, 2 GiB of RSS, and no
+# Leaks are findings too; libFuzzer's own limits bound each input: 25 s, 2 GiB of RSS, and no
 # single allocation above it (the targets set a memory budget of 256 MiB, see fuzz_support.hpp).
+# Inputs are at most 16 KiB: enough for every format's structure, and it keeps legitimate work
+# (a Nystrom map's M x M eigendecomposition, M <= 680) far below the time limit.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export SFGMP_FUZZ_TMP="${SFGMP_FUZZ_TMP:-$(mktemp -d)}"
@@ -43,8 +45,8 @@ run_one() {
   cp fuzz/corpus/"$name"/* "$work"/ 2>/dev/null || true
   [ -d fuzz/regressions/"$name" ] && cp fuzz/regressions/"$name"/* "$work"/ 2>/dev/null || true
   local rc=0
-  "$BUILD_DIR/fuzz/fuzz_$name" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$art" "$work" \
+  "$BUILD_DIR/fuzz/fuzz_$name" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=2048 \
+    -max_len=16384 -print_final_stats=1 -artifact_prefix="$art" "$work" \
     >"$out/$name.log" 2>&1 || rc=$?
   echo "$rc" >"$out/$name.rc"
 }

@@ -3,3 +3,8 @@
 # under ThreadSanitizer; the unit and asan stages run it as any other.
 sfgmp_add_gtest(test_concurrency SOURCES test_concurrency.cpp LIBS sfgmp_core Threads::Threads)
 target_include_directories(test_concurrency PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../planning)
+# With the OMPL plugin: the baselines on one map from several threads too.
+if(TARGET sfgmp_ompl)
+  target_link_libraries(test_concurrency PRIVATE sfgmp_ompl)
+  target_compile_definitions(test_concurrency PRIVATE SFGMP_TEST_WITH_OMPL=1)
+endif()

@@ -8,6 +8,9 @@
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
+#if SFGMP_TEST_WITH_OMPL
+#include "sfgmp/ompl/baselines.hpp"
+#endif
 
 #include <gtest/gtest.h>
 
@@ -85,6 +88,28 @@ TEST(Concurrency, PlannersSharingOneMapMatchSerialRuns) {
     EXPECT_EQ(parallelR[u].path, serialR.path) << "RKHS, thread " << k;
   }
 }
+
+#if SFGMP_TEST_WITH_OMPL
+TEST(Concurrency, OmplBaselinesSharingOneMapMatchSerialRuns) {
+  const HilbertMap<2>& map = testing::fixtureMap();
+  const World<2> world = testing::fixtureWorld();
+  auto solve = [&](int k) {
+    ompl::OmplOptions<2> o;
+    o.seed = static_cast<std::uint32_t>(k + 1);
+    o.timeBudget = 60.0;
+    o.maxIterations = 400;  // the iteration cap, not the clock, ends each run
+    const auto kind = k % 2 ? ompl::PlannerKind::RrtConnect : ompl::PlannerKind::RrtStar;
+    return ompl::OmplPlanner<2>(map, kind, o).solve(world.start, world.goal);
+  };
+  std::vector<PlannerResult<2>> serial, parallel(kThreads);
+  for (int k = 0; k < kThreads; ++k) serial.push_back(solve(k));
+  onThreads([&](int k) { parallel[static_cast<std::size_t>(k)] = solve(k); });
+  for (std::size_t k = 0; k < serial.size(); ++k) {
+    EXPECT_EQ(parallel[k].status, serial[k].status) << "thread " << k;
+    EXPECT_EQ(parallel[k].path, serial[k].path) << "thread " << k;
+  }
+}
+#endif
 
 }  // namespace
 }  // namespace sfgmp
