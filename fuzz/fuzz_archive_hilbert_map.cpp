@@ -12,11 +12,23 @@
 
 using namespace sfgmp;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  fuzz::init();
+// The archive with its embedded .hmap bytes (a u64 length, then "SFGMPMAP"...) re-signed, so
+// that mutations inside them reach the map decoder rather than stop at its checksum.
+std::string withValidMapChecksum(std::string bytes) {
+  const std::size_t at = bytes.find("SFGMPMAP");
+  if (at == std::string::npos || at < 8) return bytes;
+  std::uint64_t n = 0;
+  for (int i = 7; i >= 0; --i)
+    n = (n << 8) | static_cast<unsigned char>(bytes[at - 8 + static_cast<std::size_t>(i)]);
+  if (n > bytes.size() - at) return bytes;
+  const std::size_t len = static_cast<std::size_t>(n);
+  return bytes.replace(at, len, fuzz::withValidChecksum(bytes.substr(at, len)));
+}
+
+void readArchive(const std::string& bytes) {
   fuzz::expectNoCrash([&] {
     ::mrpt::io::CMemoryStream in;
-    in.assignMemoryNotOwn(data, size);
+    in.assignMemoryNotOwn(bytes.data(), bytes.size());
     auto archive = ::mrpt::serialization::archiveFrom(in);
     mrpt::CHilbertMap map;
     archive.ReadObject(&map);
@@ -32,5 +44,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::require(again.hilbertMap().weights() == map.hilbertMap().weights(),
                   "an archive round trip keeps the weights");
   });
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::init();
+  const std::string raw(reinterpret_cast<const char*>(data), size);
+  readArchive(raw);
+  readArchive(withValidMapChecksum(raw));
   return 0;
 }

@@ -13,7 +13,7 @@ template <int D>
 void readBack(const std::string& path, const std::string& input) {
   fuzz::expectNoCrash([&] {
     const LabelledPoints<D> data = io::loadDataset<D>(path);
-    const std::string again = path + ".again.hds";
+    const std::string again = fuzz::scratchPath(".again.hds");
     io::saveDataset(data, again);
     fuzz::require(io::readFile(again) == input, "a loaded .hds saves to the same bytes");
   });
@@ -21,9 +21,13 @@ void readBack(const std::string& path, const std::string& input) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::init();
-  const std::string path = fuzz::writeInput(data, size, ".hds");
-  const std::string input(reinterpret_cast<const char*>(data), size);
-  readBack<2>(path, input);
-  readBack<3>(path, input);
+  const std::string raw(reinterpret_cast<const char*>(data), size);
+  // As mutated (the checksum rejects almost all), then re-signed (the body parser sees them).
+  for (const std::string& input : {raw, fuzz::withValidChecksum(raw)}) {
+    const std::string path = fuzz::writeInput(
+        reinterpret_cast<const std::uint8_t*>(input.data()), input.size(), ".hds");
+    readBack<2>(path, input);
+    readBack<3>(path, input);
+  }
   return 0;
 }

@@ -24,11 +24,14 @@ void check(const HilbertMap<D>& map, const std::string& input) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::init();
-  const std::string input(reinterpret_cast<const char*>(data), size);
-  fuzz::expectNoCrash([&] {
-    const io::MapFile file = io::decodeMap(input, "fuzz.hmap");
-    if (file.map2) check(*file.map2, input);
-    if (file.map3) check(*file.map3, input);
-  });
+  const std::string raw(reinterpret_cast<const char*>(data), size);
+  // As mutated (the checksum rejects almost all), then re-signed (the body parser sees them).
+  for (const std::string& input : {raw, fuzz::withValidChecksum(raw)}) {
+    fuzz::expectNoCrash([&] {
+      const io::MapFile file = io::decodeMap(input, "fuzz.hmap");
+      if (file.map2) check(*file.map2, input);
+      if (file.map3) check(*file.map3, input);
+    });
+  }
   return 0;
 }

@@ -12,7 +12,7 @@ template <int D>
 void readBack(const std::string& path) {
   fuzz::expectNoCrash([&] {
     const auto pairs = ompl::readPairs<D>(path);
-    const std::string again = path + ".again.csv";
+    const std::string again = fuzz::scratchPath(".again.csv");
     ompl::writePairs<D>(pairs, again);
     const auto back = ompl::readPairs<D>(again);
     fuzz::require(back.size() == pairs.size(), "pairs round trip keeps the count");

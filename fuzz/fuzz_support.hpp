@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <exception>
 #include <new>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -31,15 +32,29 @@ inline void init() {
   (void)done;
 }
 
-/// \brief Writes the input to a per-process file ending in `suffix` (on a RAM disk when there is
-/// one) and returns its path: for readers whose API takes a path.
+/// \brief A per-process scratch file name ending in `suffix` (on a RAM disk when there is one,
+/// or in $SFGMP_FUZZ_TMP); the file is removed when the process exits.
+inline std::string scratchPath(const std::string& suffix) {
+  struct Scratch {
+    std::string dir = [] {
+      if (const char* t = std::getenv("SFGMP_FUZZ_TMP")) return std::string(t);
+      return std::string(::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp");
+    }();
+    std::set<std::string> paths;
+    ~Scratch() {
+      for (const auto& p : paths) std::remove(p.c_str());
+    }
+  };
+  static Scratch scratch;
+  const std::string path = scratch.dir + "/sfgmp-fuzz-" + std::to_string(::getpid()) + suffix;
+  scratch.paths.insert(path);
+  return path;
+}
+
+/// \brief Writes the input to scratchPath(suffix) and returns its path: for readers whose API
+/// takes a path.
 inline std::string writeInput(const std::uint8_t* data, std::size_t size, const char* suffix) {
-  static const std::string dir = [] {
-    if (const char* t = std::getenv("SFGMP_FUZZ_TMP")) return std::string(t);
-    return std::string(::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp");
-  }();
-  const std::string path =
-      dir + "/sfgmp-fuzz-" + std::to_string(::getpid()) + suffix;
+  const std::string path = scratchPath(suffix);
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) std::abort();
   if (size > 0 && std::fwrite(data, 1, size, f) != size) std::abort();
@@ -59,6 +74,11 @@ void expectNoCrash(F&& read) {
   } catch (const std::exception&) {
   }
 }
+
+/// \brief `bytes` with its last 8 bytes replaced by the FNV-1a 64 checksum of the rest, as the
+/// .hmap and .hds formats end: a mutated input then reaches the parser's body instead of
+/// stopping at the checksum. Inputs shorter than 8 bytes come back as they are.
+std::string withValidChecksum(std::string bytes);
 
 /// \brief Aborts with a message when a property a successful read must have does not hold.
 inline void require(bool ok, const char* what) {
