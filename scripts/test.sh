@@ -80,17 +80,20 @@ if has fuzz; then
 fi
 if has tsan; then
   stage "tsan: the concurrent tests under TSan"
-  BUILD_DIR=build-tsan SFGMP_SANITIZER=thread SFGMP_TARGETS="test_concurrency sfgmp_python" \
-    bash scripts/build.sh
+  BUILD_DIR=build-tsan SFGMP_SANITIZER=thread \
+    SFGMP_TARGETS="test_concurrency sfgmp_python python_launcher" bash scripts/build.sh
   # LLVM's OpenMP reports its barriers and tasks to TSan through Archer.
   archer="$(dirname "$(clang++ -print-file-name=libomp.so)")/libarcher.so"
   [ -f "$archer" ] || archer=/usr/lib/llvm-14/lib/libarcher.so
   export OMP_TOOL_LIBRARIES="$archer"
   build-tsan/test/concurrency/test_concurrency
-  # The interpreter and numpy are not instrumented: TSan ignores what they do on their own
-  # (ignore_noninstrumented_modules), and numpy's BLAS runs on the calling thread.
-  env PYTHONPATH="$PWD/build-tsan/python" LD_PRELOAD="$(runtime tsan)" OPENBLAS_NUM_THREADS=1 \
+  # The TSan runtime cannot be preloaded into python3: the interpreter runs as an executable of
+  # the TSan build (python_launcher) instead. The interpreter and numpy are not instrumented: TSan
+  # ignores what they do on their own (ignore_noninstrumented_modules), and numpy's BLAS runs on
+  # the calling thread.
+  env PYTHONPATH="$PWD/build-tsan/python" OPENBLAS_NUM_THREADS=1 \
     TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" \
-    "$PYTHON" -m pytest -q -W error -p no:cacheprovider test/python/test_threads.py
+    build-tsan/test/concurrency/python_launcher -m pytest -q -W error -p no:cacheprovider \
+    test/python/test_threads.py
 fi
 echo "test: all suites passed (stages: $STAGES)"

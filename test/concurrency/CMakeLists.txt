@@ -8,3 +8,11 @@ if(TARGET sfgmp_ompl)
   target_link_libraries(test_concurrency PRIVATE sfgmp_ompl)
   target_compile_definitions(test_concurrency PRIVATE SFGMP_TEST_WITH_OMPL=1)
 endif()
+
+# The interpreter linked into an executable of this build (python_launcher.cpp): only built on
+# request (scripts/test.sh's tsan stage asks for it).
+find_package(Python 3.8 COMPONENTS Interpreter Development.Embed QUIET)
+if(Python_Development.Embed_FOUND)
+  add_executable(python_launcher EXCLUDE_FROM_ALL python_launcher.cpp)
+  target_link_libraries(python_launcher PRIVATE Python::Python)
+endif()
