@@ -30,7 +30,7 @@ void readArchive(const std::string& bytes) {
     ::mrpt::io::CMemoryStream in;
     in.assignMemoryNotOwn(bytes.data(), bytes.size());
     auto archive = ::mrpt::serialization::archiveFrom(in);
-    mrpt::CHilbertMap map;
+    sfgmp::mrpt::CHilbertMap map;
     archive.ReadObject(&map);
     const Box<2> b = map.hilbertMap().bounds();
     const double p = map.occupancy(0.5 * (b.lo.x() + b.hi.x()), 0.5 * (b.lo.y() + b.hi.y()));
@@ -39,7 +39,7 @@ void readArchive(const std::string& bytes) {
     auto writer = ::mrpt::serialization::archiveFrom(out);
     writer << map;
     out.Seek(0);
-    mrpt::CHilbertMap again;
+    sfgmp::mrpt::CHilbertMap again;
     writer.ReadObject(&again);
     fuzz::require(again.hilbertMap().weights() == map.hilbertMap().weights(),
                   "an archive round trip keeps the weights");

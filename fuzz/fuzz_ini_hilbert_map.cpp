@@ -15,9 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   fuzz::expectNoCrash([&] {
     const ::mrpt::config::CConfigFileMemory ini(text);
-    mrpt::CHilbertMap::TMapDefinition definition;
+    sfgmp::mrpt::CHilbertMap::TMapDefinition definition;
     definition.loadFromConfigFile(ini, "MAP_hilbertMap_00");
-    std::unique_ptr<mrpt::CHilbertMap> map(mrpt::CHilbertMap::CreateFromMapDefinition(definition));
+    std::unique_ptr<sfgmp::mrpt::CHilbertMap> map(sfgmp::mrpt::CHilbertMap::CreateFromMapDefinition(definition));
     fuzz::require(map != nullptr, "a map from a definition that loads");
     const double p = map->occupancy(0.5 * (definition.min_x + definition.max_x),
                                     0.5 * (definition.min_y + definition.max_y));

@@ -15,12 +15,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   fuzz::expectNoCrash([&] {
     const ::mrpt::config::CConfigFileMemory ini(text);
-    mrpt::CSfgmpPathPlanner::TOptions options;
+    sfgmp::mrpt::CSfgmpPathPlanner::TOptions options;
     options.loadFromConfigFile(ini, "planner");
     options.validate();
     ::mrpt::config::CConfigFileMemory saved;
     options.saveToConfigFile(saved, "planner");
-    mrpt::CSfgmpPathPlanner::TOptions again;
+    sfgmp::mrpt::CSfgmpPathPlanner::TOptions again;
     again.loadFromConfigFile(saved, "planner");
     ::mrpt::config::CConfigFileMemory savedAgain;
     again.saveToConfigFile(savedAgain, "planner");

@@ -1,5 +1,5 @@
 /// \file fuzz_rawlog.cpp
-/// \brief MRPT rawlogs, gzip-compressed or plain, both formats (mrpt::readRawlogScans).
+/// \brief MRPT rawlogs, gzip-compressed or plain, both formats (sfgmp::mrpt::readRawlogScans).
 
 #include "fuzz_support.hpp"
 
@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::init();
   const std::string path = fuzz::writeInput(data, size, ".rawlog");
   fuzz::expectNoCrash([&] {
-    const std::vector<LaserScan> scans = mrpt::readRawlogScans(path);
+    const std::vector<LaserScan> scans = sfgmp::mrpt::readRawlogScans(path);
     for (const LaserScan& s : scans)
       fuzz::require(s.ranges.size() == s.angles.size(), "an angle per range");
     scansToPoints(scans, ScanSamplingOptions{});
