@@ -3,8 +3,8 @@
 
 #include "command.hpp"
 
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
-#include "sfgmp/io/polyline.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"

@@ -1,20 +1,20 @@
 /// \file fuzz_pairs.cpp
-/// \brief Start-goal pairs CSV files (the comparison's readPairs), 2D and 3D; what loads writes
+/// \brief Start-goal pairs CSV files (io::readPairs), 2D and 3D; what loads writes
 /// back and reads to the same pairs.
 
 #include "fuzz_support.hpp"
 
-#include "sfgmp/ompl/comparison.hpp"
+#include "sfgmp/io/csv.hpp"
 
 using namespace sfgmp;
 
 template <int D>
 void readBack(const std::string& path) {
   fuzz::expectNoCrash([&] {
-    const auto pairs = ompl::readPairs<D>(path);
+    const auto pairs = io::readPairs<D>(path);
     const std::string again = fuzz::scratchPath(".again.csv");
-    ompl::writePairs<D>(pairs, again);
-    const auto back = ompl::readPairs<D>(again);
+    io::writePairs<D>(pairs, again);
+    const auto back = io::readPairs<D>(again);
     fuzz::require(back.size() == pairs.size(), "pairs round trip keeps the count");
     for (std::size_t i = 0; i < pairs.size(); ++i)
       fuzz::require(back[i].start == pairs[i].start && back[i].goal == pairs[i].goal,
