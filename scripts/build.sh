@@ -8,7 +8,8 @@
 #   thread   TSan, with LLVM's OpenMP (its Archer tool makes TSan see OpenMP's synchronisation).
 # Both skip the Python module's link-time optimisation (pybind11's default): minutes of linking
 # that a checked build does not need.
-# SFGMP_TARGETS (space-separated) builds only those targets.
+# SFGMP_TARGETS (space-separated) builds only those targets; SFGMP_JOBS sets the parallelism
+# (default: the number of cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR="${BUILD_DIR:-build}"
@@ -44,4 +45,4 @@ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" 
   -DPYBIND11_FINDPYTHON=ON -DPython_EXECUTABLE="$(command -v "$PYTHON")" >/dev/null
 TARGETS=()
 for t in ${SFGMP_TARGETS:-}; do TARGETS+=(--target "$t"); done
-cmake --build "$BUILD_DIR" -j"$(nproc)" "${TARGETS[@]}"
+cmake --build "$BUILD_DIR" -j"${SFGMP_JOBS:-$(nproc)}" "${TARGETS[@]}"

@@ -24,7 +24,17 @@ done
 has() { [[ ",$STAGES," == *",$1,"* ]]; }
 PYTHON="${PYTHON:-python3}"
 bash scripts/setup.sh
-stage() { echo; echo "== test: $* ($(date +%T))" >&2; }
+# Each stage's wall time, printed at the end (CI must stay within its budget).
+TIMES=""
+LAST="$SECONDS"
+LASTNAME=""
+stage() {
+  [ -n "$LASTNAME" ] && TIMES+="$(printf '  %-52s %5d s\n' "$LASTNAME" $((SECONDS - LAST)))"$'\n'
+  LAST="$SECONDS"
+  LASTNAME="$*"
+  echo
+  echo "== test: $* ($(date +%T))" >&2
+}
 
 # ctest and both pytest sessions on the build in $1; the other arguments are environment
 # settings for the Python suite's interpreter (the CLI suite runs the instrumented sfgmp binary,
@@ -96,4 +106,6 @@ if has tsan; then
     build-tsan/test/concurrency/python_launcher -m pytest -q -W error -p no:cacheprovider \
     test/python/test_threads.py
 fi
+stage "done"
+printf 'test: wall time per step\n%s' "$TIMES" >&2
 echo "test: all suites passed (stages: $STAGES)"
