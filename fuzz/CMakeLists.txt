@@ -4,7 +4,8 @@
 #    corpus (corpus/<name>/) and every input that once crashed it (regressions/<name>/), so a
 #    fixed crash stays fixed under any compiler;
 #  - fuzz_<name> (SFGMP_BUILD_FUZZ, clang): with libFuzzer, run by scripts/fuzz.sh.
-# A target for a plugin is only added when the plugin is built.
+# A target for a plugin is only added when the plugin is built. Every target links sfgmp_io
+# (fuzz_checksum.cpp uses its checksum).
 
 if(SFGMP_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SFGMP_BUILD_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
@@ -16,7 +17,7 @@ function(sfgmp_add_fuzz_target name)
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
   if(SFGMP_BUILD_TESTS)
     add_executable(fuzz_${name}_replay ${source} replay_main.cpp fuzz_checksum.cpp)
-    target_link_libraries(fuzz_${name}_replay PRIVATE ${ARG_LIBS} sfgmp_warnings)
+    target_link_libraries(fuzz_${name}_replay PRIVATE ${ARG_LIBS} sfgmp_io sfgmp_warnings)
     target_include_directories(fuzz_${name}_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
@@ -28,7 +29,7 @@ function(sfgmp_add_fuzz_target name)
     add_executable(fuzz_${name} ${source} fuzz_checksum.cpp)
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(fuzz_${name} PRIVATE ${ARG_LIBS} sfgmp_warnings)
+    target_link_libraries(fuzz_${name} PRIVATE ${ARG_LIBS} sfgmp_io sfgmp_warnings)
     target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     set_property(GLOBAL APPEND PROPERTY SFGMP_FUZZ_TARGETS fuzz_${name})
   endif()
