@@ -10,6 +10,7 @@
 /// The map: a Hilbert map fitted on the simulation study's world (§IV-A, seed 1); pairs are
 /// drawn in its free space. Deterministic (every random choice is seeded).
 
+#include "bench_common.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
@@ -34,12 +35,6 @@ using namespace sfgmp;
 
 namespace {
 
-std::string option(int argc, char** argv, const std::string& name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (argv[i] == name) return argv[i + 1];
-  return fallback;
-}
-
 // Resident set size of this process (bytes), from /proc/self/statm.
 double residentBytes() {
   std::ifstream statm("/proc/self/statm");
@@ -50,26 +45,9 @@ double residentBytes() {
 
 double mib(double bytes) { return bytes / (1024.0 * 1024.0); }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::cout << "bench_soak [--calls N (1000)] [--block B (50)] [--warmup W (2)] [--json FILE]\n"
-                   "N planning calls on one Hilbert map, cycling SFGMP, RKHS and the OMPL\n"
-                   "baselines; prints RSS per block beside the RSS after warm-up, and the growth\n"
-                   "per 100 calls after warm-up.\n";
-      return 0;
-    }
-  const int calls = std::atoi(option(argc, argv, "--calls", "1000").c_str());
-  const int block = std::atoi(option(argc, argv, "--block", "50").c_str());
-  const int warmup = std::atoi(option(argc, argv, "--warmup", "2").c_str());
-  const std::string jsonPath = option(argc, argv, "--json", "");
-  if (calls <= 0 || block <= 0 || warmup < 0 || calls / block <= warmup + 1) {
-    std::cerr << "bench_soak: need --calls > 0, --block > 0 and more than warmup + 1 blocks\n";
-    return 2;
-  }
-
+void soak(int calls, int block, int warmup, const std::string& jsonPath) {
+  if (calls / block <= warmup + 1)
+    throw InvalidArgument("need more than warmup + 1 blocks of calls");
   WorldOptions<2> wo;
   wo.seed = 1;
   const World<2> world = randomWorld(wo);
@@ -181,7 +159,23 @@ int main(int argc, char** argv) {
   j["rss_per_block_bytes"] = rss;
   for (std::size_t i = 0; i < names.size(); ++i)
     j["exact_solutions"][names[i]] = {successes[i], runs[i]};
-  if (!jsonPath.empty()) std::ofstream(jsonPath) << j.dump(2) << "\n";
+  bench::writeJson(jsonPath, j);
   std::cout << j.dump() << "\n";
-  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "N planning calls on one Hilbert map, cycling SFGMP, RKHS and the OMPL baselines; prints "
+      "the RSS per block beside the RSS after warm-up, and the growth per 100 calls after "
+      "warm-up.",
+      "bench_soak"};
+  int calls = 1000, block = 50, warmup = 2;
+  std::string jsonPath;
+  app.add_option("--calls", calls, "planning calls")->check(CLI::PositiveNumber);
+  app.add_option("--block", block, "calls between two RSS samples")->check(CLI::PositiveNumber);
+  app.add_option("--warmup", warmup, "blocks of warm-up")->check(CLI::NonNegativeNumber);
+  app.add_option("--json", jsonPath, "also write the figures to this JSON file");
+  return bench::run(app, argc, argv, [&] { soak(calls, block, warmup, jsonPath); });
 }

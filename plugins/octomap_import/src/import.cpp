@@ -6,6 +6,7 @@
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/binary.hpp"
 #include "sfgmp/memory_budget.hpp"
+#include "sfgmp/random.hpp"
 
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
@@ -19,7 +20,6 @@
 #include <iterator>
 #include <limits>
 #include <memory>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -33,9 +33,6 @@ constexpr int kTreeDepth = 16;  // OctoMap's fixed maximum depth
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error(path + ": " + what);
 }
-
-// A uniform double in [0, 1) from 53 random bits (portable, unlike std distributions).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // --- tree file validation -----------------------------------------------------------------
 
@@ -321,7 +318,7 @@ LabelledPoints<3> treeToPoints(const Tree& tree, const OctomapImportOptions& o,
   out.points.resize(n, 3);
   out.labels.resize(n);
   out.scan.setConstant(n, -1);
-  std::mt19937_64 rng(o.seed);
+  Rng rng = Rng::unmixed(o.seed);
   std::array<std::uint64_t, 2> seen{0, 0}, chosen{0, 0};
   Eigen::Index row = 0;
   forEachLeafBlock(
@@ -334,7 +331,7 @@ LabelledPoints<3> treeToPoints(const Tree& tree, const OctomapImportOptions& o,
               const std::uint64_t need = keep[c] - chosen[c];
               ++seen[c];
               if (need == 0) continue;
-              const bool take = need == left || uniform01(rng) * static_cast<double>(left) <
+              const bool take = need == left || rng.uniform() * static_cast<double>(left) <
                                                     static_cast<double>(need);
               if (!take) continue;
               ++chosen[c];
@@ -455,7 +452,7 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
 
   std::vector<double> coords;
   std::vector<int> labels, scans;
-  std::mt19937_64 rng(options.seed);
+  Rng rng = Rng::unmixed(options.seed);
   double nextCheck = 1 << 16;  // point count at which the memory is checked next
   auto emit = [&](const Vec<3>& p, int label, int scan) {
     if (options.crop && !options.crop->contains(p)) return;
@@ -510,7 +507,7 @@ LabelledPoints<3> scanGraphToPoints(const std::string& path,
       }
       const auto nFree = static_cast<std::int64_t>(nFreeD);
       for (std::int64_t k = 0; k < nFree; ++k)
-        emit(origin + ray * (uniform01(rng) * reach / d), 0, static_cast<int>(s));
+        emit(origin + ray * (rng.uniform() * reach / d), 0, static_cast<int>(s));
     }
   }
   const std::uint32_t edges = r.u32("edge count");
