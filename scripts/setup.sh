@@ -10,7 +10,7 @@ DEBIAN_PACKAGES=(
   mrpt-common
   liboctomap-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev
   pybind11-dev libcli11-dev nlohmann-json3-dev libstb-dev
   python3 python3-pip python3-venv
   zlib1g-dev
@@ -18,7 +18,7 @@ DEBIAN_PACKAGES=(
   # libFuzzer, and LLVM's OpenMP (whose Archer tool lets TSan follow OpenMP's synchronisation).
   clang libclang-rt-14-dev libomp-14-dev
 )
-PYTHON_PACKAGES=(numpy scikit-learn pytest pybind11 scikit-build-core)
+PYTHON_PACKAGES=(numpy scikit-learn pytest pybind11 scikit-build-core matplotlib)
 
 missing=()
 for p in "${DEBIAN_PACKAGES[@]}"; do

@@ -74,14 +74,7 @@ Box<D> LabelledPoints<D>::bounds() const {
 
 LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
                                 const ScanSamplingOptions& options) {
-  if (!(options.rangeLimit > 0))
-    throw InvalidArgument("scansToPoints: rangeLimit must be > 0, got " +
-                          std::to_string(options.rangeLimit));
-  if (!(options.freePerMetre >= 0))
-    throw InvalidArgument("scansToPoints: freePerMetre must be >= 0, got " +
-                          std::to_string(options.freePerMetre));
-  if (!(options.noReturnCutoff >= 0) || !(options.freeMargin >= 0))
-    throw InvalidArgument("scansToPoints: noReturnCutoff and freeMargin must be >= 0");
+  options.validate();
 
   // Counted in floating point: an absurd range or density must reach the memory check below,
   // not overflow an integer.
