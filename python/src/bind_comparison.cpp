@@ -5,6 +5,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/experiments/planners.hpp"
 #include "sfgmp/io/csv.hpp"
@@ -216,7 +217,10 @@ void bindComparisonDim(py::module_& m) {
           const std::string d = toPath(dir, "dir");
           const ex::FigureOptions o = options.value_or(ex::FigureOptions{});
           return withFile(d, FileAccess::Write,
-                          [&] { return ex::writeComparisonFigureData(c, field, d, o); });
+                          [&] {  // runs with the GIL released
+                            const ReadLock lock(field);
+                            return ex::writeComparisonFigureData(c, field, d, o);
+                          });
         },
         py::arg("field"), py::arg("dir"), py::arg("options") = py::none(),
         "Writes map.png (the field's occupancy raster) and figures.json (paths, traces, "
@@ -238,6 +242,7 @@ void bindComparisonDim(py::module_& m) {
         Comp result;
         {
           py::gil_scoped_release release;
+          const ReadLock lock(field);
           result = ex::runComparison<D>(field, p, o, cb);
         }
         return result;

@@ -27,6 +27,7 @@ HilbertMap<2> detail::makeEmptyMap(const HilbertMapOptions& options, const Box<2
   if (!extent.lo.allFinite() || !extent.hi.allFinite() ||
       !(extent.hi.array() > extent.lo.array()).all())
     throw InvalidArgument("CHilbertMap: the extent must satisfy min_x < max_x and min_y < max_y");
+  HilbertMap<2>::checkMemoryFor(options, extent);
   std::unique_ptr<FeatureMap<2>> features;
   switch (options.features) {
     case FeatureKind::Sparse:
