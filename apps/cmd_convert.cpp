@@ -1,6 +1,6 @@
 /// \file cmd_convert.cpp
-/// \brief `sfgmp convert`: a laser log (CARMEN, MRPT rawlog) or an OctoMap to a training dataset,
-/// with a block hold-out split.
+/// \brief `sfgmp convert`: a laser log (CARMEN, MRPT rawlog or simple map) or an OctoMap to a
+/// training dataset, or a laser log to an MRPT rawlog / simple map, with a block hold-out split.
 
 #include "command.hpp"
 
@@ -29,6 +29,8 @@ struct ConvertOptions {
   int holdoutEvery = 0;
   int blockSize = 10;
   bool lenient = false;
+  std::string rawlogFormat = "observations";
+  bool rawlogFormatGiven = false;
   ScanSamplingOptions sampling;
   double maxPoints = 0;
 };
@@ -37,6 +39,60 @@ std::string extension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e;
+}
+
+bool isScanFile(const std::string& path) {
+  const std::string e = extension(path);
+  return e == ".rawlog" || e == ".simplemap";
+}
+
+#ifdef SFGMP_HAVE_MRPT
+void writeScans(const std::vector<LaserScan>& scans, const std::string& path,
+                const mrpt::RawlogWriteOptions& options) {
+  if (extension(path) == ".simplemap")
+    mrpt::writeSimplemap(scans, path, options);
+  else
+    mrpt::writeRawlogScans(scans, path, options);
+}
+#endif
+
+// A laser log rewritten for MRPT: the training scans to o.output (.rawlog or .simplemap), the
+// held-out ones to o.testOutput, as scans (.rawlog, .simplemap) or as labelled points sampled
+// exactly as a dataset output would sample them (.hds, .csv), for `sfgmp eval`.
+void writeMrptScans(const ConvertOptions& o, const std::vector<LaserScan>& scans,
+                    Progress& progress, nlohmann::json& report) {
+#ifdef SFGMP_HAVE_MRPT
+  mrpt::RawlogWriteOptions wo;
+  wo.format = mrpt::rawlogFormatFromString(o.rawlogFormat);
+  std::vector<LaserScan> train, test;
+  for (size_t i = 0; i < scans.size(); ++i)
+    (o.holdoutEvery > 0 && isHeldOut(static_cast<int>(i), o.blockSize, o.holdoutEvery) ? test
+                                                                                       : train)
+        .push_back(scans[i]);
+  progress.update(0.6, "writing scans");
+  writeScans(train, o.output, wo);
+  report["n_train_scans"] = train.size();
+  report["n_test_scans"] = test.size();
+  if (extension(o.output) == ".rawlog") report["rawlog_format"] = toString(wo.format);
+  if (!o.testOutput.empty()) {
+    if (isScanFile(o.testOutput)) {
+      writeScans(test, o.testOutput, wo);
+    } else {
+      progress.update(0.8, "sampling held-out beams");
+      LabelledPoints<2> trainPoints, testPoints;
+      splitByScanBlocks(scansToPoints(scans, o.sampling), o.blockSize, o.holdoutEvery,
+                        trainPoints, testPoints);
+      io::saveDataset(testPoints, o.testOutput);
+      report["n_test"] = testPoints.size();
+    }
+  }
+#else
+  (void)scans;
+  (void)progress;
+  (void)report;
+  throw std::runtime_error("'" + o.output + "': this build has no MRPT support for " +
+                           extension(o.output) + " files");
+#endif
 }
 
 template <int D>
@@ -63,6 +119,10 @@ void run(const ConvertOptions& o) {
   const std::string input = resolveInput(o.input, o.common);
   if (!o.testOutput.empty() && o.holdoutEvery <= 0)
     throw CLI::ValidationError("--test-out", "needs --holdout-every K");
+  if (o.rawlogFormatGiven && extension(o.output) != ".rawlog" &&
+      extension(o.testOutput) != ".rawlog")
+    throw CLI::ValidationError("--rawlog-format", "applies to a .rawlog output only, not '" +
+                                                      o.output + "'");
   nlohmann::json report;
   report["input"] = input;
   report["output"] = o.output;
@@ -93,11 +153,12 @@ void run(const ConvertOptions& o) {
   } else {
     std::vector<LaserScan> scans;
     progress.update(0.05, "reading log");
-    if (ext == ".rawlog") {
+    if (ext == ".rawlog" || ext == ".simplemap") {
 #ifdef SFGMP_HAVE_MRPT
-      scans = mrpt::readRawlogScans(input);
+      scans = ext == ".rawlog" ? mrpt::readRawlogScans(input) : mrpt::readSimplemapScans(input);
 #else
-      throw std::runtime_error("'" + input + "': this build has no MRPT support for rawlogs");
+      throw std::runtime_error("'" + input + "': this build has no MRPT support for " + ext +
+                               " files");
 #endif
     } else {
       io::CarmenOptions co;
@@ -111,22 +172,24 @@ void run(const ConvertOptions& o) {
     }
     if (scans.empty()) throw std::runtime_error("'" + input + "' holds no laser scans");
     report["n_scans"] = scans.size();
-    if (extension(o.output) == ".rawlog") {  // log format conversion, no sampling
-#ifdef SFGMP_HAVE_MRPT
-      if (o.holdoutEvery > 0)
-        throw CLI::ValidationError("--holdout-every", "does not apply to a .rawlog output");
-      progress.update(0.8, "writing rawlog");
-      mrpt::writeRawlogScans(scans, o.output);
+    if (isScanFile(o.output)) {  // log format conversion
+      writeMrptScans(o, scans, progress, report);
       progress.finish();
-      if (o.common.json)
+      report["seconds"] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (o.common.json) {
         printJson(report);
-      else
-        std::cout << "wrote " << scans.size() << " scans to " << o.output << "\n";
+      } else {
+        std::cout << "wrote " << report["n_train_scans"] << " scans to " << o.output;
+        if (!o.testOutput.empty()) std::cout << " and the held-out ones to " << o.testOutput;
+        std::cout << "\n";
+      }
       return;
-#else
-      throw std::runtime_error("'" + o.output + "': this build has no MRPT support for rawlogs");
-#endif
     }
+    if (!o.testOutput.empty() && isScanFile(o.testOutput))
+      throw CLI::ValidationError("--test-out",
+                                 "'" + o.testOutput + "' holds scans: it needs a .rawlog or "
+                                 ".simplemap output (-o) too");
     progress.update(0.5, "sampling beams");
     const LabelledPoints<2> points = scansToPoints(scans, o.sampling);
     progress.update(0.8, "writing");
@@ -151,17 +214,29 @@ const Register reg("convert", [](CLI::App& app) {
       "Turn a laser log (CARMEN .log/.clf, MRPT .rawlog) or an OctoMap (.bt/.ot, ScanGraph .graph)\n"
       "into a training dataset (.hds native binary, or .csv): an occupied point at each return,\n"
       "max(1, floor(d * free-per-metre)) free points uniformly along each beam of length d.\n"
-      "With an output ending in .rawlog, a laser log is rewritten as an MRPT rawlog instead.");
+      "With an output ending in .rawlog or .simplemap, a laser log is rewritten for MRPT instead\n"
+      "(an mrpt::maps::CSimpleMap, or a rawlog in --rawlog-format), the training scans to -o and\n"
+      "the held-out ones to --test-out: as scans (.rawlog, .simplemap) or as labelled points\n"
+      "(.hds, .csv) for `sfgmp eval`.");
   cmd->add_option("LOG", o->input, "Input log or map (relative paths also tried in the data dir)")
       ->required();
-  cmd->add_option("-o,--output", o->output, "Training dataset to write (.hds or .csv), or a .rawlog")->required();
+  cmd->add_option("-o,--output", o->output,
+                  "Training dataset to write (.hds or .csv), or the scans (.rawlog, .simplemap)")
+      ->required();
   cmd->add_option("--holdout-every", o->holdoutEvery,
                   "Hold out every K-th block of scans (scan i is held out when "
                   "floor(i / B) mod K = K - 1); 0 keeps all")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--block-size", o->blockSize, "Scans per block B")
       ->default_val(10)->check(CLI::PositiveNumber);
-  cmd->add_option("--test-out", o->testOutput, "Where the held-out points go (.hds or .csv)");
+  cmd->add_option("--test-out", o->testOutput,
+                  "Where the held-out points (.hds, .csv) or scans (.rawlog, .simplemap) go");
+  auto* rawlogFormat = cmd->add_option("--rawlog-format", o->rawlogFormat,
+                  "Layout of a .rawlog output: observations (odometry + scan observations) or "
+                  "actions (odometry actions from consecutive poses + sensory frames, what "
+                  "rbpf-slam needs)")
+      ->check(CLI::IsMember({"observations", "actions"}))
+      ->default_val("observations");
   cmd->add_option("--range-limit", o->sampling.rangeLimit, "Drop returns farther than this (m)")
       ->default_val(40.0)->check(CLI::PositiveNumber);
   cmd->add_option("--free-per-metre", o->sampling.freePerMetre,
@@ -176,7 +251,10 @@ const Register reg("convert", [](CLI::App& app) {
   cmd->add_flag("--lenient", o->lenient, "Skip (and count) malformed log lines instead of failing");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, rawlogFormat] {
+    o->rawlogFormatGiven = rawlogFormat->count() > 0;
+    run(*o);
+  });
 });
 
 }  // namespace

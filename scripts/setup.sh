@@ -7,6 +7,7 @@ DEBIAN_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev
   libmrpt-maps-dev libmrpt-nav-dev libmrpt-obs-dev
+  libmrpt-slam-dev mrpt-apps
   liboctomap-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libbenchmark-dev

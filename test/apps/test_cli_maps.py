@@ -133,3 +133,38 @@ def test_carmen_to_rawlog_and_back_gives_the_same_dataset(run, room, tmp_path):
     via = run("convert", tmp_path / "room.rawlog", "-o", tmp_path / "b.csv", "--json", "-q").json()
     assert via["n_scans"] == direct["n_scans"] == 60
     assert via["n_points"] == direct["n_points"] and via["n_occupied"] == direct["n_occupied"]
+
+
+@pytest.mark.parametrize("output,fmt", [("room.simplemap", None), ("room.rawlog", "actions"),
+                                        ("room.rawlog", "observations")])
+def test_carmen_to_mrpt_files_with_holdout_gives_the_same_split(run, room, tmp_path, output, fmt):
+    """Scans written for MRPT (either rawlog layout, or a simple map) and read back sample to the
+    same training points as the log itself; the held-out points are those of a dataset output."""
+    log, _ = room
+    extra = ["--rawlog-format", fmt] if fmt else []
+    r = run("convert", log, "-o", tmp_path / output, "--holdout-every", 3, "--block-size", 5,
+            "--test-out", tmp_path / "test.csv", *extra, "--json", "-q")
+    if r.code != 0 and "no MRPT support" in r.err:
+        pytest.skip("built without MRPT")
+    assert r.code == 0, r.err
+    j = r.json()
+    assert j["n_scans"] == 60 and j["n_train_scans"] == 40 and j["n_test_scans"] == 20
+    if fmt:
+        assert j["rawlog_format"] == fmt
+    direct = run("convert", log, "-o", tmp_path / "train.csv", "--holdout-every", 3,
+                 "--block-size", 5, "--test-out", tmp_path / "direct_test.csv", "--json", "-q").json()
+    assert j["n_test"] == direct["n_test"]
+    assert (tmp_path / "test.csv").read_bytes() == (tmp_path / "direct_test.csv").read_bytes()
+    back = run("convert", tmp_path / output, "-o", tmp_path / "back.csv", "--json", "-q").json()
+    assert back["n_scans"] == 40
+
+
+def test_rawlog_format_is_checked(run, room, tmp_path):
+    log, _ = room
+    r = run("convert", log, "-o", tmp_path / "x.rawlog", "--rawlog-format", "frames")
+    assert r.code == 2 and "frames" in r.err
+    r = run("convert", log, "-o", tmp_path / "x.hds", "--rawlog-format", "actions")
+    assert r.code == 2 and "--rawlog-format" in r.err
+    r = run("convert", log, "-o", tmp_path / "x.hds", "--holdout-every", 2,
+            "--test-out", tmp_path / "t.simplemap")
+    assert r.code == 2 and "t.simplemap" in r.err

@@ -10,3 +10,13 @@ sfgmp_add_gtest(test_mrpt_plugin_load
 target_compile_definitions(test_mrpt_plugin_load PRIVATE
   SFGMP_MRPT_PLUGIN="$<TARGET_FILE:sfgmp_mrpt>")
 add_dependencies(test_mrpt_plugin_load sfgmp_mrpt)
+
+# sfgmp convert -> MRPT's observations2map (plugin preloaded) -> sfgmp eval / plan; skipped (77)
+# when mrpt-apps is not installed.
+if(TARGET sfgmp_cli)
+  add_test(NAME Observations2MapPath
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/observations2map_path.sh $<TARGET_FILE:sfgmp_cli>
+      $<TARGET_FILE:sfgmp_mrpt> ${SFGMP_TEST_DATA_DIR}/carmen/room.log
+      ${CMAKE_CURRENT_BINARY_DIR}/observations2map_path)
+  set_tests_properties(Observations2MapPath PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

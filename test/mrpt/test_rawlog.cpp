@@ -1,13 +1,16 @@
 /// \file test_rawlog.cpp
-/// \brief Rawlog import (both formats) and export: round trips against known poses and
-/// ranges, and malformed files rejected with a message naming them.
+/// \brief Rawlog import and export (both formats) and simple maps: round trips against known
+/// poses and ranges (read back by MRPT itself as well as by us), and malformed files rejected
+/// with a message naming them.
 
 #include "room.hpp"
+#include "sfgmp/io/carmen.hpp"
 #include "sfgmp/mrpt/rawlog.hpp"
 
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/io/CFileOutputStream.h>
+#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -118,6 +121,96 @@ TEST_F(RawlogTest, WriteThenReadReproducesPosesAndRanges) {
   plain.compression = 0;
   sfgmp::mrpt::writeRawlogScans(scans, path("plain.rawlog"), plain);
   expectSameScans(scans, sfgmp::mrpt::readRawlogScans(path("plain.rawlog")));
+}
+
+// The CARMEN fixture (FLASER with PARAM fov 180 / resolution 1, and ROBOTLASER1), read by our
+// CARMEN reader: the oracle for what MRPT must be given.
+std::vector<LaserScan> carmenRoomScans() {
+  const auto log =
+      sfgmp::io::readCarmenLog(std::string(SFGMP_TEST_DATA_DIR) + "/carmen/room.log");
+  EXPECT_GE(log.scans.size(), 4u);
+  return log.scans;
+}
+
+// `mrpt` (an MRPT scan at robot pose `robot`) is the same scan as `s`: pose, beam directions in
+// the world (MRPT's own getScanAngle), ranges, no-return flags, timestamp.
+void expectSameAsMrpt(const LaserScan& s, const mrpt::obs::CObservation2DRangeScan& mrpt,
+                      const mrpt::poses::CPose3D& robot, const std::string& what) {
+  const mrpt::poses::CPose3D sensor = robot + mrpt.sensorPose;
+  EXPECT_NEAR(sensor.x(), s.x, 1e-9) << what;
+  EXPECT_NEAR(sensor.y(), s.y, 1e-9) << what;
+  ASSERT_EQ(mrpt.getScanSize(), s.ranges.size()) << what;
+  const size_t n = s.ranges.size();
+  EXPECT_NEAR(mrpt.aperture, std::abs(s.angles.back() - s.angles.front()), 1e-5) << what;
+  EXPECT_EQ(mrpt.rightToLeft, s.angles.back() > s.angles.front()) << what;
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_NEAR(angleDiff(sensor.yaw() + mrpt.getScanAngle(i), heading(s, i)), 0, 1e-5)
+        << what << " beam " << i;
+    const bool valid = s.ranges[i] < s.maxRange;
+    EXPECT_EQ(mrpt.getScanRangeValidity(i), valid) << what << " beam " << i;
+    if (valid) {
+      EXPECT_NEAR(mrpt.getScanRange(i), s.ranges[i], 1e-5) << what << " beam " << i;
+    }
+  }
+  EXPECT_NEAR(mrpt::Clock::toDouble(mrpt.timestamp), s.timestamp, 1e-6) << what;
+}
+
+TEST_F(RawlogTest, SimplemapHoldsTheCarmenScansAsMrptReadsThem) {
+  const auto scans = carmenRoomScans();
+  const std::string file = path("room.simplemap");
+  sfgmp::mrpt::writeSimplemap(scans, file);
+  // MRPT's own reader: one keyframe per scan, in order, each the CARMEN reader's scan.
+  mrpt::maps::CSimpleMap map;
+  ASSERT_TRUE(map.loadFromFile(file));
+  ASSERT_EQ(map.size(), scans.size());
+  for (size_t k = 0; k < scans.size(); ++k) {
+    const auto [pose, frame] = map.get(k);
+    ASSERT_TRUE(pose && frame);
+    ASSERT_EQ(frame->size(), 1u);
+    const auto scan = frame->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+    ASSERT_TRUE(scan);
+    expectSameAsMrpt(scans[k], *scan, pose->getMeanVal(), "keyframe " + std::to_string(k));
+  }
+  // And ours gives the scans back.
+  expectSameScans(scans, sfgmp::mrpt::readSimplemapScans(file));
+  // Not a simple map: named.
+  sfgmp::mrpt::writeRawlogScans(scans, path("room.rawlog"));
+  try {
+    sfgmp::mrpt::readSimplemapScans(path("room.rawlog"));
+    ADD_FAILURE() << "a rawlog was read as a simple map";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("room.rawlog"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RawlogTest, ActionsFormatCarriesOdometryFromConsecutivePoses) {
+  const auto scans = carmenRoomScans();
+  const std::string file = path("actions.rawlog");
+  sfgmp::mrpt::RawlogWriteOptions o;
+  o.format = sfgmp::mrpt::RawlogFormat::ActionsSensoryFrames;
+  sfgmp::mrpt::writeRawlogScans(scans, file, o);
+  // MRPT's reader sees action / sensory-frame pairs; composing the odometry increments from the
+  // origin gives every robot pose.
+  mrpt::obs::CRawlog rawlog;
+  ASSERT_TRUE(rawlog.loadFromRawLogFile(file));
+  ASSERT_EQ(rawlog.size(), 2 * scans.size());
+  mrpt::poses::CPose2D robot;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    const auto actions = rawlog.getAsAction(2 * k);
+    const auto frame = rawlog.getAsObservations(2 * k + 1);
+    ASSERT_TRUE(actions && frame);
+    const auto motion = actions->getBestMovementEstimation();
+    ASSERT_TRUE(motion);
+    robot = robot + motion->rawOdometryIncrementReading;
+    EXPECT_NEAR(mrpt::Clock::toDouble(motion->timestamp), scans[k].timestamp, 1e-6);
+    const auto scan = frame->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+    ASSERT_TRUE(scan);
+    expectSameAsMrpt(scans[k], *scan, mrpt::poses::CPose3D(robot), "frame " + std::to_string(k));
+  }
+  expectSameScans(scans, sfgmp::mrpt::readRawlogScans(file));
+  EXPECT_EQ(sfgmp::mrpt::rawlogFormatFromString("actions"), o.format);
+  EXPECT_EQ(sfgmp::mrpt::toString(o.format), "actions");
+  EXPECT_THROW(sfgmp::mrpt::rawlogFormatFromString("frames"), sfgmp::InvalidArgument);
 }
 
 TEST_F(RawlogTest, ActionsObservationsFormatIntegratesOdometryIncrements) {

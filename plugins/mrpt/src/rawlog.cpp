@@ -1,11 +1,13 @@
 /// \file rawlog.cpp
-/// \brief Reading scans from MRPT rawlogs (both formats) and writing scans as a rawlog.
+/// \brief Reading scans from MRPT rawlogs (both formats) and simple maps, and writing scans as
+/// either.
 
 #include "sfgmp/mrpt/rawlog.hpp"
 
 #include "sfgmp/io/atomic_file.hpp"
 
 #include <mrpt/io/CMemoryStream.h>
+#include <mrpt/maps/CSimpleMap.h>
 #include <mrpt/io/zip.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -15,6 +17,7 @@
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
@@ -53,6 +56,93 @@ std::string gist(const std::exception& e) {
   const std::string hint = " (Perhaps it's a gz-compressed stream? Use a GZ-stream for reading)";
   for (size_t p = g.find(hint); p != std::string::npos; p = g.find(hint)) g.erase(p, hint.size());
   return g;
+}
+
+// The decompressed bytes of a gzip (or plain) MRPT file; `kind` names the file in messages.
+std::vector<uint8_t> decompressFile(const std::string& path, const char* kind) {
+  const std::string name = std::string(kind) + " " + path;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw std::runtime_error(name + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(name + ": not a regular file");
+  std::vector<uint8_t> bytes;
+  bool ok = false;
+  try {
+    ok = ::mrpt::io::zip::decompress_gz_file(path, bytes);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(name + ": cannot be read: " + gist(e));
+  }
+  if (!ok) throw std::runtime_error(name + ": cannot be read or decompressed");
+  return bytes;
+}
+
+// MRPT scans for `scans`, with the robot pose of each. Everything is converted before anything
+// is written: a scan MRPT cannot represent must not leave a partial file.
+void convertScans(const std::vector<LaserScan>& scans, const RawlogWriteOptions& options,
+                  std::vector<obs::CObservation2DRangeScan::Ptr>& observations,
+                  std::vector<::mrpt::poses::CPose2D>& poses, const char* caller) {
+  if (options.compression < 0 || options.compression > 9)
+    throw InvalidArgument(std::string(caller) + ": compression must be 0..9, got " +
+                          std::to_string(options.compression));
+  observations.clear();
+  observations.reserve(scans.size());
+  poses.assign(scans.size(), ::mrpt::poses::CPose2D());
+  for (size_t i = 0; i < scans.size(); ++i) {
+    auto o = obs::CObservation2DRangeScan::Create();
+    const std::string what = std::string(caller) + ": scan " + std::to_string(i);
+    toMrptScan(scans[i], *o, poses[i], options.angleTolerance, what.c_str());
+    o->sensorLabel = options.sensorLabel;
+    observations.push_back(std::move(o));
+  }
+}
+
+// gzip-compresses what `memory` holds and writes it atomically (temporary file, fsync, rename).
+void writeCompressed(const ::mrpt::io::CMemoryStream& memory, const std::string& path,
+                     int compression, const char* kind) {
+  const auto* begin = static_cast<const uint8_t*>(memory.getRawBufferData());
+  const std::vector<uint8_t> raw(begin, begin + memory.getTotalBytesCount());
+  std::vector<uint8_t> gz;
+  if (!::mrpt::io::zip::compress_gz_data_block(raw, gz, compression))
+    throw std::runtime_error(std::string(kind) + " " + path + ": gzip compression failed");
+  sfgmp::io::AtomicFileWriter file(path);
+  file.write(gz.data(), gz.size());
+  file.commit();
+}
+
+// Reads the objects of an MRPT archive in `bytes` one by one, calling `handle` for each;
+// messages name `kind path`, the entry and its offset.
+template <class Handle>
+void readObjects(const std::vector<uint8_t>& bytes, const std::string& name, Handle&& handle) {
+  ::mrpt::io::CMemoryStream memory;
+  memory.assignMemoryNotOwn(bytes.data(), bytes.size());
+  auto archive = ::mrpt::serialization::archiveFrom(memory);
+  size_t index = 0;
+  while (memory.getPosition() < memory.getTotalBytesCount()) {
+    const uint64_t offset = memory.getPosition();
+    const auto where = [&] {
+      return name + ": entry " + std::to_string(index) + " at byte " + std::to_string(offset) +
+             " (of " + std::to_string(bytes.size()) + " uncompressed)";
+    };
+    ::mrpt::serialization::CSerializable::Ptr object;
+    try {
+      object = archive.ReadObject();
+    } catch (const std::bad_alloc&) {
+      throw std::runtime_error(where() + " is corrupt (implausible sizes)");
+    } catch (const std::exception& e) {
+      // MRPT wraps the end-of-stream error of a cut entry in other exceptions: a read that
+      // stopped at the very end of the data is a truncated file.
+      if (memory.getPosition() >= memory.getTotalBytesCount())
+        throw std::runtime_error(where() + " is truncated (the file ends inside it): " + gist(e));
+      throw std::runtime_error(where() + " is corrupt or not an MRPT object: " + gist(e));
+    }
+    if (!object) throw std::runtime_error(where() + " is an empty (null) object");
+    try {
+      handle(*object);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(where() + ": " + gist(e));
+    }
+    ++index;
+  }
 }
 
 enum class Format { Unknown, ActionsObservations, ObservationsOnly };
@@ -143,94 +233,104 @@ class RawlogScanReader {
 
 std::vector<LaserScan> readRawlogScans(const std::string& path,
                                        const RawlogImportOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw std::runtime_error("rawlog " + path + ": no such file");
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw std::runtime_error("rawlog " + path + ": not a regular file");
-  std::vector<uint8_t> bytes;
-  bool ok = false;
-  try {
-    ok = ::mrpt::io::zip::decompress_gz_file(path, bytes);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("rawlog " + path + ": cannot be read: " + gist(e));
-  }
-  if (!ok) throw std::runtime_error("rawlog " + path + ": cannot be read or decompressed");
-
+  const std::vector<uint8_t> bytes = decompressFile(path, "rawlog");
   std::vector<LaserScan> scans;
   RawlogScanReader reader(options, scans);
-  ::mrpt::io::CMemoryStream memory;
-  memory.assignMemoryNotOwn(bytes.data(), bytes.size());
-  auto archive = ::mrpt::serialization::archiveFrom(memory);
-  size_t index = 0;
-  while (memory.getPosition() < memory.getTotalBytesCount()) {
-    const uint64_t offset = memory.getPosition();
-    const auto where = [&] {
-      return "rawlog " + path + ": entry " + std::to_string(index) + " at byte " +
-             std::to_string(offset) + " (of " + std::to_string(bytes.size()) +
-             " uncompressed)";
-    };
-    ::mrpt::serialization::CSerializable::Ptr object;
-    try {
-      object = archive.ReadObject();
-    } catch (const std::bad_alloc&) {
-      throw std::runtime_error(where() + " is corrupt (implausible sizes)");
-    } catch (const std::exception& e) {
-      // MRPT wraps the end-of-stream error of a cut entry in other exceptions: a read that
-      // stopped at the very end of the data is a truncated file.
-      if (memory.getPosition() >= memory.getTotalBytesCount())
-        throw std::runtime_error(where() + " is truncated (the file ends inside it): " + gist(e));
-      throw std::runtime_error(where() + " is corrupt or not an MRPT object: " + gist(e));
-    }
-    if (!object) throw std::runtime_error(where() + " is an empty (null) object");
-    try {
-      reader.entry(*object);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(where() + ": " + gist(e));
-    }
-    ++index;
-  }
+  readObjects(bytes, "rawlog " + path,
+              [&](const ::mrpt::serialization::CSerializable& object) { reader.entry(object); });
   return scans;
+}
+
+std::string toString(RawlogFormat format) {
+  return format == RawlogFormat::ActionsSensoryFrames ? "actions" : "observations";
+}
+
+RawlogFormat rawlogFormatFromString(const std::string& name) {
+  if (name == "observations") return RawlogFormat::ObservationsOnly;
+  if (name == "actions") return RawlogFormat::ActionsSensoryFrames;
+  throw InvalidArgument("rawlog format '" + name + "': expected observations or actions");
 }
 
 void writeRawlogScans(const std::vector<LaserScan>& scans, const std::string& path,
                       const RawlogWriteOptions& options) {
-  if (options.compression < 0 || options.compression > 9)
-    throw InvalidArgument("writeRawlogScans: compression must be 0..9, got " +
-                          std::to_string(options.compression));
-  // Convert everything first: a scan MRPT cannot represent must not leave a partial file.
   std::vector<obs::CObservation2DRangeScan::Ptr> observations;
-  std::vector<::mrpt::poses::CPose2D> poses(scans.size());
-  observations.reserve(scans.size());
-  for (size_t i = 0; i < scans.size(); ++i) {
-    auto o = obs::CObservation2DRangeScan::Create();
-    const std::string what = "writeRawlogScans: scan " + std::to_string(i);
-    toMrptScan(scans[i], *o, poses[i], options.angleTolerance, what.c_str());
-    o->sensorLabel = options.sensorLabel;
-    observations.push_back(std::move(o));
-  }
-
-  // Serialise in memory, compress, then write atomically (temporary file, fsync, rename).
+  std::vector<::mrpt::poses::CPose2D> poses;
+  convertScans(scans, options, observations, poses, "writeRawlogScans");
   ::mrpt::io::CMemoryStream memory;
   {
     auto archive = ::mrpt::serialization::archiveFrom(memory);
+    ::mrpt::poses::CPose2D previous;  // the first increment starts at the origin
     for (size_t i = 0; i < scans.size(); ++i) {
-      obs::CObservationOdometry odometry;
-      odometry.odometry = poses[i];
-      odometry.timestamp = observations[i]->timestamp;
-      odometry.sensorLabel = "ODOMETRY";
-      archive << odometry;
-      archive << *observations[i];
+      const auto stamp = observations[i]->timestamp;
+      if (options.format == RawlogFormat::ObservationsOnly) {
+        obs::CObservationOdometry odometry;
+        odometry.odometry = poses[i];
+        odometry.timestamp = stamp;
+        odometry.sensorLabel = "ODOMETRY";
+        archive << odometry;
+        archive << *observations[i];
+      } else {
+        obs::CActionRobotMovement2D motion;
+        motion.computeFromOdometry(poses[i] - previous, options.motionModel);
+        motion.timestamp = stamp;
+        obs::CActionCollection actions;
+        actions.insert(motion);
+        obs::CSensoryFrame frame;
+        frame.insert(observations[i]);
+        archive << actions << frame;
+        previous = poses[i];
+      }
     }
   }
-  const auto* begin = static_cast<const uint8_t*>(memory.getRawBufferData());
-  const std::vector<uint8_t> raw(begin, begin + memory.getTotalBytesCount());
-  std::vector<uint8_t> gz;
-  if (!::mrpt::io::zip::compress_gz_data_block(raw, gz, options.compression))
-    throw std::runtime_error("rawlog " + path + ": gzip compression failed");
-  sfgmp::io::AtomicFileWriter file(path);
-  file.write(gz.data(), gz.size());
-  file.commit();
+  writeCompressed(memory, path, options.compression, "rawlog");
+}
+
+void writeSimplemap(const std::vector<LaserScan>& scans, const std::string& path,
+                    const RawlogWriteOptions& options) {
+  std::vector<obs::CObservation2DRangeScan::Ptr> observations;
+  std::vector<::mrpt::poses::CPose2D> poses;
+  convertScans(scans, options, observations, poses, "writeSimplemap");
+  ::mrpt::maps::CSimpleMap map;
+  for (size_t i = 0; i < scans.size(); ++i) {
+    auto pose = ::mrpt::poses::CPose3DPDFGaussian::Create();
+    pose->mean = ::mrpt::poses::CPose3D(poses[i]);
+    pose->cov.setZero();
+    auto frame = obs::CSensoryFrame::Create();
+    frame->insert(observations[i]);
+    map.insert(pose, frame);
+  }
+  ::mrpt::io::CMemoryStream memory;
+  {
+    auto archive = ::mrpt::serialization::archiveFrom(memory);
+    archive << map;
+  }
+  writeCompressed(memory, path, options.compression, "simplemap");
+}
+
+std::vector<LaserScan> readSimplemapScans(const std::string& path,
+                                          const ScanImportOptions& options) {
+  const std::string name = "simplemap " + path;
+  const std::vector<uint8_t> bytes = decompressFile(path, "simplemap");
+  std::vector<LaserScan> scans;
+  readObjects(bytes, name, [&](const ::mrpt::serialization::CSerializable& object) {
+    const auto* map = dynamic_cast<const ::mrpt::maps::CSimpleMap*>(&object);
+    if (map == nullptr)
+      throw std::runtime_error(std::string("not a simple map (an object of class ") +
+                               object.GetRuntimeClass()->className + ")");
+    for (size_t k = 0; k < map->size(); ++k) {
+      const auto [pose, frame] = map->get(k);
+      if (!pose) throw std::runtime_error("keyframe " + std::to_string(k) + " has no pose");
+      if (!frame) continue;
+      const ::mrpt::poses::CPose3D mean = pose->getMeanVal();
+      for (const auto& o : *frame) {
+        const auto* scan = dynamic_cast<const obs::CObservation2DRangeScan*>(o.get());
+        if (scan == nullptr) continue;
+        LaserScan s;
+        if (fromMrptScan(*scan, mean, s, options)) scans.push_back(std::move(s));
+      }
+    }
+  });
+  return scans;
 }
 
 }  // namespace sfgmp::mrpt

@@ -1,9 +1,11 @@
 #pragma once
 /// \file rawlog.hpp
-/// \brief Laser scans from MRPT rawlog files, and scans written as a rawlog.
+/// \brief Laser scans from MRPT rawlogs and simple maps, and scans written as either.
 
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/mrpt/scan_conversion.hpp"
+
+#include <mrpt/obs/CActionRobotMovement2D.h>
 
 #include <string>
 #include <vector>
@@ -48,20 +50,57 @@ struct RawlogImportOptions {
 std::vector<LaserScan> readRawlogScans(const std::string& path,
                                        const RawlogImportOptions& options = {});
 
-/// \brief Options of writeRawlogScans.
+/// \brief The two layouts of an MRPT rawlog (see MRPT's rawlog format documentation).
+enum class RawlogFormat : int {
+  /// A stream of observations: per scan a CObservationOdometry holding the robot pose, then the
+  /// CObservation2DRangeScan. What most MRPT tools read; rbpf-slam does not.
+  ObservationsOnly = 0,
+  /// CActionCollection / CSensoryFrame pairs: per scan a CActionRobotMovement2D with the
+  /// odometry increment from the previous scan's robot pose (from the origin for the first),
+  /// then a sensory frame holding the scan. What rbpf-slam and pf-localization's particle
+  /// filters consume directly.
+  ActionsSensoryFrames = 1,
+};
+
+/// \brief "observations" or "actions".
+std::string toString(RawlogFormat format);
+/// \brief Parses "observations" or "actions"; throws InvalidArgument naming the value.
+RawlogFormat rawlogFormatFromString(const std::string& name);
+
+/// \brief Options of writeRawlogScans and writeSimplemap.
 struct RawlogWriteOptions {
   std::string sensorLabel = "LASER";  ///< sensorLabel of every CObservation2DRangeScan
   int compression = 1;                ///< gzip level 0 (none) .. 9 (smallest)
   double angleTolerance = 1e-5;       ///< allowed deviation from evenly spaced beams (rad)
+  RawlogFormat format = RawlogFormat::ObservationsOnly;  ///< rawlogs only: the layout
+  /// ActionsSensoryFrames: the odometry uncertainty each CActionRobotMovement2D carries (MRPT's
+  /// motion model, CActionRobotMovement2D::computeFromOdometry); MRPT's defaults.
+  mrpt::obs::CActionRobotMovement2D::TMotionModelOptions motionModel;
 };
 
-/// \brief Writes `scans` as an observations-only rawlog: per scan a CObservationOdometry holding
-/// the sensor pose (x, y, theta), then the CObservation2DRangeScan (see toMrptScan), both with
-/// the scan's timestamp, gzip-compressed. Written atomically (sfgmp::io::AtomicFileWriter:
-/// temporary file in the same folder, fsync, rename).
+/// \brief Writes `scans` as a rawlog in options.format, every entry with the scan's timestamp,
+/// gzip-compressed. The robot pose of a scan is its sensor pose (x, y, theta) and the MRPT scan's
+/// sensorPose a pure yaw (toMrptScan), so readRawlogScans gives the scans back. Written
+/// atomically (sfgmp::io::AtomicFileWriter: temporary file in the same folder, fsync, rename).
 /// Throws InvalidArgument naming the scan for scans MRPT cannot represent (uneven beam spacing,
 /// NaN), std::runtime_error naming the path on I/O failure.
 void writeRawlogScans(const std::vector<LaserScan>& scans, const std::string& path,
                       const RawlogWriteOptions& options = {});
+
+/// \brief Writes `scans` as an mrpt::maps::CSimpleMap (what observations2map, pf-localization and
+/// the map builders read): one keyframe per scan, a CPose3DPDFGaussian at the robot pose (zero
+/// covariance: the poses are the log's corrected ones) and a sensory frame holding the
+/// CObservation2DRangeScan with the log's beam count, aperture, beam order, ranges (no-return
+/// beams flagged invalid) and timestamp. gzip-compressed, written atomically; errors as
+/// writeRawlogScans. (options.format and options.motionModel do not apply.)
+void writeSimplemap(const std::vector<LaserScan>& scans, const std::string& path,
+                    const RawlogWriteOptions& options = {});
+
+/// \brief The 2D laser scans of a CSimpleMap file (gzip-compressed or plain), in keyframe order,
+/// each seen from the world (the keyframe's mean pose composed with the scan's sensorPose).
+/// Scans that are not horizontal (ScanImportOptions) are skipped; keyframes without a pose are
+/// an error. A missing, truncated or corrupt file throws std::runtime_error naming it.
+std::vector<LaserScan> readSimplemapScans(const std::string& path,
+                                          const ScanImportOptions& options = {});
 
 }  // namespace sfgmp::mrpt
