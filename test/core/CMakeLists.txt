@@ -3,3 +3,4 @@ sfgmp_add_gtest(test_core_hilbert_map SOURCES test_hilbert_map.cpp LIBS sfgmp_co
 sfgmp_add_gtest(test_core_dataset SOURCES test_dataset.cpp test_classification_metrics.cpp
   test_memory_budget.cpp
   LIBS sfgmp_core)
+sfgmp_add_gtest(test_core_scan_likelihood SOURCES test_scan_likelihood.cpp LIBS sfgmp_core)

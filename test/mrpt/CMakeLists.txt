@@ -20,3 +20,10 @@ if(TARGET sfgmp_cli)
       ${CMAKE_CURRENT_BINARY_DIR}/observations2map_path)
   set_tests_properties(Observations2MapPath PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# MRPT's particle filter on a CHilbertMap (mrpt-slam, Debian libmrpt-slam-dev).
+find_package(MRPT 2.5 QUIET COMPONENTS slam)
+if(TARGET mrpt::slam)
+  sfgmp_add_gtest(test_mrpt_localization SOURCES test_localization.cpp
+    LIBS sfgmp_mrpt sfgmp_core mrpt::slam)
+endif()

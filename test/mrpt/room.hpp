@@ -60,6 +60,17 @@ struct Room {
   }
 };
 
+/// \brief The 10 m room with a 1 m x 1.6 m box at (0.5 .. 1.5, -0.8 .. 0.8): asymmetric, so a
+/// pose in it is unambiguous.
+inline Room roomWithBox() {
+  Room room;
+  Box<2> b;
+  b.lo = Vec<2>(0.5, -0.8);
+  b.hi = Vec<2>(1.5, 0.8);
+  room.box = b;
+  return room;
+}
+
 /// \brief An exact scan of `room` from sensor pose (x, y, theta): `beams` beams evenly from
 /// `first` to `last` (rad, relative to theta), no-return (maxRange) where the ray would be
 /// longer than maxRange.

@@ -56,7 +56,7 @@ rangeLimit = 30
 
 [MAP_hilbertMap_00_likelihoodOpts]
 decimation = 2
-probabilityFloor = 1e-4
+rangeLimit = 25
 
 [MAP_hilbertMap_00_renderOpts]
 pixelSize = 0.1
@@ -88,14 +88,7 @@ CHilbertMap trainedRoomMap(const sfgmp::test::Room& room, sfgmp::FeatureKind kin
   return map;
 }
 
-sfgmp::test::Room roomWithBox() {
-  sfgmp::test::Room room;
-  sfgmp::Box<2> b;
-  b.lo = sfgmp::Vec<2>(0.5, -0.8);
-  b.hi = sfgmp::Vec<2>(1.5, 0.8);
-  room.box = b;
-  return room;
-}
+using sfgmp::test::roomWithBox;
 
 // `map` written into an MRPT archive in memory.
 std::vector<uint8_t> archiveBytes(const CHilbertMap& map) {
@@ -148,8 +141,8 @@ TEST(CHilbertMap, CreatedFromIniThroughMrptRegistry) {
   EXPECT_EQ(map->insertionOptions.seed, 3u);
   EXPECT_EQ(map->insertionOptions.passes, 2);
   EXPECT_DOUBLE_EQ(map->insertionOptions.rangeLimit, 30);
-  EXPECT_EQ(map->likelihoodOptions.decimation, 2);
-  EXPECT_DOUBLE_EQ(map->likelihoodOptions.probabilityFloor, 1e-4);
+  EXPECT_EQ(map->likelihoodOptions.model.decimation, 2);
+  EXPECT_DOUBLE_EQ(map->likelihoodOptions.model.rangeLimit, 25);
   EXPECT_DOUBLE_EQ(map->renderOptions.pixelSize, 0.1);
   EXPECT_TRUE(map->isEmpty());
 
@@ -280,21 +273,50 @@ TEST(CHilbertMap, InsertionIsDeterministic) {
   EXPECT_EQ((a.hilbertMap().weights() - b.hilbertMap().weights()).cwiseAbs().maxCoeff(), 0.0);
 }
 
-TEST(CHilbertMap, LikelihoodPeaksAtTheTruePose) {
+TEST(CHilbertMap, LikelihoodPrefersTheTruePoseInTheFixtureRoom) {
   const sfgmp::test::Room room = roomWithBox();
-  const CHilbertMap map = trainedRoomMap(room, sfgmp::FeatureKind::Sparse);
-  const auto s = sfgmp::test::scanRoom(room, -1.5, 1.0, 0.4, 180, -1.5, 1.5);
+  CHilbertMap map = trainedRoomMap(room, sfgmp::FeatureKind::Sparse);
+  const auto offsets = {mrpt::poses::CPose2D(0.25, 0, 0), mrpt::poses::CPose2D(-0.25, 0, 0),
+                        mrpt::poses::CPose2D(0, 0.25, 0), mrpt::poses::CPose2D(0, -0.25, 0),
+                        mrpt::poses::CPose2D(0, 0, 5 * sfgmp::test::kPi / 180),
+                        mrpt::poses::CPose2D(0, 0, -5 * sfgmp::test::kPi / 180)};
+  // Fresh scans (not those the map was trained on), 180 beams over 180 degrees.
+  for (const auto& at : {sfgmp::Vec<3>(-1.5, 1.0, 0.4), sfgmp::Vec<3>(2.5, 2.0, -2.0),
+                         sfgmp::Vec<3>(-2.0, -2.5, 1.2), sfgmp::Vec<3>(3.0, -1.0, 3.0)}) {
+    const auto s = sfgmp::test::scanRoom(room, at.x(), at.y(), at.z(), 180, -1.5, 1.5);
+    mrpt::obs::CObservation2DRangeScan obs;
+    mrpt::poses::CPose2D pose;
+    sfgmp::mrpt::toMrptScan(s, obs, pose);
+    ASSERT_TRUE(map.canComputeObservationLikelihood(obs));
+    const double atTruth = map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
+    for (const auto& offset : offsets) {
+      const mrpt::poses::CPose2D off(pose.x() + offset.x(), pose.y() + offset.y(),
+                                     pose.phi() + offset.phi());
+      EXPECT_GT(atTruth, map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(off)))
+          << at.transpose() << " against " << offset.asString();
+    }
+    // The same value as the core sensor model gives for the scan seen from the world (up to
+    // the float ranges of an MRPT scan).
+    const sfgmp::ScanLikelihoodModel model(map.occupancyField(), map.likelihoodOptions.model);
+    EXPECT_NEAR(atTruth, model.logLikelihood(s), 1e-4 * std::abs(atTruth));
+  }
+  // Changing the options (they are public) takes effect at once; so does training.
   mrpt::obs::CObservation2DRangeScan obs;
   mrpt::poses::CPose2D pose;
-  sfgmp::mrpt::toMrptScan(s, obs, pose);
-  ASSERT_TRUE(map.canComputeObservationLikelihood(obs));
-  const double atTruth = map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
-  for (const auto& offset : {mrpt::poses::CPose2D(0.3, 0, 0), mrpt::poses::CPose2D(0, -0.3, 0),
-                             mrpt::poses::CPose2D(0, 0, 0.1)}) {
-    const double off = map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose + offset));
-    EXPECT_GT(atTruth, off + 1.0) << offset.asString();
-  }
-  EXPECT_LE(atTruth, 0.0);
+  sfgmp::mrpt::toMrptScan(sfgmp::test::scanRoom(room, 0.5, 2.0, 0.0, 90, -1.5, 1.5), obs, pose);
+  const double before = map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
+  map.likelihoodOptions.model.decimation = 1;
+  const double all = map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
+  EXPECT_NE(all, before);
+  EXPECT_THROW(
+      {
+        map.likelihoodOptions.model.sigmaHit = -1;
+        map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
+      },
+      sfgmp::InvalidArgument);
+  map.likelihoodOptions.model.sigmaHit = 0.15;
+  map.clear();
+  EXPECT_NE(map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose)), all);
   mrpt::obs::CObservationOdometry odometry;
   EXPECT_FALSE(map.canComputeObservationLikelihood(odometry));
 }

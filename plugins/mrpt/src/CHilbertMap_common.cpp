@@ -63,6 +63,7 @@ CHilbertMap::CHilbertMap(HilbertMap<2> map) : map_(std::move(map)) {}
 void CHilbertMap::setHilbertMap(HilbertMap<2> map) {
   map_ = std::move(map);
   insertedScans_ = 0;
+  mapChanged();
 }
 
 double CHilbertMap::occupancy(double x, double y) const { return map_.occupancy(Vec<2>(x, y)); }
@@ -72,6 +73,7 @@ bool CHilbertMap::isEmpty() const { return map_.weights().isZero(0.0); }
 void CHilbertMap::internal_clear() {
   map_ = HilbertMap<2>(map_.features().clone(), map_.options(), map_.bounds());
   insertedScans_ = 0;
+  mapChanged();
 }
 
 std::string CHilbertMap::asString() const {

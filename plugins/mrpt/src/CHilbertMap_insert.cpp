@@ -30,6 +30,7 @@ bool CHilbertMap::internal_insertObservation(
   else
     map_.train(points, insertionOptions.passes);
   ++insertedScans_;
+  mapChanged();
   return true;
 }
 

@@ -99,6 +99,7 @@ void CHilbertMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t versi
   in >> generic;
   // Commit only once everything has been read and checked.
   map_ = std::move(map);
+  mapChanged();
   insertedScans_ = inserted;
   insertionOptions = io;
   likelihoodOptions = lo;

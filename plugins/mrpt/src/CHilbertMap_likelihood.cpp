@@ -1,16 +1,79 @@
 /// \file CHilbertMap_likelihood.cpp
-/// \brief sfgmp::mrpt::CHilbertMap::computeObservationLikelihood.
+/// \brief sfgmp::mrpt::CHilbertMap::computeObservationLikelihood: sfgmp::ScanLikelihoodModel on
+/// the map, the model kept while the map and its options stay the same, and the last
+/// observation's beams kept while it is evaluated at many poses (a particle filter's update).
 
 #include "sfgmp/mrpt/CHilbertMap.h"
 #include "sfgmp/mrpt/scan_conversion.hpp"
 
+#include <mrpt/core/Clock.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
 
-#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace sfgmp::mrpt {
+namespace {
+
+// A hash (FNV-1a over 64-bit words) of what defines the beams of `scan` in the robot's frame,
+// and of the object's address: a particle filter's many calls with one observation prepare its
+// beams once, and a changed range (even in the same object) is a new observation.
+std::uint64_t scanKey(const ::mrpt::obs::CObservation2DRangeScan& scan, double tolerance) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  const auto mix = [&h](std::uint64_t w) { h = (h ^ w) * 0x100000001b3ULL; };
+  const auto mixDouble = [&mix](double v) {
+    std::uint64_t w;
+    std::memcpy(&w, &v, sizeof w);
+    mix(w);
+  };
+  mix(reinterpret_cast<std::uintptr_t>(&scan));
+  const std::size_t n = scan.getScanSize();
+  mix(n);
+  if (n > 0) {  // the ranges are contiguous floats
+    const float* r = &scan.getScanRange(0);
+    std::size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+      std::uint64_t w;
+      std::memcpy(&w, r + i, sizeof w);
+      mix(w);
+    }
+    if (i < n) mixDouble(r[i]);
+  }
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    bits = (bits << 1) | (scan.getScanRangeValidity(i) ? 1u : 0u);
+    if (i % 64 == 63) mix(bits), bits = 0;
+  }
+  mix(bits);
+  mixDouble(scan.aperture);
+  mix(scan.rightToLeft ? 1u : 0u);
+  mixDouble(scan.maxRange);
+  for (int k = 0; k < 6; ++k) mixDouble(scan.sensorPose[k]);
+  mixDouble(::mrpt::Clock::toDouble(scan.timestamp));
+  mixDouble(tolerance);
+  return h;
+}
+
+}  // namespace
+
+
+std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::likelihoodModel() const {
+  std::lock_guard<std::mutex> lock(likelihood_.mutex);
+  return modelLocked();
+}
+
+std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::modelLocked() const {
+  // Built for the current map and options; options changed since (they are public) rebuild it,
+  // and the prepared beams (which depend on decimation and rangeLimit) with it.
+  if (!likelihood_.model || !(likelihood_.model->options() == likelihoodOptions.model)) {
+    likelihoodOptions.validate();
+    likelihood_.model = std::make_shared<const ScanLikelihoodModel>(map_, likelihoodOptions.model);
+    likelihood_.scan.reset();
+  }
+  return likelihood_.model;
+}
 
 bool CHilbertMap::internal_canComputeObservationLikelihood(
     const mrpt::obs::CObservation& obs) const {
@@ -21,22 +84,37 @@ double CHilbertMap::internal_computeObservationLikelihood(
     const mrpt::obs::CObservation& obs, const mrpt::poses::CPose3D& takenFrom) const {
   const auto* scan = dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(&obs);
   if (scan == nullptr) return 0.0;
-  likelihoodOptions.validate();
   ScanImportOptions importOptions;
   importOptions.horizontalTolerance = insertionOptions.horizontalTolerance;
-  LaserScan laser;
-  if (!fromMrptScan(*scan, takenFrom, laser, importOptions)) return 0.0;
-  double logLikelihood = 0;
-  const size_t step = static_cast<size_t>(likelihoodOptions.decimation);
-  for (size_t i = 0; i < laser.ranges.size(); i += step) {
-    const double r = laser.ranges[i];
-    if (!(r < laser.maxRange) || r > likelihoodOptions.rangeLimit) continue;
-    const double a = laser.theta + laser.angles[i];
-    const Vec<2> hit(laser.x + r * std::cos(a), laser.y + r * std::sin(a));
-    logLikelihood +=
-        std::log(std::max(map_.occupancy(hit), likelihoodOptions.probabilityFloor));
+  const bool planar = std::abs(takenFrom.pitch()) < 1e-12 && std::abs(takenFrom.roll()) < 1e-12;
+  if (!planar) {  // rare: the beams depend on the full 3D pose; nothing to reuse
+    LaserScan laser;
+    if (!fromMrptScan(*scan, takenFrom, laser, importOptions)) return 0.0;
+    return likelihoodModel()->logLikelihood(laser);
   }
-  return logLikelihood;
+  // The beams in the robot's frame, once per observation.
+  const std::uint64_t key = scanKey(*scan, importOptions.horizontalTolerance);
+  std::shared_ptr<const ScanLikelihoodModel> model;
+  std::shared_ptr<const PreparedScan> beams;
+  {
+    std::lock_guard<std::mutex> lock(likelihood_.mutex);
+    model = modelLocked();
+    if (likelihood_.scan && likelihood_.scanKey == key) beams = likelihood_.scan;
+  }
+  if (!beams) {
+    LaserScan laser;
+    if (!fromMrptScan(*scan, mrpt::poses::CPose3D(), laser, importOptions)) return 0.0;
+    beams = std::make_shared<const PreparedScan>(model->prepare(laser));
+    std::lock_guard<std::mutex> lock(likelihood_.mutex);
+    likelihood_.scan = beams;
+    likelihood_.scanKey = key;
+  }
+  return model->logLikelihood(*beams, Vec<3>(takenFrom.x(), takenFrom.y(), takenFrom.yaw()));
+}
+
+void CHilbertMap::mapChanged() {
+  std::lock_guard<std::mutex> lock(likelihood_.mutex);
+  likelihood_.model.reset();
 }
 
 }  // namespace sfgmp::mrpt

@@ -142,9 +142,8 @@ ScanSamplingOptions CHilbertMap::TInsertionOptions::sampling(std::int64_t k) con
 
 void CHilbertMap::TLikelihoodOptions::loadFromConfigFile(const CConfigFileBase& s,
                                                          const std::string& sec) {
-  decimation = readInt(s, sec, "decimation", decimation);
-  rangeLimit = readDouble(s, sec, "rangeLimit", rangeLimit);
-  probabilityFloor = readDouble(s, sec, "probabilityFloor", probabilityFloor);
+  model.decimation = readInt(s, sec, "decimation", model.decimation);
+  model.rangeLimit = readDouble(s, sec, "rangeLimit", model.rangeLimit);
   occupiedThreshold = readDouble(s, sec, "occupiedThreshold", occupiedThreshold);
   searchStep = readDouble(s, sec, "searchStep", searchStep);
   searchRadius = readDouble(s, sec, "searchRadius", searchRadius);
@@ -153,9 +152,8 @@ void CHilbertMap::TLikelihoodOptions::loadFromConfigFile(const CConfigFileBase& 
 
 void CHilbertMap::TLikelihoodOptions::saveToConfigFile(CConfigFileBase& t,
                                                        const std::string& sec) const {
-  t.write(sec, "decimation", decimation, -1, -1, "use every decimation-th beam");
-  writeDouble(t, sec, "rangeLimit", rangeLimit, "hits farther than this are ignored (m)");
-  writeDouble(t, sec, "probabilityFloor", probabilityFloor, "p clipped below this before log");
+  t.write(sec, "decimation", model.decimation, -1, -1, "use every decimation-th beam");
+  writeDouble(t, sec, "rangeLimit", model.rangeLimit, "returns farther than this are ignored (m)");
   writeDouble(t, sec, "occupiedThreshold", occupiedThreshold,
           "matching: obstacle where p exceeds this");
   writeDouble(t, sec, "searchStep", searchStep, "matching: search grid step (m), 0 = auto");
@@ -165,22 +163,15 @@ void CHilbertMap::TLikelihoodOptions::saveToConfigFile(CConfigFileBase& t,
 
 void CHilbertMap::TLikelihoodOptions::dumpToTextStream(std::ostream& out) const {
   out << "\n----------- [CHilbertMap::TLikelihoodOptions] ------------\n\n"
-      << "decimation                              = " << decimation << "\n"
-      << "rangeLimit                              = " << rangeLimit << "\n"
-      << "probabilityFloor                        = " << probabilityFloor << "\n"
+      << "decimation                              = " << model.decimation << "\n"
+      << "rangeLimit                              = " << model.rangeLimit << "\n"
       << "occupiedThreshold                       = " << occupiedThreshold << "\n"
       << "searchStep                              = " << searchStep << "\n"
       << "searchRadius                            = " << searchRadius << "\n";
 }
 
 void CHilbertMap::TLikelihoodOptions::validate() const {
-  if (decimation < 1)
-    throw InvalidArgument("decimation must be >= 1, got " + std::to_string(decimation));
-  if (!(rangeLimit > 0))
-    throw InvalidArgument("rangeLimit must be > 0, got " + std::to_string(rangeLimit));
-  if (!(probabilityFloor > 0 && probabilityFloor < 1))
-    throw InvalidArgument("probabilityFloor must lie in (0, 1), got " +
-                          std::to_string(probabilityFloor));
+  model.validate();
   if (!(occupiedThreshold > 0 && occupiedThreshold < 1))
     throw InvalidArgument("occupiedThreshold must lie in (0, 1), got " +
                           std::to_string(occupiedThreshold));

@@ -5,6 +5,7 @@
 
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/mrpt/mrpt_namespace.hpp"
+#include "sfgmp/scan_likelihood.hpp"
 
 #include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/maps/CMetricMap.h>
@@ -12,6 +13,8 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <memory>
+#include <mutex>
 #include <string>
 
 namespace sfgmp::mrpt {
@@ -23,8 +26,11 @@ namespace sfgmp::mrpt {
 ///   an occupied point per return, free points sampled along each beam) and runs SGD on them
 ///   (HilbertMap::train, one pass by default, i.e. HilbertMap::partialFit). Other observation
 ///   types are not inserted (insertObservation returns false).
-/// - The likelihood of a 2D scan is the sum of log p over its hit points (the simplest model of
-///   COccupancyGridMap2D); other observations have none.
+/// - The likelihood of a 2D scan is sfgmp::ScanLikelihoodModel's (a likelihood field from the
+///   occupancy and its gradient at the returns, free-space evidence along the beams, MRPT's
+///   robust mixture against outliers; likelihoodOptions.model), its terms cached over the map as
+///   COccupancyGridMap2D caches its likelihood field, the cache dropped whenever the map
+///   changes; other observations have none.
 /// - determineMatching2D pairs each point of a points map with the nearest location where the
 ///   map is occupied (searched on a grid around the point); compute3DMatchingRatio returns 0 as
 ///   MRPT's grid maps do; determineMatching3D is not supported (MRPT's base class throws).
@@ -82,9 +88,8 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
     /// \brief Throws InvalidArgument naming the first field out of range.
     void validate() const;
 
-    int decimation = 1;              ///< use every decimation-th beam
-    double rangeLimit = 40.0;        ///< hits farther than this are ignored (m)
-    double probabilityFloor = 1e-6;  ///< p is clipped below this before the log
+    /// The sensor model of computeObservationLikelihood (sfgmp::ScanLikelihoodOptions).
+    ScanLikelihoodOptions model;
     double occupiedThreshold = 0.5;  ///< matching: a location is an obstacle when p exceeds this
     double searchStep = 0.0;         ///< matching: search grid step (m); 0: resolution / 2
     double searchRadius = 0.5;       ///< squareDistanceToClosestCorrespondence radius (m)
@@ -190,8 +195,26 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
   bool nearestOccupied(double x, double y, double radius, double& ox, double& oy,
                        std::uint32_t& cell) const;
 
+  // Called whenever map_ changes: drops what was computed from it.
+  void mapChanged();
+
+  // What the likelihood computes once per map and once per observation; a copy of the map
+  // starts with none of it.
+  struct LikelihoodState {
+    LikelihoodState() = default;
+    LikelihoodState(const LikelihoodState&) {}
+    LikelihoodState& operator=(const LikelihoodState&) { return *this; }
+    std::mutex mutex;
+    std::shared_ptr<const ScanLikelihoodModel> model;  // for the current map and options
+    std::uint64_t scanKey = 0;                         // the last observation prepared ...
+    std::shared_ptr<const PreparedScan> scan;          // ... in the robot's frame
+  };
+  std::shared_ptr<const ScanLikelihoodModel> likelihoodModel() const;
+  std::shared_ptr<const ScanLikelihoodModel> modelLocked() const;  // likelihood_.mutex held
+
   HilbertMap<2> map_;
   std::int64_t insertedScans_ = 0;
+  mutable LikelihoodState likelihood_;
 };
 
 }  // namespace sfgmp::mrpt
