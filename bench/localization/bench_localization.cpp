@@ -7,13 +7,15 @@
 ///  1. likelihood: on 20 training scans, is the likelihood at the log's pose higher than at the
 ///     pose shifted by 0.25 m (+-x, +-y) or turned by 5 degrees (+-)? 120 cases per map, and the
 ///     time per scan likelihood (the median over repeated passes);
-///  2. mcl: MRPT's particle filter (CMonteCarloLocalization2D, standard proposal) over the whole
+///  2. scene: the time to draw each map into a 3D scene (getVisualizationInto), the Hilbert map's
+///     first call and its later ones (its texture kept) beside the grid's;
+///  3. mcl: MRPT's particle filter (CMonteCarloLocalization2D, standard proposal) over the whole
 ///     log, the same initial particles (drawn around a start perturbed by 0.5 m and 10 degrees),
 ///     the same odometry (consecutive log poses with seeded noise) and scans for both maps:
 ///     position and heading error of the filter's mean over the run, and the time per update.
 ///
 /// Every figure is printed beside the grid's from the same run (table + JSON).
-/// usage: bench_localization [--data-dir DIR] [--part likelihood|mcl|all] [--particles N]
+/// usage: bench_localization [--data-dir DIR] [--part likelihood|scene|mcl|all] [--particles N]
 ///                           [--runs R] [--json FILE]
 
 #include "sfgmp/dataset.hpp"
@@ -30,6 +32,7 @@
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/opengl/CSetOfObjects.h>
 #include <mrpt/random/RandomGenerators.h>
 #include <mrpt/slam/CMonteCarloLocalization2D.h>
 #include <nlohmann/json.hpp>
@@ -160,6 +163,36 @@ nlohmann::json likelihoodPart(const Maps& maps, const std::vector<LaserScan>& al
   return {{"hilbert", {{"wins", h.wins}, {"cases", h.cases}, {"us_per_scan", 1e6 * h.secondsPerScan}}},
           {"grid", {{"wins", g.wins}, {"cases", g.cases}, {"us_per_scan", 1e6 * g.secondsPerScan}}},
           {"time_ratio", h.secondsPerScan / g.secondsPerScan}};
+}
+
+// ---------------------------------------------------------------- 3D scene
+
+// Time per getVisualizationInto (what a 3D view does every step): the Hilbert map's first call
+// (its texture computed), then cached calls, beside the grid's.
+nlohmann::json scenePart(const Maps& maps, int repeats) {
+  const auto draw = [](const mrpt::maps::CMetricMap& m) {
+    mrpt::opengl::CSetOfObjects scene;
+    const auto t0 = Clock::now();
+    m.getVisualizationInto(scene);
+    return seconds(t0, Clock::now());
+  };
+  // A copy starts without a texture.
+  const sfgmp::mrpt::CHilbertMap fresh(*maps.hilbert);
+  const double first = draw(fresh);
+  std::vector<double> h, g;
+  for (int r = 0; r < repeats; ++r) {  // interleaved, so the machine's load hits both alike
+    h.push_back(draw(fresh));
+    g.push_back(draw(*maps.grid));
+  }
+  std::printf("\n## 3D scene (getVisualizationInto), median of %d calls\n\n"
+              "| map | ms per call |\n|---|---|\n"
+              "| CHilbertMap, first call (texture computed) | %.1f |\n"
+              "| CHilbertMap, later calls (texture cached) | %.2f |\n"
+              "| COccupancyGridMap2D 5 cm | %.2f |\n",
+              repeats, 1e3 * first, 1e3 * median(h), 1e3 * median(g));
+  return {{"hilbert_first_ms", 1e3 * first},
+          {"hilbert_cached_ms", 1e3 * median(h)},
+          {"grid_ms", 1e3 * median(g)}};
 }
 
 // ---------------------------------------------------------------- 2. MCL
@@ -334,8 +367,8 @@ int main(int argc, char** argv) try {
   std::string dataDir, part = "all", jsonPath;
   int particles = 500, runs = 3;
   app.add_option("--data-dir", dataDir, "Dataset directory (else $SFGMP_DATA, else ../shared/datasets)");
-  app.add_option("--part", part, "likelihood, mcl or all")
-      ->check(CLI::IsMember({"likelihood", "mcl", "all"}));
+  app.add_option("--part", part, "likelihood, mcl, scene or all")
+      ->check(CLI::IsMember({"likelihood", "mcl", "scene", "all"}));
   app.add_option("--particles", particles, "Particles of the filter")->check(CLI::PositiveNumber);
   app.add_option("--runs", runs, "MCL runs (seeds 1000, 1001, ...)")->check(CLI::PositiveNumber);
   app.add_option("--json", jsonPath, "Also write the JSON here");
@@ -356,6 +389,7 @@ int main(int argc, char** argv) try {
               log.scans.size() - log.scans.size() / 10, log.scans.size(), maps.hilbertFitSeconds,
               maps.gridSeconds);
   if (part == "likelihood" || part == "all") j["likelihood"] = likelihoodPart(maps, log.scans);
+  if (part == "scene" || part == "all") j["scene"] = scenePart(maps, 20);
   if (part == "mcl" || part == "all") j["mcl"] = mclPart(maps, log.scans, particles, runs);
   if (!jsonPath.empty()) {
     sfgmp::io::AtomicFileWriter f(jsonPath);

@@ -3,4 +3,5 @@ sfgmp_add_gtest(test_core_hilbert_map SOURCES test_hilbert_map.cpp LIBS sfgmp_co
 sfgmp_add_gtest(test_core_dataset SOURCES test_dataset.cpp test_classification_metrics.cpp
   test_memory_budget.cpp
   LIBS sfgmp_core)
-sfgmp_add_gtest(test_core_scan_likelihood SOURCES test_scan_likelihood.cpp LIBS sfgmp_core)
+sfgmp_add_gtest(test_core_scan_likelihood SOURCES test_scan_likelihood.cpp test_occupied_boundary.cpp
+  LIBS sfgmp_core)

@@ -11,6 +11,7 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/CMultiMetricMap.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/maps/TMetricMapInitializer.h>
 #include <mrpt/obs/CObservationOdometry.h>
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -321,33 +323,101 @@ TEST(CHilbertMap, LikelihoodPrefersTheTruePoseInTheFixtureRoom) {
   EXPECT_FALSE(map.canComputeObservationLikelihood(odometry));
 }
 
-TEST(CHilbertMap, MatchingFindsTheWallsOfAPointsMap) {
+TEST(CHilbertMap, ItsPointsAreTheOccupiedBoundaryFacingFreeSpace) {
+  const sfgmp::test::Room room = roomWithBox();
+  CHilbertMap map = trainedRoomMap(room, sfgmp::FeatureKind::Sparse);
+  const mrpt::maps::CSimplePointsMap* points = map.getAsSimplePointsMap();
+  ASSERT_NE(points, nullptr);
+  ASSERT_GT(points->size(), 200u);
+  // Every point is on the contour p = occupiedThreshold, on a wall or the box (the map's
+  // boundary sits within a feature spacing of the true surface), and every wall and the box has
+  // points.
+  const double threshold = map.likelihoodOptions.boundary.occupiedThreshold;
+  int east = 0, west = 0, north = 0, south = 0, box = 0;
+  for (size_t i = 0; i < points->size(); ++i) {
+    float x = 0, y = 0, z = 0;
+    points->getPoint(i, x, y, z);
+    EXPECT_NEAR(map.occupancy(x, y), threshold, 0.02) << x << ", " << y;
+    EXPECT_TRUE(room.onSurface(sfgmp::Vec<2>(x, y), 0.2)) << x << ", " << y;
+    east += x > 4.5;
+    west += x < -4.5;
+    north += y > 4.5;
+    south += y < -4.5;
+    box += std::abs(x - 1.0) < 0.7 && std::abs(y) < 1.0;
+  }
+  for (const int n : {east, west, north, south, box}) EXPECT_GT(n, 10);
+  // Kept while the map is the same; rebuilt when it changes.
+  EXPECT_EQ(map.getAsSimplePointsMap(), points);
+  map.clear();
+  EXPECT_TRUE(map.getAsSimplePointsMap()->empty());
+}
+
+TEST(CHilbertMap, MatchingIsThatOfItsBoundaryPoints) {
   const sfgmp::test::Room room = roomWithBox();
   const CHilbertMap map = trainedRoomMap(room, sfgmp::FeatureKind::Sparse);
-  // A points map of the east wall, seen from a frame displaced by 0.1 m along x.
+  const mrpt::maps::CSimplePointsMap& boundary = *map.getAsSimplePointsMap();
+  // A points map of the east wall and of the box's west face, seen from a frame displaced by
+  // 0.1 m along x.
   mrpt::maps::CSimplePointsMap points;
   for (double y = -3; y <= 3; y += 0.25) points.insertPoint(5.0 - 0.1, y, 0);
+  for (double y = -0.6; y <= 0.6; y += 0.2) points.insertPoint(0.5 - 0.1, y, 0);
   mrpt::tfest::TMatchingPairList pairs;
   mrpt::maps::TMatchingParams params;
   params.maxDistForCorrespondence = 0.5;
   mrpt::maps::TMatchingExtraResults extra;
-  map.determineMatching2D(&points, mrpt::poses::CPose2D(0, 0, 0), pairs, params, extra);
+  const mrpt::poses::CPose2D pose(0.1, 0, 0);
+  map.determineMatching2D(&points, pose, pairs, params, extra);
   ASSERT_GE(pairs.size(), 0.9 * points.size());
   EXPECT_GE(extra.correspondencesRatio, 0.9f);
+  double sum = 0;
   for (const auto& p : pairs) {
-    // Pairs lie on the occupied side of the map's boundary near the true wall.
-    EXPECT_GT(map.occupancy(p.global.x, p.global.y), 0.5);
-    EXPECT_NEAR(p.global.x, 5.0, 0.35);
-    EXPECT_NEAR(p.global.y, p.local.y, 0.35);
+    // globalIdx is the index of the paired point in getAsSimplePointsMap() ...
+    ASSERT_LT(p.globalIdx, boundary.size());
+    float bx = 0, by = 0, bz = 0;
+    boundary.getPoint(p.globalIdx, bx, by, bz);
+    EXPECT_EQ(bx, p.global.x);
+    EXPECT_EQ(by, p.global.y);
+    // ... and it is the nearest boundary point to the transformed local point (brute force).
+    double gx = 0, gy = 0;
+    pose.composePoint(p.local.x, p.local.y, gx, gy);
+    double best = 1e300;
+    for (size_t i = 0; i < boundary.size(); ++i) {
+      float x = 0, y = 0, z = 0;
+      boundary.getPoint(i, x, y, z);
+      best = std::min(best, (x - gx) * (x - gx) + (y - gy) * (y - gy));
+    }
+    const double d2 = (bx - gx) * (bx - gx) + (by - gy) * (by - gy);
+    EXPECT_NEAR(d2, best, 1e-4);
+    EXPECT_NEAR(p.errorSquareAfterTransformation, d2, 1e-4);
+    sum += d2;
   }
-  // A point 1 m inside the free room is ~1 m from the nearest occupied location, beyond the
-  // default search radius of 0.5 m; one on the wall is at ~0.
+  // MRPT's statistic: the mean of the squared distances.
+  EXPECT_NEAR(extra.sumSqrDist, sum / pairs.size(), 1e-4);
+  // Several local points near one boundary point: onlyUniqueRobust keeps one pair per index.
+  // (MRPT skips the search when the other map's bounding box lies outside this one's: the points
+  // stay inside the room.)
+  mrpt::maps::CSimplePointsMap dense;
+  for (double y = -1; y <= 1; y += 0.01) dense.insertPoint(4.7, y, 0);
+  params.onlyUniqueRobust = false;
+  map.determineMatching2D(&dense, mrpt::poses::CPose2D(), pairs, params, extra);
+  std::set<uint32_t> indices;
+  for (const auto& p : pairs) indices.insert(p.globalIdx);
+  ASSERT_LT(indices.size(), pairs.size());
+  params.onlyUniqueRobust = true;
+  map.determineMatching2D(&dense, mrpt::poses::CPose2D(), pairs, params, extra);
+  std::set<uint32_t> unique;
+  for (const auto& p : pairs) EXPECT_TRUE(unique.insert(p.globalIdx).second) << p.globalIdx;
+  // Squared distance to the nearest boundary point, capped at searchRadius^2.
   EXPECT_FLOAT_EQ(map.squareDistanceToClosestCorrespondence(-2.0f, 0.0f), 0.25f);
-  EXPECT_LT(map.squareDistanceToClosestCorrespondence(5.0f, 1.0f), 0.2f * 0.2f);
-  // Not a points map: no correspondences (no exception).
+  EXPECT_LT(map.squareDistanceToClosestCorrespondence(4.9f, 1.0f), 0.15f * 0.15f);
+  // Another Hilbert map is matched through its points; a map with none gives no pairs.
   map.determineMatching2D(&map, mrpt::poses::CPose2D(), pairs, params, extra);
+  EXPECT_EQ(pairs.size(), boundary.size());
+  mrpt::maps::COccupancyGridMap2D grid;
+  map.determineMatching2D(&grid, mrpt::poses::CPose2D(), pairs, params, extra);
   EXPECT_TRUE(pairs.empty());
-  EXPECT_EQ(map.compute3DMatchingRatio(&points, mrpt::poses::CPose3D(), {}), 0.0f);
+  EXPECT_GT(map.compute3DMatchingRatio(&points, mrpt::poses::CPose3D(0.1, 0, 0, 0, 0, 0), {}),
+            0.5f);
 }
 
 TEST(CHilbertMap, SerialisationRoundTripIsExactForEveryFeatureKind) {
@@ -477,6 +547,39 @@ TEST(CHilbertMap, DrawsATexturedPlaneAndWritesAPngAndTheMap) {
   auto plane = scene.getByClass<mrpt::opengl::CTexturedPlane>();
   ASSERT_TRUE(plane);
   EXPECT_TRUE(plane->textureImageHasBeenAssigned());
+  // The texture: grey levels 1 - p of the texel centres (row r at y = min_y + (r + 1/2) h).
+  const mrpt::img::CImage& texture = plane->getTextureImage();
+  const auto b = map.hilbertMap().bounds();
+  ASSERT_EQ(texture.getWidth(), static_cast<size_t>(std::ceil((b.hi.x() - b.lo.x()) / 0.1)));
+  for (const auto& [c, r] : {std::pair<int, int>{10, 20}, {60, 50}, {100, 3}}) {
+    const double p = map.occupancy(b.lo.x() + (c + 0.5) * 0.1, b.lo.y() + (r + 0.5) * 0.1);
+    EXPECT_NEAR(*texture.ptr<uint8_t>(c, r), 255.0 * (1 - p), 0.51) << c << ", " << r;
+  }
+  // Drawn again, the same pixels (computed once); after the map changes, new ones.
+  const auto pixels = [](const mrpt::opengl::CSetOfObjects& s) {
+    const auto& img = s.getByClass<mrpt::opengl::CTexturedPlane>()->getTextureImage();
+    std::vector<uint8_t> v;
+    for (unsigned r = 0; r < img.getHeight(); ++r)
+      for (unsigned c = 0; c < img.getWidth(); ++c) v.push_back(*img.ptr<uint8_t>(c, r));
+    return v;
+  };
+  mrpt::opengl::CSetOfObjects again;
+  map.getVisualizationInto(again);
+  EXPECT_EQ(pixels(again), pixels(scene));
+  mrpt::obs::CObservation2DRangeScan obs;
+  mrpt::poses::CPose2D pose;
+  sfgmp::mrpt::toMrptScan(sfgmp::test::scanRoom(roomWithBox(), -3, 3, 0.2, 180, -1.5, 1.5), obs,
+                          pose);
+  ASSERT_TRUE(map.insertObservation(obs, mrpt::poses::CPose3D(pose)));
+  mrpt::opengl::CSetOfObjects trained;
+  map.getVisualizationInto(trained);
+  EXPECT_NE(pixels(trained), pixels(scene));
+  map.renderOptions.pixelSize = 0.2;
+  mrpt::opengl::CSetOfObjects coarse;
+  map.getVisualizationInto(coarse);
+  EXPECT_EQ(coarse.getByClass<mrpt::opengl::CTexturedPlane>()->getTextureImage().getWidth(),
+            static_cast<size_t>(std::ceil((b.hi.x() - b.lo.x()) / 0.2)));
+  map.renderOptions.pixelSize = 0.1;
   map.genericMapParams.enableSaveAs3DObject = false;
   mrpt::opengl::CSetOfObjects none;
   map.getVisualizationInto(none);

@@ -1,7 +1,8 @@
 /// \file test_localization.cpp
-/// \brief MRPT's particle filter (CMonteCarloLocalization2D, mrpt-slam) localises on a
-/// CHilbertMap: in the fixture room, from a start off by 0.5 m and 10 degrees, with noisy
-/// odometry, the filter's mean converges to the true trajectory.
+/// \brief MRPT's localisation on a CHilbertMap (mrpt-slam): the particle filter
+/// (CMonteCarloLocalization2D) converges in the fixture room from a start off by 0.5 m and 10
+/// degrees with noisy odometry; ICP (Levenberg-Marquardt and classic) aligns a scan with the
+/// map's boundary points (getAsSimplePointsMap).
 
 #include "room.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
@@ -12,7 +13,9 @@
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/random/RandomGenerators.h>
+#include <mrpt/slam/CICP.h>
 #include <mrpt/slam/CMonteCarloLocalization2D.h>
 
 #include <cmath>
@@ -116,4 +119,41 @@ TEST(MonteCarloLocalization, ConvergesOnAHilbertMapOfTheFixtureRoom) {
   }
   EXPECT_LT(worst, 0.1);
   EXPECT_LT(worstHeading, 3 * kPi / 180);
+}
+
+TEST(IcpOnAHilbertMap, LevenbergMarquardtAlignsAScanWithItsBoundaryPoints) {
+  const sfgmp::test::Room room = roomWithBox();
+  const sfgmp::HilbertMapOptions o;  // the defaults: 0.1 m spacing, gamma 60
+  sfgmp::Box<2> extent;
+  extent.lo = sfgmp::Vec<2>(-6, -6);
+  extent.hi = sfgmp::Vec<2>(6, 6);
+  sfgmp::mrpt::CHilbertMap map(o, extent);
+  map.insertionOptions.freePerMetre = 2;
+  map.insertionOptions.passes = 3;
+  for (const auto& s :
+       sfgmp::test::roomScans(room, {{0, 0}, {2.5, 2.5}, {-2.5, 2.5}, {-2.5, -2.5}, {2.5, -2.5}})) {
+    mrpt::obs::CObservation2DRangeScan obs;
+    mrpt::poses::CPose2D pose;
+    sfgmp::mrpt::toMrptScan(s, obs, pose);
+    ASSERT_TRUE(map.insertObservation(obs, mrpt::poses::CPose3D(pose)));
+  }
+  // A new scan, as points in the robot's frame.
+  const mrpt::poses::CPose2D truth(-1.2, 1.6, 0.7);
+  const sfgmp::LaserScan scan = scanAt(room, truth);
+  mrpt::maps::CSimplePointsMap local;
+  for (size_t i = 0; i < scan.ranges.size(); ++i)
+    local.insertPoint(static_cast<float>(scan.ranges[i] * std::cos(scan.angles[i])),
+                      static_cast<float>(scan.ranges[i] * std::sin(scan.angles[i])), 0.0f);
+  for (const auto algorithm : {mrpt::slam::icpLevenbergMarquardt, mrpt::slam::icpClassic}) {
+    mrpt::slam::CICP icp;
+    icp.options.ICP_algorithm = algorithm;
+    icp.options.maxIterations = 200;
+    const mrpt::poses::CPose2D guess = truth + mrpt::poses::CPose2D(0.15, -0.1, 3 * kPi / 180);
+    const auto estimate = icp.Align(map.getAsSimplePointsMap(), &local, guess);
+    ASSERT_TRUE(estimate);
+    const mrpt::poses::CPose2D est = estimate->getMeanVal();
+    EXPECT_LT(std::hypot(est.x() - truth.x(), est.y() - truth.y()), 0.05) << est.asString();
+    EXPECT_LT(std::abs(std::remainder(est.phi() - truth.phi(), 2 * kPi)), kPi / 180)
+        << est.asString();
+  }
 }

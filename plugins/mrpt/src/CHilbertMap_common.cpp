@@ -76,6 +76,15 @@ void CHilbertMap::internal_clear() {
   mapChanged();
 }
 
+void CHilbertMap::mapChanged() {
+  std::lock_guard<std::mutex> lock(derived_.mutex);
+  derived_.model.reset();
+  derived_.scan.reset();
+  derived_.boundary.reset();
+  derived_.boundary3d.reset();
+  derived_.texture.reset();
+}
+
 std::string CHilbertMap::asString() const {
   const auto& f = map_.features();
   const Box<2> b = map_.bounds();

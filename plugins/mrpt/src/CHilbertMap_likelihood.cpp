@@ -60,19 +60,19 @@ std::uint64_t scanKey(const ::mrpt::obs::CObservation2DRangeScan& scan, double t
 
 
 std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::likelihoodModel() const {
-  std::lock_guard<std::mutex> lock(likelihood_.mutex);
+  std::lock_guard<std::mutex> lock(derived_.mutex);
   return modelLocked();
 }
 
 std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::modelLocked() const {
   // Built for the current map and options; options changed since (they are public) rebuild it,
   // and the prepared beams (which depend on decimation and rangeLimit) with it.
-  if (!likelihood_.model || !(likelihood_.model->options() == likelihoodOptions.model)) {
+  if (!derived_.model || !(derived_.model->options() == likelihoodOptions.model)) {
     likelihoodOptions.validate();
-    likelihood_.model = std::make_shared<const ScanLikelihoodModel>(map_, likelihoodOptions.model);
-    likelihood_.scan.reset();
+    derived_.model = std::make_shared<const ScanLikelihoodModel>(map_, likelihoodOptions.model);
+    derived_.scan.reset();
   }
-  return likelihood_.model;
+  return derived_.model;
 }
 
 bool CHilbertMap::internal_canComputeObservationLikelihood(
@@ -97,24 +97,20 @@ double CHilbertMap::internal_computeObservationLikelihood(
   std::shared_ptr<const ScanLikelihoodModel> model;
   std::shared_ptr<const PreparedScan> beams;
   {
-    std::lock_guard<std::mutex> lock(likelihood_.mutex);
+    std::lock_guard<std::mutex> lock(derived_.mutex);
     model = modelLocked();
-    if (likelihood_.scan && likelihood_.scanKey == key) beams = likelihood_.scan;
+    if (derived_.scan && derived_.scanKey == key) beams = derived_.scan;
   }
   if (!beams) {
     LaserScan laser;
     if (!fromMrptScan(*scan, mrpt::poses::CPose3D(), laser, importOptions)) return 0.0;
     beams = std::make_shared<const PreparedScan>(model->prepare(laser));
-    std::lock_guard<std::mutex> lock(likelihood_.mutex);
-    likelihood_.scan = beams;
-    likelihood_.scanKey = key;
+    std::lock_guard<std::mutex> lock(derived_.mutex);
+    derived_.scan = beams;
+    derived_.scanKey = key;
   }
   return model->logLikelihood(*beams, Vec<3>(takenFrom.x(), takenFrom.y(), takenFrom.yaw()));
 }
 
-void CHilbertMap::mapChanged() {
-  std::lock_guard<std::mutex> lock(likelihood_.mutex);
-  likelihood_.model.reset();
-}
 
 }  // namespace sfgmp::mrpt

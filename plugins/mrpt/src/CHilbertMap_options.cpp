@@ -144,8 +144,9 @@ void CHilbertMap::TLikelihoodOptions::loadFromConfigFile(const CConfigFileBase& 
                                                          const std::string& sec) {
   model.decimation = readInt(s, sec, "decimation", model.decimation);
   model.rangeLimit = readDouble(s, sec, "rangeLimit", model.rangeLimit);
-  occupiedThreshold = readDouble(s, sec, "occupiedThreshold", occupiedThreshold);
-  searchStep = readDouble(s, sec, "searchStep", searchStep);
+  boundary.occupiedThreshold =
+      readDouble(s, sec, "occupiedThreshold", boundary.occupiedThreshold);
+  boundary.step = readDouble(s, sec, "searchStep", boundary.step);
   searchRadius = readDouble(s, sec, "searchRadius", searchRadius);
   inSection(sec, [&] { validate(); });
 }
@@ -154,9 +155,9 @@ void CHilbertMap::TLikelihoodOptions::saveToConfigFile(CConfigFileBase& t,
                                                        const std::string& sec) const {
   t.write(sec, "decimation", model.decimation, -1, -1, "use every decimation-th beam");
   writeDouble(t, sec, "rangeLimit", model.rangeLimit, "returns farther than this are ignored (m)");
-  writeDouble(t, sec, "occupiedThreshold", occupiedThreshold,
-          "matching: obstacle where p exceeds this");
-  writeDouble(t, sec, "searchStep", searchStep, "matching: search grid step (m), 0 = auto");
+  writeDouble(t, sec, "occupiedThreshold", boundary.occupiedThreshold,
+              "matching: the boundary of p > this");
+  writeDouble(t, sec, "searchStep", boundary.step, "matching: boundary lattice step (m), 0 = auto");
   writeDouble(t, sec, "searchRadius", searchRadius,
           "squareDistanceToClosestCorrespondence radius (m)");
 }
@@ -165,18 +166,14 @@ void CHilbertMap::TLikelihoodOptions::dumpToTextStream(std::ostream& out) const 
   out << "\n----------- [CHilbertMap::TLikelihoodOptions] ------------\n\n"
       << "decimation                              = " << model.decimation << "\n"
       << "rangeLimit                              = " << model.rangeLimit << "\n"
-      << "occupiedThreshold                       = " << occupiedThreshold << "\n"
-      << "searchStep                              = " << searchStep << "\n"
+      << "occupiedThreshold                       = " << boundary.occupiedThreshold << "\n"
+      << "searchStep                              = " << boundary.step << "\n"
       << "searchRadius                            = " << searchRadius << "\n";
 }
 
 void CHilbertMap::TLikelihoodOptions::validate() const {
   model.validate();
-  if (!(occupiedThreshold > 0 && occupiedThreshold < 1))
-    throw InvalidArgument("occupiedThreshold must lie in (0, 1), got " +
-                          std::to_string(occupiedThreshold));
-  if (!(searchStep >= 0))
-    throw InvalidArgument("searchStep must be >= 0, got " + std::to_string(searchStep));
+  boundary.validate();
   if (!(searchRadius > 0))
     throw InvalidArgument("searchRadius must be > 0, got " + std::to_string(searchRadius));
 }

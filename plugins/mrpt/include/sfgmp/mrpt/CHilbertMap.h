@@ -5,10 +5,13 @@
 
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/mrpt/mrpt_namespace.hpp"
+#include "sfgmp/occupied_boundary.hpp"
 #include "sfgmp/scan_likelihood.hpp"
 
 #include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/img/CImage.h>
 #include <mrpt/maps/CMetricMap.h>
+#include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/obs/obs_frwds.h>
 
 #include <cstdint>
@@ -31,9 +34,15 @@ namespace sfgmp::mrpt {
 ///   robust mixture against outliers; likelihoodOptions.model), its terms cached over the map as
 ///   COccupancyGridMap2D caches its likelihood field, the cache dropped whenever the map
 ///   changes; other observations have none.
-/// - determineMatching2D pairs each point of a points map with the nearest location where the
-///   map is occupied (searched on a grid around the point); compute3DMatchingRatio returns 0 as
-///   MRPT's grid maps do; determineMatching3D is not supported (MRPT's base class throws).
+/// - getAsSimplePointsMap is the occupied region's boundary as points (sfgmp::occupiedBoundary:
+///   where p crosses the occupied threshold next to known free space), built when first asked
+///   for and kept while the map stays the same; determineMatching2D, compute3DMatchingRatio and
+///   squareDistanceToClosestCorrespondence are those of that points map (MRPT's own: stable
+///   indices into it, onlyUniqueRobust, mean squared distance), so scan matchers such as
+///   mrpt::slam::CICP match against it; determineMatching3D is not supported (MRPT's base class
+///   throws).
+/// - getVisualizationInto draws a textured plane; the texture is computed once per map and
+///   render options, as a grid map's cells are drawn once.
 /// - Created from `.ini` files as `sfgmp::mrpt::CHilbertMap` or `hilbertMap` (see TMapDefinition),
 ///   serialised in MRPT archives (as the bytes of its .hmap file, sfgmp::io::encodeMap, plus the
 ///   plugin's options), and registered for deserialisation when the library is loaded
@@ -90,9 +99,10 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
 
     /// The sensor model of computeObservationLikelihood (sfgmp::ScanLikelihoodOptions).
     ScanLikelihoodOptions model;
-    double occupiedThreshold = 0.5;  ///< matching: a location is an obstacle when p exceeds this
-    double searchStep = 0.0;         ///< matching: search grid step (m); 0: resolution / 2
-    double searchRadius = 0.5;       ///< squareDistanceToClosestCorrespondence radius (m)
+    /// The boundary of getAsSimplePointsMap and matching (.ini keys occupiedThreshold and
+    /// searchStep: its occupiedThreshold and step).
+    BoundaryOptions boundary;
+    double searchRadius = 0.5;  ///< squareDistanceToClosestCorrespondence gives at most its square (m)
   };
   /// \brief Options used by computeObservationLikelihood and the matching functions.
   TLikelihoodOptions likelihoodOptions;
@@ -148,22 +158,26 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
   /// \brief One line: features, extent, training so far.
   std::string asString() const override;
 
-  /// \brief For each point of `otherMap` (a points map) placed at `otherMapPose`, the nearest
-  /// location within the correspondence distance where p > likelihoodOptions.occupiedThreshold
-  /// (searched on a grid of likelihoodOptions.searchStep). globalIdx is the index of that search
-  /// cell (row-major around the point), localIdx the other map's point index. A map that is not
-  /// a points map gives no correspondences.
+  /// \brief The occupied region's boundary as points (see the class comment); owned by the map,
+  /// valid until the map or likelihoodOptions.boundary changes. Never null (empty when the map
+  /// has learnt nothing).
+  const mrpt::maps::CSimplePointsMap* getAsSimplePointsMap() const override;
+  using mrpt::maps::CMetricMap::getAsSimplePointsMap;
+
+  /// \brief getAsSimplePointsMap()->determineMatching2D(...): each point of `otherMap` (placed at
+  /// `otherMapPose`) paired with the nearest boundary point within the correspondence distance;
+  /// globalIdx is that point's index in getAsSimplePointsMap().
   void determineMatching2D(const mrpt::maps::CMetricMap* otherMap,
                            const mrpt::poses::CPose2D& otherMapPose,
                            mrpt::tfest::TMatchingPairList& correspondences,
                            const mrpt::maps::TMatchingParams& params,
                            mrpt::maps::TMatchingExtraResults& extraResults) const override;
-  /// \brief 0, as for MRPT's grid maps (a continuous map has no points to match).
+  /// \brief getAsSimplePointsMap()->compute3DMatchingRatio(...).
   float compute3DMatchingRatio(const mrpt::maps::CMetricMap* otherMap,
                                const mrpt::poses::CPose3D& otherMapPose,
                                const mrpt::maps::TMatchingRatioParams& params) const override;
-  /// \brief Squared distance from (x0, y0) to the nearest occupied location within
-  /// likelihoodOptions.searchRadius; searchRadius^2 when there is none.
+  /// \brief Squared distance from (x0, y0) to the nearest boundary point, at most
+  /// likelihoodOptions.searchRadius^2.
   float squareDistanceToClosestCorrespondence(float x0, float y0) const override;
 
   MAP_DEFINITION_START(CHilbertMap)
@@ -191,30 +205,34 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
   bool internal_canComputeObservationLikelihood(
       const mrpt::obs::CObservation& obs) const override;
 
-  // Nearest location to (x, y) within `radius` where p > occupiedThreshold; false if none.
-  bool nearestOccupied(double x, double y, double radius, double& ox, double& oy,
-                       std::uint32_t& cell) const;
-
   // Called whenever map_ changes: drops what was computed from it.
   void mapChanged();
 
-  // What the likelihood computes once per map and once per observation; a copy of the map
-  // starts with none of it.
-  struct LikelihoodState {
-    LikelihoodState() = default;
-    LikelihoodState(const LikelihoodState&) {}
-    LikelihoodState& operator=(const LikelihoodState&) { return *this; }
+  // What is computed from the map when first needed and kept while the map (and the options it
+  // was computed with) stay the same; a copy of the map starts with none of it.
+  struct Derived {
+    Derived() = default;
+    Derived(const Derived&) {}
+    Derived& operator=(const Derived&) { return *this; }
     std::mutex mutex;
     std::shared_ptr<const ScanLikelihoodModel> model;  // for the current map and options
     std::uint64_t scanKey = 0;                         // the last observation prepared ...
     std::shared_ptr<const PreparedScan> scan;          // ... in the robot's frame
+    std::shared_ptr<mrpt::maps::CSimplePointsMap> boundary;  // getAsSimplePointsMap
+    // The same points for 3D queries only: MRPT 2.5's points maps throw "There are no points in
+    // the KD-tree" on a 3D query once a 2D query has built their 2D tree.
+    std::shared_ptr<mrpt::maps::CSimplePointsMap> boundary3d;
+    BoundaryOptions boundaryOptions;                   // ... computed with these
+    std::shared_ptr<mrpt::img::CImage> texture;        // getVisualizationInto
+    double texturePixel = 0;                           // ... texel size (m)
   };
   std::shared_ptr<const ScanLikelihoodModel> likelihoodModel() const;
-  std::shared_ptr<const ScanLikelihoodModel> modelLocked() const;  // likelihood_.mutex held
+  std::shared_ptr<const ScanLikelihoodModel> modelLocked() const;  // derived_.mutex held
+  const mrpt::maps::CSimplePointsMap& boundaryPoints(bool for3d = false) const;
 
   HilbertMap<2> map_;
   std::int64_t insertedScans_ = 0;
-  mutable LikelihoodState likelihood_;
+  mutable Derived derived_;
 };
 
 }  // namespace sfgmp::mrpt
