@@ -154,22 +154,26 @@ double ScanLikelihoodModel::cachedTerm(const Vec<2>& x, bool hit) const {
     return hit ? exactHit(x) : freeOf(field_.occupancy(x));
   const int i = static_cast<int>(fx), j = static_cast<int>(fy);
   const double tx = fx - i, ty = fy - j;
-  // A node not computed yet is filled with the one term asked for (the free-space term needs no
-  // gradient, the cheaper query).
-  const auto node = [&](int a, int b) {
-    const std::size_t k = static_cast<std::size_t>(b) * static_cast<std::size_t>(c.nx) +
-                          static_cast<std::size_t>(a);
-    std::atomic<float>& slot = (hit ? c.hit : c.free)[k];
-    float v = slot.load(std::memory_order_relaxed);
-    if (std::isnan(v)) {
-      const Vec<2> at(c.lo.x() + a * c.step, c.lo.y() + b * c.step);
-      v = static_cast<float>(hit ? exactHit(at) : freeOf(field_.occupancy(at)));
-      slot.store(v, std::memory_order_relaxed);
+  const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(c.nx) +
+                        static_cast<std::size_t>(i);
+  const std::size_t nx = static_cast<std::size_t>(c.nx);
+  std::atomic<float>* table = (hit ? c.hit : c.free).get();
+  float v[4] = {table[k].load(std::memory_order_relaxed),
+                table[k + 1].load(std::memory_order_relaxed),
+                table[k + nx].load(std::memory_order_relaxed),
+                table[k + nx + 1].load(std::memory_order_relaxed)};
+  // A node not computed yet (NaN, which the sum propagates) is filled with the one term asked
+  // for: the free-space term needs no gradient, the cheaper query.
+  if (std::isnan(v[0] + v[1] + v[2] + v[3])) {
+    const std::size_t at[4] = {k, k + 1, k + nx, k + nx + 1};
+    for (int n = 0; n < 4; ++n) {
+      if (!std::isnan(v[n])) continue;
+      const Vec<2> node(c.lo.x() + (i + (n & 1)) * c.step, c.lo.y() + (j + (n >> 1)) * c.step);
+      v[n] = static_cast<float>(hit ? exactHit(node) : freeOf(field_.occupancy(node)));
+      table[at[n]].store(v[n], std::memory_order_relaxed);
     }
-    return static_cast<double>(v);
-  };
-  return (1 - ty) * ((1 - tx) * node(i, j) + tx * node(i + 1, j)) +
-         ty * ((1 - tx) * node(i, j + 1) + tx * node(i + 1, j + 1));
+  }
+  return (1 - ty) * ((1 - tx) * v[0] + tx * v[1]) + ty * ((1 - tx) * v[2] + tx * v[3]);
 }
 
 PreparedScan ScanLikelihoodModel::prepare(const LaserScan& scan) const {
@@ -205,12 +209,13 @@ double ScanLikelihoodModel::logLikelihood(const PreparedScan& scan, const Vec<3>
   for (std::size_t b = 0; b < scan.size(); ++b) {
     const Vec<2> u = rotate(scan.directions[b]);
     const double r = scan.ranges[b];
-    total += hitTerm(origin + r * u);
+    total += cache_ ? cachedTerm(origin + r * u, true) : exactHit(origin + r * u);
     double freeSum = 0;
     for (int k = 0; k < samples; ++k) {
       const double t = r - options_.freeMargin - k * options_.freeStep;
       if (!(t > 0)) break;
-      freeSum += freeTerm(origin + t * u);
+      const Vec<2> x = origin + t * u;
+      freeSum += cache_ ? cachedTerm(x, false) : freeOf(field_.occupancy(x));
     }
     total += options_.freeWeight * freeSum;
   }

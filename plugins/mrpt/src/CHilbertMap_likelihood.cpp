@@ -17,9 +17,11 @@
 namespace sfgmp::mrpt {
 namespace {
 
-// A hash (FNV-1a over 64-bit words) of what defines the beams of `scan` in the robot's frame,
-// and of the object's address: a particle filter's many calls with one observation prepare its
-// beams once, and a changed range (even in the same object) is a new observation.
+// A hash (FNV-1a over 64-bit words) of the object's address, its ranges, geometry and timestamp:
+// a particle filter's many calls with one observation prepare its beams once. As for MRPT's own
+// per-observation caches (buildAuxPointsMap), an observation changed in place is seen as new
+// when its ranges, geometry or timestamp change; its validity flags alone are not looked at
+// (reading them costs an out-of-line call per beam, more than the likelihood itself).
 std::uint64_t scanKey(const ::mrpt::obs::CObservation2DRangeScan& scan, double tolerance) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   const auto mix = [&h](std::uint64_t w) { h = (h ^ w) * 0x100000001b3ULL; };
@@ -41,12 +43,6 @@ std::uint64_t scanKey(const ::mrpt::obs::CObservation2DRangeScan& scan, double t
     }
     if (i < n) mixDouble(r[i]);
   }
-  std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    bits = (bits << 1) | (scan.getScanRangeValidity(i) ? 1u : 0u);
-    if (i % 64 == 63) mix(bits), bits = 0;
-  }
-  mix(bits);
   mixDouble(scan.aperture);
   mix(scan.rightToLeft ? 1u : 0u);
   mixDouble(scan.maxRange);
