@@ -3,8 +3,8 @@
 /// datasets/intel_pairs.csv (the paper's Table I), every planner measured in the same run by
 /// the same sfgmp::evaluatePath.
 ///
-///   bench_compare [--map intel.hmap] [--pairs datasets/intel_pairs.csv] [--reps 10]
-///                 [--budget 1.0] [--seed 1] [--out DIR] [--quick]
+///   bench_compare [--data-dir DIR] [--map intel.hmap] [--pairs datasets/intel_pairs.csv]
+///                 [--reps 10] [--budget 1.0] [--seed 1] [--out DIR] [--quick]   (--help)
 ///
 /// Without --map the map is fitted here exactly as `sfgmp convert` + `sfgmp fit` do with their
 /// defaults (all scans of intel/intel.gfs.log from $SFGMP_DATA, else ../shared/datasets).
@@ -13,11 +13,14 @@
 /// PASS/FAIL, the pairs that miss, and one JSON line (the comparison plus the targets).
 /// With --out, also the comparison's JSON, markdown table and figures.
 
+#include "bench_common.hpp"
+
+#include "sfgmp/experiments/comparison.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/carmen.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
-#include "sfgmp/ompl/comparison.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,8 +28,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <exception>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -41,6 +42,7 @@ namespace {
 using namespace sfgmp;
 
 struct Args {
+  std::string dataDir;
   std::string map;
   std::string pairs = SFGMP_SOURCE_DIR "/datasets/intel_pairs.csv";
   std::string out;
@@ -50,58 +52,9 @@ struct Args {
   bool quick = false;
 };
 
-[[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr,
-               "bench_compare: %s\nusage: bench_compare [--map MAP.hmap] [--pairs CSV] "
-               "[--reps N] [--budget S] [--seed S] [--out DIR] [--quick]\n",
-               why.c_str());
-  std::exit(2);
-}
-
-Args parse(int argc, char** argv) {
-  Args a;
-  bool repsGiven = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--quick") {
-      a.quick = true;
-      continue;
-    }
-    if (i + 1 >= argc) usage("missing value after " + k);
-    const std::string v = argv[++i];
-    char* end = nullptr;
-    if (k == "--map") {
-      a.map = v;
-    } else if (k == "--pairs") {
-      a.pairs = v;
-    } else if (k == "--out") {
-      a.out = v;
-    } else if (k == "--reps") {
-      a.reps = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-      if (*end != '\0' || a.reps < 1) usage("--reps needs a positive integer");
-      repsGiven = true;
-    } else if (k == "--budget") {
-      a.budget = std::strtod(v.c_str(), &end);
-      if (*end != '\0' || !(a.budget > 0)) usage("--budget needs a positive number");
-    } else if (k == "--seed") {
-      a.seed = std::strtoull(v.c_str(), &end, 10);
-      if (*end != '\0') usage("--seed needs an integer");
-    } else {
-      usage("unknown option " + k);
-    }
-  }
-  if (a.quick && !repsGiven) a.reps = 3;
-  return a;
-}
-
-std::string dataDir() {
-  if (const char* env = std::getenv("SFGMP_DATA"); env && *env) return env;
-  return SFGMP_SOURCE_DIR "/../shared/datasets";
-}
-
 HilbertMap<2> intelMap(const Args& a) {
   if (!a.map.empty()) return io::loadMapAs<2>(a.map);
-  const std::string log = dataDir() + "/intel/intel.gfs.log";
+  const std::string log = a.dataDir + "/intel/intel.gfs.log";
   std::fprintf(stderr, "bench_compare: fitting the Intel map from %s (sfgmp fit defaults)\n",
                log.c_str());
   const auto scans = io::readCarmenLog(log).scans;
@@ -116,17 +69,14 @@ std::string cell(double mean, double stdev, const char* f) {
   return buf;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  try {
-    const Args args = parse(argc, argv);
+void benchmark(const Args& args) {
+  {
     const HilbertMap<2> map = intelMap(args);
-    std::vector<ompl::StartGoal<2>> pairs = ompl::readPairs<2>(args.pairs);
+    std::vector<StartGoal<2>> pairs = io::readPairs<2>(args.pairs);
     std::vector<std::size_t> ids(pairs.size());
     for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
     if (args.quick) {
-      std::vector<ompl::StartGoal<2>> some;
+      std::vector<StartGoal<2>> some;
       std::vector<std::size_t> someIds;
       for (std::size_t i = 0; i < pairs.size(); i += 4) {
         some.push_back(pairs[i]);
@@ -136,7 +86,7 @@ int main(int argc, char** argv) {
       ids = someIds;
     }
 
-    ompl::ComparisonOptions<2> options;
+    experiments::ComparisonOptions<2> options;
     options.planners = {"sfgmp", "rrtstar", "prmstar"};
     options.repetitions = args.reps;
     options.budget = args.budget;
@@ -145,7 +95,7 @@ int main(int argc, char** argv) {
                  pairs.size(), args.reps, args.budget);
     const auto t0 = std::chrono::steady_clock::now();
     int lastDecile = -1;
-    const ompl::Comparison<2> c = ompl::runComparison<2>(
+    const experiments::Comparison<2> c = experiments::runComparison<2>(
         map, pairs, options, [&](double f, const std::string& msg) {
           const int decile = static_cast<int>(f * 20);
           if (decile != lastDecile) {
@@ -165,7 +115,7 @@ int main(int argc, char** argv) {
                 "success SFGMP RRT* PRM*", "max occupancy SFGMP | RRT* | PRM*",
                 "length [m] SFGMP | RRT* | PRM*", "time [s] SFGMP RRT* PRM*");
     const auto row = [&](const char* label,
-                         const std::map<std::string, ompl::PlannerStats>& s) {
+                         const std::map<std::string, experiments::PlannerStats>& s) {
       std::printf("%-5s | %5.0f%% %5.0f%% %5.0f%%   | %-11s %-11s %-11s | %-14s %-14s %-14s | "
                   "%6.3f %6.3f %6.3f\n",
                   label, 100 * s.at(names[0]).successRate, 100 * s.at(names[1]).successRate,
@@ -187,8 +137,8 @@ int main(int argc, char** argv) {
     std::printf("paper | (Table I, one pair)     | 0.36±0.02   0.44±0.03   0.46±0.03   | "
                 "20.90±0.10    21.50±0.10    22.50±0.50    |\n");
 
-    // --- the targets (ompl::sfgmpVersusBaselines, also in table.md) ------------------
-    const ompl::SfgmpVersusBaselines v = *ompl::sfgmpVersusBaselines<2>(c);
+    // --- the targets (experiments::sfgmpVersusBaselines, also in table.md) ------------------
+    const experiments::SfgmpVersusBaselines v = *experiments::sfgmpVersusBaselines<2>(c);
     const auto toIds = [&](const std::vector<std::size_t>& ks) {
       std::vector<std::size_t> out;
       for (std::size_t k : ks) out.push_back(ids[k]);
@@ -217,7 +167,7 @@ int main(int argc, char** argv) {
                 "(mean coarse part %.4f s)\n",
                 t3 ? "PASS" : "FAIL", 0.1 * args.budget, medianTime, v.sfgmpMeanCoarseSeconds);
 
-    nlohmann::json j = nlohmann::json::parse(ompl::comparisonJson<2>(c));
+    nlohmann::json j = nlohmann::json::parse(experiments::comparisonJson<2>(c));
     j["targets"] = {{"sfgmp_all_pairs", t1},
                     {"sfgmp_dominates_fraction", dominated},
                     {"sfgmp_dominates_90pct", t2},
@@ -235,12 +185,34 @@ int main(int argc, char** argv) {
       io::writeFileAtomic((std::filesystem::path(args.out) / "comparison.json").string(),
                           j.dump() + "\n");
       io::writeFileAtomic((std::filesystem::path(args.out) / "table.md").string(),
-                          ompl::comparisonTable<2>(c));
-      ompl::writeComparisonFigures(c, map, args.out);
+                          experiments::comparisonTable<2>(c));
+      experiments::writeComparisonFigures(c, map, args.out);
     }
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_compare: error: %s\n", e.what());
-    return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"SFGMP against OMPL's RRT* and PRM* on the Intel-Lab map over start-goal pairs "
+               "(the paper's Table I), every figure beside its baselines from the same run.",
+               "bench_compare"};
+  bench::addDataDir(app, args.dataDir);
+  app.add_option("--map", args.map,
+                 "Hilbert map (.hmap); default: fitted from intel/intel.gfs.log as `sfgmp convert` "
+                 "+ `sfgmp fit` do with their defaults");
+  app.add_option("--pairs", args.pairs, "Pairs CSV")->capture_default_str();
+  app.add_option("--reps", args.reps, "Repetitions per planner and pair (--quick: 3)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--budget", args.budget, "Time budget of RRT* and PRM* (s)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", args.seed, "Base seed")->capture_default_str();
+  app.add_option("--out", args.out, "Folder for comparison.json, table.md and the figures");
+  app.add_flag("--quick", args.quick, "Every 4th pair, 3 repetitions (unless --reps is given)");
+  return bench::run(app, argc, argv, [&] {
+    if (args.quick && app.count("--reps") == 0) args.reps = 3;
+    benchmark(args);
+  });
 }
