@@ -9,9 +9,6 @@ if(NOT TARGET mrpt::slam)
   message(STATUS "bench/localization: mrpt-slam not found (Debian libmrpt-slam-dev); not built")
   return()
 endif()
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 add_executable(bench_localization bench_localization.cpp)
-target_link_libraries(bench_localization PRIVATE sfgmp_mrpt sfgmp_io sfgmp_core mrpt::slam
-  CLI11::CLI11 nlohmann_json::nlohmann_json sfgmp_warnings)
-target_compile_definitions(bench_localization PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_localization PRIVATE sfgmp_bench_common sfgmp_mrpt sfgmp_io sfgmp_core
+  mrpt::slam sfgmp_warnings)

@@ -18,15 +18,15 @@
 /// usage: bench_localization [--data-dir DIR] [--part likelihood|scene|mcl|all] [--particles N]
 ///                           [--runs R] [--json FILE]
 
+#include "bench_common.hpp"
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/hilbert_map.hpp"
-#include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 #include "sfgmp/mrpt/grid_baseline.hpp"
 #include "sfgmp/mrpt/scan_conversion.hpp"
+#include "sfgmp/statistics.hpp"
 
-#include <CLI/CLI.hpp>
 #include <mrpt/bayes/CParticleFilter.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/obs/CActionCollection.h>
@@ -58,16 +58,8 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
+using sfgmp::mean;
+using sfgmp::median;
 
 // The two maps, built from the same training scans.
 struct Maps {
@@ -361,44 +353,34 @@ nlohmann::json mclPart(const Maps& maps, const std::vector<LaserScan>& all, int 
 
 }  // namespace
 
-int main(int argc, char** argv) try {
+int main(int argc, char** argv) {
   CLI::App app("Localisation on the Intel-Lab log: CHilbertMap beside COccupancyGridMap2D "
-               "(scan likelihood; MRPT's particle filter)");
+               "(scan likelihood; 3D scene; MRPT's particle filter)",
+               "bench_localization");
   std::string dataDir, part = "all", jsonPath;
   int particles = 500, runs = 3;
-  app.add_option("--data-dir", dataDir, "Dataset directory (else $SFGMP_DATA, else ../shared/datasets)");
-  app.add_option("--part", part, "likelihood, mcl, scene or all")
+  sfgmp::bench::addDataDir(app, dataDir);
+  app.add_option("--part", part, "likelihood, scene, mcl or all")
       ->check(CLI::IsMember({"likelihood", "mcl", "scene", "all"}));
   app.add_option("--particles", particles, "Particles of the filter")->check(CLI::PositiveNumber);
   app.add_option("--runs", runs, "MCL runs (seeds 1000, 1001, ...)")->check(CLI::PositiveNumber);
   app.add_option("--json", jsonPath, "Also write the JSON here");
-  CLI11_PARSE(app, argc, argv);
-  if (dataDir.empty()) {
-    const char* env = std::getenv("SFGMP_DATA");
-    dataDir = env ? env : std::string(SFGMP_SOURCE_DIR) + "/../shared/datasets";
-  }
-  const auto log = sfgmp::io::readCarmenLog(dataDir + "/intel/intel.gfs.log");
-  const Maps maps = buildMaps(log.scans);
-  nlohmann::json j;
-  j["maps"] = {{"hilbert_fit_seconds", maps.hilbertFitSeconds},
-               {"grid_insert_seconds", maps.gridSeconds},
-               {"hilbert_likelihood_options_decimation",
-                maps.hilbert->likelihoodOptions.model.decimation},
-               {"grid_likelihood_decimation", maps.grid->likelihoodOptions.LF_decimation}};
-  std::printf("maps from %zu training scans of %zu: Hilbert fit %.2f s, grid insertion %.2f s\n",
-              log.scans.size() - log.scans.size() / 10, log.scans.size(), maps.hilbertFitSeconds,
-              maps.gridSeconds);
-  if (part == "likelihood" || part == "all") j["likelihood"] = likelihoodPart(maps, log.scans);
-  if (part == "scene" || part == "all") j["scene"] = scenePart(maps, 20);
-  if (part == "mcl" || part == "all") j["mcl"] = mclPart(maps, log.scans, particles, runs);
-  if (!jsonPath.empty()) {
-    sfgmp::io::AtomicFileWriter f(jsonPath);
-    f.write(j.dump(2) + "\n");
-    f.commit();
-  }
-  std::cout << "\n" << j.dump() << "\n";
-  return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "bench_localization: %s\n", e.what());
-  return 1;
+  return sfgmp::bench::run(app, argc, argv, [&] {
+    const auto log = sfgmp::io::readCarmenLog(dataDir + "/intel/intel.gfs.log");
+    const Maps maps = buildMaps(log.scans);
+    nlohmann::json j;
+    j["maps"] = {{"hilbert_fit_seconds", maps.hilbertFitSeconds},
+                 {"grid_insert_seconds", maps.gridSeconds},
+                 {"hilbert_likelihood_decimation",
+                  maps.hilbert->likelihoodOptions.model.decimation},
+                 {"grid_likelihood_decimation", maps.grid->likelihoodOptions.LF_decimation}};
+    std::printf("maps from %zu training scans of %zu: Hilbert fit %.2f s, grid insertion %.2f s\n",
+                log.scans.size() - log.scans.size() / 10, log.scans.size(),
+                maps.hilbertFitSeconds, maps.gridSeconds);
+    if (part == "likelihood" || part == "all") j["likelihood"] = likelihoodPart(maps, log.scans);
+    if (part == "scene" || part == "all") j["scene"] = scenePart(maps, 20);
+    if (part == "mcl" || part == "all") j["mcl"] = mclPart(maps, log.scans, particles, runs);
+    sfgmp::bench::writeJson(jsonPath, j);
+    std::cout << "\n" << j.dump() << "\n";
+  });
 }
