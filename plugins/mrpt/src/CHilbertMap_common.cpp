@@ -64,6 +64,7 @@ CHilbertMap::CHilbertMap(HilbertMap<2> map) : map_(std::move(map)) {}
 void CHilbertMap::setHilbertMap(HilbertMap<2> map) {
   map_ = std::move(map);
   insertedScans_ = 0;
+  mapChanged();
 }
 
 double CHilbertMap::occupancy(double x, double y) const { return map_.occupancy(Vec<2>(x, y)); }
@@ -73,6 +74,16 @@ bool CHilbertMap::isEmpty() const { return map_.weights().isZero(0.0); }
 void CHilbertMap::internal_clear() {
   map_ = HilbertMap<2>(map_.features().clone(), map_.options(), map_.bounds());
   insertedScans_ = 0;
+  mapChanged();
+}
+
+void CHilbertMap::mapChanged() {
+  std::lock_guard<std::mutex> lock(derived_.mutex);
+  derived_.model.reset();
+  derived_.scan.reset();
+  derived_.boundary.reset();
+  derived_.boundary3d.reset();
+  derived_.texture.reset();
 }
 
 std::string CHilbertMap::asString() const {
