@@ -2,7 +2,6 @@
 # queries on all cores, planners sharing a map). scripts/test.sh's tsan stage runs this suite
 # under ThreadSanitizer; the unit and asan stages run it as any other.
 sfgmp_add_gtest(test_concurrency SOURCES test_concurrency.cpp LIBS sfgmp_core Threads::Threads)
-target_include_directories(test_concurrency PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../planning)
 # With the OMPL plugin: the baselines on one map from several threads too.
 if(TARGET sfgmp_ompl)
   target_link_libraries(test_concurrency PRIVATE sfgmp_ompl)

@@ -4,7 +4,7 @@
 /// exactly the results of the same calls made one after another. Run under ThreadSanitizer by
 /// scripts/test.sh's tsan stage, where any data race fails the run.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/rkhs_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
@@ -40,7 +40,7 @@ PointSet<2> queryGrid(const Box<2>& b, int n) {
 }
 
 TEST(Concurrency, BatchQueriesFromManyThreadsMatchSerialQueries) {
-  const HilbertMap<2>& map = testing::fixtureMap();
+  const HilbertMap<2>& map = test::fixtureMap();
   const PointSet<2> x = queryGrid(map.bounds(), 60);
   Eigen::VectorXd reference(x.rows());
   PointSet<2> referenceGradient(x.rows(), 2);
@@ -61,8 +61,8 @@ TEST(Concurrency, BatchQueriesFromManyThreadsMatchSerialQueries) {
 }
 
 TEST(Concurrency, PlannersSharingOneMapMatchSerialRuns) {
-  const HilbertMap<2>& map = testing::fixtureMap();
-  const World<2> world = testing::fixtureWorld();
+  const HilbertMap<2>& map = test::fixtureMap();
+  const World<2> world = test::fixtureWorld();
   SfgmpOptions<2> so;
   so.maxIterations = 60;
   RkhsOptions<2> ro;
@@ -91,8 +91,8 @@ TEST(Concurrency, PlannersSharingOneMapMatchSerialRuns) {
 
 #if SFGMP_TEST_WITH_OMPL
 TEST(Concurrency, OmplBaselinesSharingOneMapMatchSerialRuns) {
-  const HilbertMap<2>& map = testing::fixtureMap();
-  const World<2> world = testing::fixtureWorld();
+  const HilbertMap<2>& map = test::fixtureMap();
+  const World<2> world = test::fixtureWorld();
   auto solve = [&](int k) {
     ompl::OmplOptions<2> o;
     o.seed = static_cast<std::uint32_t>(k + 1);
