@@ -338,12 +338,7 @@ std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparis
                                                    const OccupancyField<2>& field,
                                                    const std::string& dir,
                                                    const FigureOptions& options) {
-  if (options.overlayRuns < 1)
-    throw InvalidArgument("FigureOptions::overlayRuns = " + std::to_string(options.overlayRuns) +
-                          " must be >= 1");
-  if (!(options.pixelSize > 0 && std::isfinite(options.pixelSize)))
-    throw InvalidArgument("FigureOptions::pixelSize = " + std::to_string(options.pixelSize) +
-                          " must be finite and > 0");
+  options.validate();
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the folder " + dir + ": " + ec.message());

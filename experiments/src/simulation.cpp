@@ -27,26 +27,11 @@ HilbertMapOptions SimulationOptions::defaultMap() {
 }
 
 void SimulationOptions::validate() const {
+  validateFields(*this);
   world.validate();
   map.validate();
   rkhs.validate();
   sfgmp.validate();
-  if (!(cost.epsilon > 0)) throw InvalidArgument("SimulationOptions::cost.epsilon must be > 0");
-  if (rkhsCostSupport < 1)
-    throw InvalidArgument("SimulationOptions::rkhsCostSupport must be >= 1, got " +
-                          std::to_string(rkhsCostSupport));
-  for (int n : rkhsSupport)
-    if (n < 1)
-      throw InvalidArgument("SimulationOptions::rkhsSupport entries must be >= 1, got " +
-                            std::to_string(n));
-  if (seeds < 1)
-    throw InvalidArgument("SimulationOptions::seeds must be >= 1, got " + std::to_string(seeds));
-  if (snapshotEvery < 1)
-    throw InvalidArgument("SimulationOptions::snapshotEvery must be >= 1, got " +
-                          std::to_string(snapshotEvery));
-  if (meanPathSamples < 2)
-    throw InvalidArgument("SimulationOptions::meanPathSamples must be >= 2, got " +
-                          std::to_string(meanPathSamples));
 }
 
 namespace {

@@ -57,18 +57,7 @@ bool isIdentifier(std::string_view token) {
 class Reader {
  public:
   Reader(const std::string& name, const CarmenOptions& options) : name_(name), options_(options) {
-    if (!(options.defaultMaxRange > 0) || !std::isfinite(options.defaultMaxRange))
-      throw InvalidArgument("CarmenOptions::defaultMaxRange must be a positive number, got " +
-                            std::to_string(options.defaultMaxRange));
-    if (!(options.maxRange >= 0) || !std::isfinite(options.maxRange))
-      throw InvalidArgument("CarmenOptions::maxRange must be >= 0, got " +
-                            std::to_string(options.maxRange));
-    if (!(options.fovDegrees >= 0 && options.fovDegrees <= 360))
-      throw InvalidArgument("CarmenOptions::fovDegrees must be in [0, 360], got " +
-                            std::to_string(options.fovDegrees));
-    if (!(options.resolutionDegrees >= 0 && options.resolutionDegrees <= 360))
-      throw InvalidArgument("CarmenOptions::resolutionDegrees must be in [0, 360], got " +
-                            std::to_string(options.resolutionDegrees));
+    options.validate();
   }
 
   CarmenLog read(std::istream& in) {

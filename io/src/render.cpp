@@ -212,9 +212,7 @@ std::array<double, 2> WorldToImage::operator()(const Vec<2>& p) const {
 
 MapImage renderOccupancy(const OccupancyField<2>& field, const Box<2>& window,
                          const RenderOptions& options) {
-  if (!(options.pixelSize > 0) || !std::isfinite(options.pixelSize))
-    throw InvalidArgument("renderOccupancy: pixelSize must be > 0, got " +
-                          std::to_string(options.pixelSize));
+  options.validate();
   const Vec<2> size = window.size();
   if (!window.lo.allFinite() || !window.hi.allFinite() || !(size[0] > 0) || !(size[1] > 0))
     throw InvalidArgument("renderOccupancy: the window must have positive, finite extent");

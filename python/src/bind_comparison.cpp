@@ -4,6 +4,7 @@
 /// plugin); and the pairs files it reads (io/csv.hpp, always).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 #include "map_guard.hpp"
 
@@ -295,14 +296,7 @@ void bindComparisonAll(py::module_& m) {
         return "PlannerStats(" + py::cast<std::string>(py::repr(statsDict(s))) + ")";
       });
 
-  OptionsBinder<ex::FigureOptions>(m, "FigureOptions",
-                                   "Options of Comparison2D.write_figure_data.")
-      .field("overlay_runs", &ex::FigureOptions::overlayRuns,
-             "paths kept per planner and pair (Fig. 6a-c show five)")
-      .field("pixel_size", &ex::FigureOptions::pixelSize, "m per pixel of the map image")
-      .field("all_pairs", &ex::FigureOptions::allPairs,
-             "data for every pair; False: only the first pair")
-      .finish();
+  bindOptions<ex::FigureOptions>(m, "FigureOptions", "Options of Comparison2D.write_figure_data.");
 
   bindComparisonDim<2>(m);
   bindComparisonDim<3>(m);

@@ -4,6 +4,7 @@
 /// raises sfgmp.FormatError (a ValueError) naming the file (and line).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 #include "map_guard.hpp"
 
@@ -136,28 +137,13 @@ need not exist).)doc");
       (std::string("Loads a dataset file (native .hds or CSV) as a Dataset2D or Dataset3D, as "
                    "the file says.\n") + kFileErrors).c_str());
 
-  OptionsBinder<io::CarmenOptions>(m, "CarmenOptions",
-                                   R"doc(How a CARMEN log is read (FLASER, ROBOTLASER1, PARAM; other messages skipped).
+  bindOptions<io::CarmenOptions>(m, "CarmenOptions",
+                                 R"doc(How a CARMEN log is read (FLASER, ROBOTLASER1, PARAM; other messages skipped).
 
 FLASER beam i points at theta - F / 2 + i * F / n with F the field of view (fov_degrees, else
 the log's PARAM, else 180 degrees); a range >= the max range (max_range, else the log's, else
 default_max_range) means no return. Intel-Lab (180 beams, no PARAM, 81.83 = no return) reads
-correctly with the defaults.)doc")
-      .field("lenient", &io::CarmenOptions::lenient,
-             "skip and count malformed lines instead of raising")
-      .field("default_max_range", &io::CarmenOptions::defaultMaxRange,
-             "max range when neither the message nor a PARAM gives it (m)")
-      .field("max_range", &io::CarmenOptions::maxRange,
-             "when > 0, overrides every max range of the log (m)")
-      .field("fov_degrees", &io::CarmenOptions::fovDegrees,
-             "FLASER: when > 0, overrides the field of view (deg)")
-      .field("resolution_degrees", &io::CarmenOptions::resolutionDegrees,
-             "FLASER: when > 0, overrides the beam spacing (deg)")
-      .field("robot_laser", &io::CarmenOptions::robotLaser,
-             "read ROBOTLASER1 messages (else skip them)")
-      .field("max_warnings", &io::CarmenOptions::maxWarnings,
-             "warnings kept in CarmenLog.warnings (the rest counted)")
-      .finish();
+correctly with the defaults.)doc");
 
   py::class_<io::CarmenLog>(m, "CarmenLog", "The scans of a CARMEN log and what was skipped.")
       .def_readonly("scans", &io::CarmenLog::scans,

@@ -4,6 +4,7 @@
 /// (sfgmp.HAVE_OMPL is then False).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 #include "map_guard.hpp"
 
@@ -23,57 +24,15 @@ void bindOmplDim(py::module_& m) {
   using Coarse = ompl::CoarsePathOptions<D>;
   using Planner = ompl::OmplPlanner<D>;
 
-  OptionsBinder<Options>(m, dimName("OmplOptions", D),
-                         R"doc(Everything that defines an OMPL baseline query.
+  bindOptions<Options>(m, dimName("OmplOptions", D),
+                       R"doc(Everything that defines an OMPL baseline query.
 
 A state is valid when it lies inside the field's bounds and every body point's occupancy is
 below valid_threshold; motions are checked at most motion_spacing apart; the objective is path
-length (plus clearance_weight times the occupancy integral when > 0).)doc")
-      .field("time_budget", &Options::timeBudget, "wall-clock budget of solve() (s); > 0")
-      .field("max_iterations", &Options::maxIterations,
-             "also stop after this many termination checks (about one per iteration); 0: no cap")
-      .field("valid_threshold", &Options::validThreshold,
-             "P_valid: a state is valid when every body point's p < this")
-      .field("motion_spacing", &Options::motionSpacing,
-             "spacing of motion checks (m); 0: min(0.02, resolution / 2); at most resolution / 2")
-      .field("range", &Options::range,
-             "max extension of one tree step (m); 0: OMPL's default (0.2 x the maximum extent)")
-      .field("clearance_weight", &Options::clearanceWeight,
-             "0: minimise length; > 0: minimise the integral of (1 + clearance_weight p(x)) ds")
-      .field("cost_spacing", &Options::costSpacing,
-             "sampling of the occupancy integral (m); 0: resolution")
-      .field("goal_bias", &Options::goalBias, "RRT*: probability of sampling the goal")
-      .field("goal_tolerance", &Options::goalTolerance,
-             "distance at which a state counts as the goal (m)")
-      .field("simplify", &Options::simplify, "post-process the solution with OMPL's PathSimplifier")
-      .field("seed", &Options::seed, "OMPL seed (ompl::RNG::setSeed); 0 is rejected")
-      .template pointListField<D>("body_points", &Options::bodyPoints,
-                                  "robot body points u_k (K, D): offsets (m) from the state, as "
-                                  "SfgmpOptions.body_points (see disc_footprint); default a point "
-                                  "robot")
-      .finish();
-
-  OptionsBinder<Coarse>(m, dimName("CoarsePathOptions", D),
-                        "The options of coarse_path(): short RRT-Connect runs, simplified, the "
-                        "shortest kept (SFGMP's optional initial path, §III-C-2).")
-      .field("attempts", &Coarse::attempts,
-             "independent RRT-Connect runs (each to its first path, then simplified); the "
-             "shortest is kept")
-      .field("good_enough", &Coarse::goodEnough,
-             "stop the attempts early once a collision-free path is at most this times the "
-             "straight-line distance; 0: always run every attempt")
-      .field("time_budget", &Coarse::timeBudget, "cap on all attempts together (s)")
-      .field("valid_threshold", &Coarse::validThreshold, "P_valid of the coarse planner")
-      .field("motion_spacing", &Coarse::motionSpacing,
-             "motion-check spacing (m); 0: resolution / 2, the coarsest allowed (SFGMP refines "
-             "the path)")
-      .field("range", &Coarse::range, "as OmplOptions.range")
-      .field("simplify_rounds", &Coarse::simplifyRounds,
-             "rounds of reduceVertices + shortcutPath; 0: unsimplified")
-      .field("seed", &Coarse::seed, "OMPL seed; 0 is rejected")
-      .template pointListField<D>("body_points", &Coarse::bodyPoints,
-                                  "robot body points, as OmplOptions.body_points")
-      .finish();
+length (plus clearance_weight times the occupancy integral when > 0).)doc");
+  bindOptions<Coarse>(m, dimName("CoarsePathOptions", D),
+                      "The options of coarse_path(): short RRT-Connect runs, simplified, the "
+                      "shortest kept (SFGMP's optional initial path, §III-C-2).");
 
   const std::string name = dimName("OmplPlanner", D);
   py::class_<Planner> cls(m, name.c_str());

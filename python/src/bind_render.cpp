@@ -3,6 +3,7 @@
 /// PNG files (the pictures `sfgmp render` draws; sfgmp.plot adds axes and text with matplotlib).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 #include "map_guard.hpp"
 
@@ -45,10 +46,7 @@ io::Marker markerFromString(const std::string& s) {
 }  // namespace
 
 void bindRender(py::module_& m) {
-  OptionsBinder<io::RenderOptions>(m, "RenderOptions", "Options of render_occupancy.")
-      .field("pixel_size", &io::RenderOptions::pixelSize,
-             "metres per pixel (the window is rounded up to whole pixels)")
-      .finish();
+  bindOptions<io::RenderOptions>(m, "RenderOptions", "Options of render_occupancy.");
 
   py::class_<io::MapImage>(m, "MapImage",
                            "A rendered 2D occupancy raster (viridis: free dark, unknown teal, "

@@ -3,6 +3,7 @@
 /// and its report (JSON, markdown, figures) as `sfgmp simulate --out` writes it.
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
 #include "map_guard.hpp"
 
@@ -18,24 +19,9 @@ using experiments::SimulationRun;
 
 void bindSimulation(py::module_& m) {
   using O = SimulationOptions;
-  OptionsBinder<O>(m, "SimulationOptions",
-                   "Everything the §IV-A simulation study uses; the defaults reproduce the "
-                   "documented study.")
-      .field("world", &O::world, "the random world, seed included (WorldOptions2D)")
-      .field("sampling", &O::sampling, "its Hilbert-map training data (WorldSamplingOptions)")
-      .field("map", &O::map, "the Hilbert map fitted to that data (HilbertMapOptions)")
-      .field("cost", &O::cost, "Eq. (19) for the RKHS reference run of Fig. 1 (CostFieldOptions)")
-      .field("rkhs", &O::rkhs, "RKHS options, support_points set per run (RkhsOptions2D)")
-      .field("rkhs_cost_support", &O::rkhsCostSupport, "N of the RKHS run on the cost field")
-      .field("rkhs_support", &O::rkhsSupport, "N of the RKHS runs on the map (Fig. 3)")
-      .field("sfgmp", &O::sfgmp, "SFGMP options, seed set per run (SfgmpOptions2D)")
-      .field("seeds", &O::seeds, "SFGMP repetitions (Fig. 4)")
-      .field("first_seed", &O::firstSeed, "SFGMP seeds are first_seed, first_seed + 1, ...")
-      .field("snapshot_every", &O::snapshotEvery,
-             "RKHS on the cost field: keep every n-th iterate")
-      .field("mean_path_samples", &O::meanPathSamples,
-             "samples of the mean SFGMP path (uniform in t)")
-      .finish()
+  bindOptions<O>(m, "SimulationOptions",
+                 "Everything the §IV-A simulation study uses; the defaults reproduce the "
+                 "documented study.")
       .def_static("default_world", &O::defaultWorld,
                   "The study's world: 10 m x 10 m, 5 discs and 3 boxes, seed 3.")
       .def_static("default_map", &O::defaultMap,

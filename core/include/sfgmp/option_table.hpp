@@ -234,6 +234,7 @@ template <class M>
 constexpr bool isLeafType() {
   return std::is_same_v<M, bool> || std::is_same_v<M, int> || std::is_same_v<M, long> ||
          std::is_same_v<M, long long> || std::is_same_v<M, std::uint64_t> ||
+         std::is_same_v<M, std::uint32_t> ||
          std::is_same_v<M, double> || std::is_same_v<M, std::string> || std::is_enum_v<M> ||
          detail::VecTraits<M>::value || detail::SquareTraits<M>::value ||
          detail::PointListTraits<M>::value || detail::OptionalVecTraits<M>::value ||

@@ -84,18 +84,6 @@ void requireInside(const Box<D>& bounds, const Vec<D>& x, const char* what) {
                           " .. " + pointText(bounds.hi.data(), D));
 }
 
-void requireNonNegative(double v, const char* name) {
-  if (!(std::isfinite(v) && v >= 0))
-    throw InvalidArgument(std::string(name) + " = " + std::to_string(v) +
-                          " must be finite and >= 0");
-}
-
-void requirePositive(double v, const char* name) {
-  if (!(std::isfinite(v) && v > 0))
-    throw InvalidArgument(std::string(name) + " = " + std::to_string(v) +
-                          " must be finite and > 0");
-}
-
 /// What one query needs: problem setup shared by OmplPlanner::solve and coarsePath.
 struct QuerySettings {
   double validThreshold;
@@ -284,39 +272,13 @@ PlannerKind plannerKindFromString(const std::string& name) {
 
 template <int D>
 void OmplOptions<D>::validate() const {
-  requirePositive(timeBudget, "OmplOptions::timeBudget");
-  if (maxIterations < 0)
-    throw InvalidArgument("OmplOptions::maxIterations = " + std::to_string(maxIterations) +
-                          " must be >= 0");
-  requirePositive(validThreshold, "OmplOptions::validThreshold");
-  requireNonNegative(motionSpacing, "OmplOptions::motionSpacing");
-  requireNonNegative(range, "OmplOptions::range");
-  requireNonNegative(clearanceWeight, "OmplOptions::clearanceWeight");
-  requireNonNegative(costSpacing, "OmplOptions::costSpacing");
-  if (!(goalBias >= 0 && goalBias <= 1))
-    throw InvalidArgument("OmplOptions::goalBias = " + std::to_string(goalBias) +
-                          " must be in [0, 1]");
-  requirePositive(goalTolerance, "OmplOptions::goalTolerance");
-  if (seed == 0) throw InvalidArgument("OmplOptions::seed = 0: OMPL seeds must be > 0");
+  validateFields(*this);
   checkBodyPoints<D>(bodyPoints, "OmplOptions::bodyPoints");
 }
 
 template <int D>
 void CoarsePathOptions<D>::validate() const {
-  requirePositive(timeBudget, "CoarsePathOptions::timeBudget");
-  requirePositive(validThreshold, "CoarsePathOptions::validThreshold");
-  requireNonNegative(motionSpacing, "CoarsePathOptions::motionSpacing");
-  requireNonNegative(range, "CoarsePathOptions::range");
-  if (attempts < 1)
-    throw InvalidArgument("CoarsePathOptions::attempts = " + std::to_string(attempts) +
-                          " must be >= 1");
-  if (!(std::isfinite(goodEnough) && goodEnough >= 0))
-    throw InvalidArgument("CoarsePathOptions::goodEnough = " + std::to_string(goodEnough) +
-                          " must be finite and >= 0");
-  if (simplifyRounds < 0)
-    throw InvalidArgument("CoarsePathOptions::simplifyRounds = " +
-                          std::to_string(simplifyRounds) + " must be >= 0");
-  if (seed == 0) throw InvalidArgument("CoarsePathOptions::seed = 0: OMPL seeds must be > 0");
+  validateFields(*this);
   checkBodyPoints<D>(bodyPoints, "CoarsePathOptions::bodyPoints");
 }
 

@@ -158,13 +158,40 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
 template <int D>
 std::string comparisonTable(const Comparison<D>& comparison);
 
-/// \brief Options of writeComparisonFigureData.
+/// \brief Options of writeComparisonFigureData (fields: OptionTable<experiments::FigureOptions>).
 struct FigureOptions {
-  int overlayRuns = 5;        ///< paths kept per planner and pair (Fig. 6a-c show five)
-  double pixelSize = 0.05;    ///< m per pixel of the map image
-  bool allPairs = true;       ///< data for every pair; false: only the first pair (the paper's
-                              ///< Fig. 6 shows one)
+  int overlayRuns = 5;
+  double pixelSize = 0.05;
+  bool allPairs = true;
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
 };
+
+}  // namespace sfgmp::experiments
+
+namespace sfgmp {
+
+/// \brief The fields of experiments::FigureOptions.
+template <>
+struct OptionTable<experiments::FigureOptions> {
+  static constexpr const char* name = "FigureOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = experiments::FigureOptions;
+    v(field("overlayRuns", &O::overlayRuns, "", "paths kept per planner and pair (Fig. 6a-c show five)")
+          .atLeast(1));
+    v(field("pixelSize", &O::pixelSize, "m", "metres per pixel of the map image").positive());
+    v(field("allPairs", &O::allPairs, "",
+            "data for every pair; false: only the first pair (the paper's Fig. 6 shows one)"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::experiments {
+
+inline void FigureOptions::validate() const { validateFields(*this); }
 
 /// \brief Writes what the Fig. 6 figures are drawn from into `dir` (created if missing):
 /// `map.png`, the field's occupancy raster over its bounds, and `figures.json` = {"image":

@@ -18,20 +18,21 @@
 
 namespace sfgmp::experiments {
 
-/// \brief Everything the study uses; the defaults reproduce the documented study.
+/// \brief Everything the study uses; the defaults reproduce the documented study (fields:
+/// OptionTable<experiments::SimulationOptions>).
 struct SimulationOptions {
-  WorldOptions<2> world = defaultWorld();  ///< the random world (seed included)
-  WorldSamplingOptions sampling;           ///< its Hilbert-map training data (§IV-A)
-  HilbertMapOptions map = defaultMap();    ///< the Hilbert map fitted to that data
-  CostFieldOptions cost;                   ///< Eq. (19) for the RKHS reference run (Fig. 1)
-  RkhsOptions<2> rkhs;                     ///< RKHS options (supportPoints set per run)
-  int rkhsCostSupport = 50;                ///< N of the RKHS run on the cost field
-  std::vector<int> rkhsSupport = {5, 50, 100, 200};  ///< N of the RKHS runs on the map (Fig. 3)
-  SfgmpOptions<2> sfgmp;                   ///< SFGMP options (seed set per run)
-  int seeds = 10;                          ///< SFGMP repetitions (Fig. 4)
-  std::uint64_t firstSeed = 0;             ///< SFGMP seeds are firstSeed, firstSeed + 1, ...
-  int snapshotEvery = 5;                   ///< RKHS on the cost field: keep every n-th iterate
-  int meanPathSamples = 201;               ///< samples of the mean SFGMP path (uniform in t)
+  WorldOptions<2> world = defaultWorld();
+  WorldSamplingOptions sampling;
+  HilbertMapOptions map = defaultMap();
+  CostFieldOptions cost;
+  RkhsOptions<2> rkhs;
+  int rkhsCostSupport = 50;
+  std::vector<int> rkhsSupport = {5, 50, 100, 200};
+  SfgmpOptions<2> sfgmp;
+  int seeds = 10;
+  std::uint64_t firstSeed = 0;
+  int snapshotEvery = 5;
+  int meanPathSamples = 201;
 
   /// \brief The study's world: 10 m x 10 m, 5 discs and 3 boxes, seed 3.
   static WorldOptions<2> defaultWorld();
@@ -40,6 +41,42 @@ struct SimulationOptions {
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 };
+
+}  // namespace sfgmp::experiments
+
+namespace sfgmp {
+
+/// \brief The fields of experiments::SimulationOptions.
+template <>
+struct OptionTable<experiments::SimulationOptions> {
+  static constexpr const char* name = "SimulationOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = experiments::SimulationOptions;
+    v(field("world", &O::world, "", "the random world (seed included)"));
+    v(field("sampling", &O::sampling, "", "its Hilbert-map training data (§IV-A)"));
+    v(field("map", &O::map, "", "the Hilbert map fitted to that data"));
+    v(field("cost", &O::cost, "", "Eq. (19) for the RKHS reference run (Fig. 1)"));
+    v(field("rkhs", &O::rkhs, "", "RKHS options (supportPoints set per run)"));
+    v(field("rkhsCostSupport", &O::rkhsCostSupport, "", "N of the RKHS run on the cost field")
+          .atLeast(1));
+    v(field("rkhsSupport", &O::rkhsSupport, "", "N of the RKHS runs on the map (Fig. 3)")
+          .atLeast(1));
+    v(field("sfgmp", &O::sfgmp, "", "SFGMP options (seed set per run)"));
+    v(field("seeds", &O::seeds, "", "SFGMP repetitions (Fig. 4)").atLeast(1));
+    v(field("firstSeed", &O::firstSeed, "", "SFGMP seeds are firstSeed, firstSeed + 1, ..."));
+    v(field("snapshotEvery", &O::snapshotEvery, "",
+            "RKHS on the cost field: keep every n-th iterate")
+          .atLeast(1));
+    v(field("meanPathSamples", &O::meanPathSamples, "",
+            "samples of the mean SFGMP path (uniform in t)")
+          .atLeast(2));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::experiments {
 
 /// \brief One planning run of the study.
 struct SimulationRun {

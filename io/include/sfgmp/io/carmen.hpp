@@ -37,6 +37,7 @@
 /// "FILE:LINE: what is wrong"; with CarmenOptions::lenient it is skipped and counted instead.
 
 #include "sfgmp/dataset.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <cstddef>
 #include <iosfwd>
@@ -46,16 +47,55 @@
 
 namespace sfgmp::io {
 
-/// \brief How a CARMEN log is read (see the file comment for the geometry rules).
+/// \brief How a CARMEN log is read (see the file comment for the geometry rules; fields:
+/// OptionTable<io::CarmenOptions>).
 struct CarmenOptions {
-  bool lenient = false;            ///< skip and count malformed lines instead of throwing
-  double defaultMaxRange = 80.0;   ///< max range when neither the message nor a PARAM gives it (m)
-  double maxRange = 0.0;           ///< when > 0, overrides every max range of the log (m)
-  double fovDegrees = 0.0;         ///< FLASER: when > 0, overrides the field of view (deg)
-  double resolutionDegrees = 0.0;  ///< FLASER: when > 0, overrides the beam spacing (deg)
-  bool robotLaser = true;          ///< read ROBOTLASER1 messages (else skip them)
-  std::size_t maxWarnings = 50;    ///< warnings kept in CarmenLog::warnings (the rest counted)
+  bool lenient = false;
+  double defaultMaxRange = 80.0;
+  double maxRange = 0.0;
+  double fovDegrees = 0.0;
+  double resolutionDegrees = 0.0;
+  bool robotLaser = true;
+  std::size_t maxWarnings = 50;
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
 };
+
+}  // namespace sfgmp::io
+
+namespace sfgmp {
+
+/// \brief The fields of io::CarmenOptions.
+template <>
+struct OptionTable<io::CarmenOptions> {
+  static constexpr const char* name = "CarmenOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = io::CarmenOptions;
+    v(field("lenient", &O::lenient, "", "skip and count malformed lines instead of throwing"));
+    v(field("defaultMaxRange", &O::defaultMaxRange, "m",
+            "max range when neither the message nor a PARAM gives it")
+          .positive());
+    v(field("maxRange", &O::maxRange, "m", "when > 0, overrides every max range of the log")
+          .nonNegative());
+    v(field("fovDegrees", &O::fovDegrees, "deg",
+            "FLASER: when > 0, overrides the field of view")
+          .inRange(0, 360));
+    v(field("resolutionDegrees", &O::resolutionDegrees, "deg",
+            "FLASER: when > 0, overrides the beam spacing")
+          .inRange(0, 360));
+    v(field("robotLaser", &O::robotLaser, "", "read ROBOTLASER1 messages (else skip them)"));
+    v(field("maxWarnings", &O::maxWarnings, "",
+            "warnings kept in CarmenLog::warnings (the rest counted)"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::io {
+
+inline void CarmenOptions::validate() const { validateFields(*this); }
 
 /// \brief The scans of a CARMEN log and what was skipped.
 struct CarmenLog {

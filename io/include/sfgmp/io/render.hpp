@@ -6,6 +6,7 @@
 /// (matplotlib, python/sfgmp/plot.py).
 
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <array>
 #include <cstdint>
@@ -39,10 +40,35 @@ struct WorldToImage {
   std::array<double, 2> operator()(const Vec<2>& p) const;
 };
 
-/// \brief Options of renderOccupancy.
+/// \brief Options of renderOccupancy (fields: OptionTable<io::RenderOptions>).
 struct RenderOptions {
-  double pixelSize = 0.05;  ///< metres per pixel (the window is rounded up to whole pixels)
+  double pixelSize = 0.05;
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
 };
+
+}  // namespace sfgmp::io
+
+namespace sfgmp {
+
+/// \brief The fields of io::RenderOptions.
+template <>
+struct OptionTable<io::RenderOptions> {
+  static constexpr const char* name = "RenderOptions";
+  template <class V>
+  static void visit(V&& v) {
+    v(field("pixelSize", &io::RenderOptions::pixelSize, "m",
+            "metres per pixel (the window is rounded up to whole pixels)")
+          .positive());
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::io {
+
+inline void RenderOptions::validate() const { validateFields(*this); }
 
 /// \brief A rendered 2D occupancy map and the mapping used for it, so overlays can be drawn.
 struct MapImage {

@@ -32,6 +32,7 @@
 ///    level is raised to warnings during a query and restored afterwards.
 
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/planner_status.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
 
@@ -55,61 +56,129 @@ std::string toString(PlannerKind kind);
 /// \brief Parses the names toString gives; throws InvalidArgument naming the value.
 PlannerKind plannerKindFromString(const std::string& name);
 
-/// \brief Everything that defines a baseline query.
+/// \brief Everything that defines a baseline query (fields: OptionTable<OmplOptions<D>>).
 template <int D>
 struct OmplOptions {
-  double timeBudget = 1.0;       ///< wall-clock budget of solve() (s); > 0
-  /// Also stop after this many evaluations of the termination condition (one per iteration
-  /// for RRT* and RRT-Connect; PRM* checks it more often); 0: no cap.
+  double timeBudget = 1.0;
   long maxIterations = 0;
-  double validThreshold = 0.5;   ///< P_valid: a state is valid when every body point's p < this
-  /// Spacing of motion checks (m); 0: min(0.02, resolution / 2) (the dense metric's spacing).
-  /// Values above resolution / 2 are rejected.
+  double validThreshold = 0.5;
   double motionSpacing = 0.0;
-  double range = 0.0;            ///< max extension of one tree step (m); 0: OMPL's default
-                                 ///< (0.2 x the space's maximum extent)
-  /// 0: minimise path length. > 0: minimise the integral of (1 + clearanceWeight * p(x)) ds,
-  /// i.e. length plus clearanceWeight times the occupancy integral (trapezoid rule on points
-  /// at most `costSpacing` apart).
+  double range = 0.0;
   double clearanceWeight = 0.0;
-  double costSpacing = 0.0;      ///< sampling of the occupancy integral (m); 0: resolution
-  double goalBias = 0.05;        ///< RRT*: probability of sampling the goal
-  double goalTolerance = 1e-6;   ///< distance at which a state counts as the goal (m)
-  bool simplify = false;         ///< post-process the solution with OMPL's PathSimplifier
-  std::uint32_t seed = 1;        ///< OMPL seed (ompl::RNG::setSeed); 0 is rejected (OMPL uses 1)
-  /// Robot body points u_k: offsets (m) from the state (as SfgmpOptions::bodyPoints; see
-  /// discFootprint / polygonFootprint in sfgmp_planner.hpp). Default: a point robot {0}.
+  double costSpacing = 0.0;
+  double goalBias = 0.05;
+  double goalTolerance = 1e-6;
+  bool simplify = false;
+  std::uint32_t seed = 1;
   std::vector<Vec<D>> bodyPoints = {Vec<D>::Zero()};
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 };
 
-/// \brief The options of coarsePath(): short RRT-Connect runs, simplified.
+/// \brief The options of coarsePath(): short RRT-Connect runs, simplified (fields:
+/// OptionTable<CoarsePathOptions<D>>). SFGMP keeps the homotopy class of its initial path, so
+/// more attempts make a detour (and a long SFGMP path) less likely, at the cost of one
+/// RRT-Connect run each (bench/planning/README.md has the measurements behind the default).
 template <int D>
 struct CoarsePathOptions {
-  /// Independent RRT-Connect runs (each to its first path, then simplified); the shortest is
-  /// kept. SFGMP keeps the homotopy class of its initial path, so more attempts make a detour
-  /// (and a long SFGMP path) less likely, at the cost of one RRT-Connect run each
-  /// (bench/planning/README.md has the measurements behind the default).
   int attempts = 16;
-  /// Stop the attempts early once a collision-free path is at most this times the straight-line
-  /// distance (it cannot be much improved); 0: always run every attempt.
   double goodEnough = 1.1;
-  double timeBudget = 0.1;       ///< cap on all attempts together (s)
-  double validThreshold = 0.5;   ///< P_valid of the coarse planner
-  /// Motion-check spacing (m); 0: resolution / 2, the coarsest allowed (SFGMP refines the path).
+  double timeBudget = 0.1;
+  double validThreshold = 0.5;
   double motionSpacing = 0.0;
-  double range = 0.0;            ///< as OmplOptions::range
-  /// Simplification (deterministic step counts, no time limit): rounds of
-  /// reduceVertices + shortcutPath on the RRT-Connect path; 0: unsimplified.
+  double range = 0.0;
   int simplifyRounds = 3;
-  std::uint32_t seed = 1;        ///< OMPL seed; 0 is rejected
-  std::vector<Vec<D>> bodyPoints = {Vec<D>::Zero()};  ///< as OmplOptions::bodyPoints
+  std::uint32_t seed = 1;
+  std::vector<Vec<D>> bodyPoints = {Vec<D>::Zero()};
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 };
+
+}  // namespace sfgmp::ompl
+
+namespace sfgmp {
+
+/// \brief The fields of ompl::OmplOptions<D>.
+template <int D>
+struct OptionTable<ompl::OmplOptions<D>> {
+  static constexpr const char* name = "OmplOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = ompl::OmplOptions<D>;
+    v(field("timeBudget", &O::timeBudget, "s", "wall-clock budget of solve()").positive());
+    v(field("maxIterations", &O::maxIterations, "",
+            "also stop after this many evaluations of the termination condition (one per "
+            "iteration for RRT* and RRT-Connect; PRM* checks it more often); 0: no cap")
+          .nonNegative());
+    v(field("validThreshold", &O::validThreshold, "",
+            "P_valid: a state is valid when every body point's p < this")
+          .inLeftOpenRange(0, 1));
+    v(field("motionSpacing", &O::motionSpacing, "m",
+            "spacing of motion checks; 0: min(0.02, resolution / 2) (the dense metric's "
+            "spacing); values above resolution / 2 are rejected")
+          .nonNegative());
+    v(field("range", &O::range, "m",
+            "max extension of one tree step; 0: OMPL's default (0.2 x the space's maximum "
+            "extent)")
+          .nonNegative());
+    v(field("clearanceWeight", &O::clearanceWeight, "",
+            "0: minimise path length; > 0: minimise the integral of (1 + clearanceWeight p(x)) "
+            "ds, i.e. length plus clearanceWeight times the occupancy integral")
+          .nonNegative());
+    v(field("costSpacing", &O::costSpacing, "m",
+            "sampling of the occupancy integral (trapezoid rule); 0: the field's resolution")
+          .nonNegative());
+    v(field("goalBias", &O::goalBias, "", "RRT*: probability of sampling the goal")
+          .inRange(0, 1));
+    v(field("goalTolerance", &O::goalTolerance, "m",
+            "distance at which a state counts as the goal")
+          .positive());
+    v(field("simplify", &O::simplify, "", "post-process the solution with OMPL's PathSimplifier"));
+    v(field("seed", &O::seed, "", "OMPL seed (ompl::RNG::setSeed); OMPL seeds are > 0")
+          .atLeast(1));
+    v(field("bodyPoints", &O::bodyPoints, "m",
+            "robot body points u_k: offsets from the state (as SfgmpOptions::bodyPoints; see "
+            "discFootprint / polygonFootprint); default a point robot {0}"));
+  }
+};
+
+/// \brief The fields of ompl::CoarsePathOptions<D>.
+template <int D>
+struct OptionTable<ompl::CoarsePathOptions<D>> {
+  static constexpr const char* name = "CoarsePathOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = ompl::CoarsePathOptions<D>;
+    v(field("attempts", &O::attempts, "",
+            "independent RRT-Connect runs (each to its first path, then simplified); the "
+            "shortest is kept")
+          .atLeast(1));
+    v(field("goodEnough", &O::goodEnough, "",
+            "stop the attempts early once a collision-free path is at most this times the "
+            "straight-line distance; 0: always run every attempt")
+          .nonNegative());
+    v(field("timeBudget", &O::timeBudget, "s", "cap on all attempts together").positive());
+    v(field("validThreshold", &O::validThreshold, "", "P_valid of the coarse planner")
+          .inLeftOpenRange(0, 1));
+    v(field("motionSpacing", &O::motionSpacing, "m",
+            "motion-check spacing; 0: resolution / 2, the coarsest allowed (SFGMP refines the "
+            "path)")
+          .nonNegative());
+    v(field("range", &O::range, "m", "as OmplOptions::range").nonNegative());
+    v(field("simplifyRounds", &O::simplifyRounds, "",
+            "rounds of reduceVertices + shortcutPath on the RRT-Connect path (deterministic "
+            "step counts, no time limit); 0: unsimplified")
+          .nonNegative());
+    v(field("seed", &O::seed, "", "OMPL seed; OMPL seeds are > 0").atLeast(1));
+    v(field("bodyPoints", &O::bodyPoints, "m", "robot body points, as OmplOptions::bodyPoints"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::ompl {
 
 /// \brief RRT*, PRM* or RRT-Connect from OMPL on an occupancy field.
 ///
