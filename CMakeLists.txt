@@ -23,10 +23,11 @@ option(SFGMP_WITH_PYTHON "Build the pybind11 module sfgmp._core" ON)
 option(SFGMP_BUILD_APPS "Build the sfgmp command-line tool" ON)
 option(SFGMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SFGMP_BUILD_BENCH "Build the benchmarks" ON)
+option(SFGMP_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP)
-find_package(Threads REQUIRED)
+find_package(Threads REQUIRED)  # the MRPT plugin's parallel grid look-ups (std::thread)
 
 add_library(sfgmp_warnings INTERFACE)
 target_compile_options(sfgmp_warnings INTERFACE -Wall -Wextra)
@@ -76,6 +77,9 @@ if(SFGMP_BUILD_TESTS)
 endif()
 if(SFGMP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SFGMP_BUILD_TESTS OR SFGMP_BUILD_FUZZ)
+  add_subdirectory(fuzz)  # replayed by ctest; libFuzzer targets with SFGMP_BUILD_FUZZ
 endif()
 
 # --- install / export: find_package(sfgmp) from an outside project --------------------------

@@ -2,6 +2,7 @@
 /// \brief `sfgmp fit`: train a Hilbert map on a dataset and save it.
 
 #include "command.hpp"
+#include "option_args.hpp"
 
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/dataset_file.hpp"
@@ -19,35 +20,20 @@ namespace {
 
 struct FitOptions {
   CommonOptions common;
-  std::string dataset, output, features = "sparse";
-  std::optional<int> components, epochs;
-  std::optional<double> gamma, spacing, l2, l1, learningRate, cutoff, margin;
-  std::uint64_t seed = 0;
+  std::string dataset, output;
+  OptionArgs map;  // every HilbertMapOptions field
 };
 
-// Options: the defaults for the feature kind and the data's resolution, then what was given.
+// Options: the defaults for the feature kind and the data's resolution
+// (HilbertMapOptions::defaultsFor), then the fields given on the command line; a sparse
+// --spacing given without --gamma takes the gamma the defaults pair with it.
 HilbertMapOptions optionsFor(const FitOptions& o, double dataResolution) {
-  HilbertMapOptions options =
-      HilbertMapOptions::defaultsFor(featureKindFromString(o.features), dataResolution);
-  if (o.components) options.components = *o.components;
-  if (o.epochs) options.epochs = *o.epochs;
-  if (o.spacing) {
-    options.spacing = *o.spacing;
-    if (options.features == FeatureKind::Sparse)
-      options.gamma = HilbertMapOptions::defaultGammaFor(options.spacing);
-  }
-  if (o.gamma) options.gamma = *o.gamma;
-  if (o.l2) options.l2 = *o.l2;
-  if (o.l1) options.l1 = *o.l1;
-  if (o.learningRate) options.learningRate = *o.learningRate;
-  if (o.cutoff) options.cutoff = *o.cutoff;
-  if (o.margin) options.margin = *o.margin;
-  options.seed = o.seed;
-  try {
-    options.validate();
-  } catch (const InvalidArgument& e) {
-    throw CLI::ValidationError("fit", e.what());
-  }
+  HilbertMapOptions kind;
+  o.map.apply(kind);
+  HilbertMapOptions options = HilbertMapOptions::defaultsFor(kind.features, dataResolution);
+  o.map.apply(options);
+  if (options.features == FeatureKind::Sparse && o.map.given("spacing") && !o.map.given("gamma"))
+    options.gamma = HilbertMapOptions::defaultGammaFor(options.spacing);
   return options;
 }
 
@@ -121,29 +107,9 @@ const Register reg("fit", [](CLI::App& app) {
       "(.hds or CSV with header x,y[,z],label) and save it. Defaults suit the Intel-Lab map.");
   cmd->add_option("DATASET", o->dataset, "Training dataset (.hds or .csv)")->required();
   cmd->add_option("-o,--output", o->output, "Map file to write (.hmap)")->required();
-  cmd->add_option("--features", o->features, "Kernel approximation")
-      ->default_val("sparse")
-      ->check(CLI::IsMember({"sparse", "fourier", "nystrom"}));
-  cmd->add_option("--components", o->components,
-                  "Fourier/Nystrom: number of features (default 1000 / 300)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--gamma", o->gamma,
-                  "RBF kernel exp(-gamma |x - x'|^2) in 1/m^2 (default: sparse 0.6 / spacing^2, "
-                  "i.e. 60 at 0.1 m; 2 otherwise)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--spacing", o->spacing,
-                  "Sparse: feature lattice spacing in m (default: max(0.1, the data's resolution), "
-                  "e.g. an OctoMap's leaf size: never finer than the data)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--cutoff", o->cutoff, "Sparse: kernel values below this are zero (1e-3)");
-  cmd->add_option("--margin", o->margin, "Grid/map extent beyond the data in m (1.0)");
-  cmd->add_option("--epochs", o->epochs, "SGD passes over the data (default 2)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--l2", o->l2, "L2 penalty per observation (1e-6)");
-  cmd->add_option("--l1", o->l1, "L1 penalty per observation (0)");
-  cmd->add_option("--learning-rate", o->learningRate,
-                  "Initial SGD step eta_0; eta_t = eta_0 / (1 + t / 2e5) (default 0.5)");
-  cmd->add_option("--seed", o->seed, "Seed of the features and of the SGD order")->default_val(0);
+  o->map.add<HilbertMapOptions>(*cmd, "Hilbert map options (HilbertMapOptions; sparse spacing defaults to max(0.1 m, the "
+                                      "data's resolution) and gamma to 0.6 / spacing^2, fourier / nystrom gamma to 2 and "
+                                      "components to 1000 / 300)");
   cmd->add_flag("--json", o->common.json,
                 "Print one JSON object (train_seconds, n_points, n_features, spacing, gamma, "
                 "map_bytes, observed_measure, bytes_per_observed, ...) on stdout");

@@ -4,6 +4,7 @@
 #include "sfgmp/fourier_features.hpp"
 
 #include "feature_checks.hpp"
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
 #include <cmath>
@@ -18,6 +19,8 @@ RandomFourierFeatures<D>::RandomFourierFeatures(int components, double gamma, st
     throw InvalidArgument("fourier features: components must be > 0, got " +
                           std::to_string(components));
   detail::requirePositive(gamma, "fourier features: gamma");
+  checkMemory(components, (D + 1) * 8.0,
+              "fourier features: components = " + std::to_string(components));
   Rng rng(seed);
   omega_.resize(components, D);
   phase_.resize(components);

@@ -12,11 +12,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <string>
 
 namespace sfgmp {
 namespace {
+
+// Points whose dense features (Fourier, Nystrom) are computed at once in trainDenseEpoch.
+constexpr Eigen::Index kDenseChunk = 1024;
 
 double sigmoid(double z) {
   if (z >= 0) return 1.0 / (1.0 + std::exp(-z));
@@ -29,40 +33,20 @@ double softplus(double z) { return z > 0 ? z + std::log1p(std::exp(-z)) : std::l
 
 std::string num(double v) { return std::to_string(v); }
 
+// A value as a person would write it in an option ("0.0001", "12.5").
+std::string shortNum(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 void HilbertMapOptions::validate() const {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("Hilbert map option ") + name + " must be > 0, got " +
-                            num(v));
-  };
-  auto nonNegative = [](double v, const char* name) {
-    if (!(v >= 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("Hilbert map option ") + name + " must be >= 0, got " +
-                            num(v));
-  };
-  positive(gamma, "gamma");
-  positive(spacing, "spacing");
-  if (!(cutoff > 0 && cutoff < 1))
-    throw InvalidArgument("Hilbert map option cutoff must lie in (0, 1), got " + num(cutoff));
-  if (components <= 0)
-    throw InvalidArgument("Hilbert map option components must be > 0, got " +
-                          std::to_string(components));
-  nonNegative(margin, "margin");
-  nonNegative(l2, "l2");
-  nonNegative(l1, "l1");
-  positive(learningRate, "learningRate");
-  positive(decaySteps, "decaySteps");
-  nonNegative(decayPower, "decayPower");
+  validateFields(*this);
   if (learningRate * l2 >= 1)
-    throw InvalidArgument("Hilbert map options: learningRate * l2 must be < 1 (got " +
+    throw InvalidArgument("HilbertMapOptions: learningRate * l2 must be < 1 (got " +
                           num(learningRate * l2) + ")");
-  if (epochs < 0)
-    throw InvalidArgument("Hilbert map option epochs must be >= 0, got " + std::to_string(epochs));
-  if (threads < 0)
-    throw InvalidArgument("Hilbert map option threads must be >= 0, got " +
-                          std::to_string(threads));
 }
 
 HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind, double dataResolution) {
@@ -116,8 +100,11 @@ HilbertMap<D>::HilbertMap(std::unique_ptr<FeatureMap<D>> features,
     : features_(std::move(features)), options_(options), bounds_(bounds) {
   if (!features_) throw InvalidArgument("HilbertMap: no feature map");
   options_.validate();
-  weights_ = Eigen::VectorXd::Zero(features_->size());
-  if (options_.l1 > 0) l1Received_.assign(static_cast<std::size_t>(weights_.size()), 0.0);
+  const int m = features_->size();
+  checkMemory(m, kBytesPerFeature,
+              "Hilbert map of " + toString(features_->kind()) + " features: weights and state");
+  weights_ = Eigen::VectorXd::Zero(m);
+  if (options_.l1 > 0) l1Received_.assign(static_cast<std::size_t>(m), 0.0);
   refreshQueryWeights();
 }
 
@@ -139,26 +126,47 @@ HilbertMap<D>& HilbertMap<D>::operator=(const HilbertMap& o) {
   return *this;
 }
 
-namespace {
-
-// Bytes a map keeps per feature: its weight, and the L1 penalty it has received.
-double bytesPerFeature(const HilbertMapOptions& o) { return o.l1 > 0 ? 16.0 : 8.0; }
-
-}  // namespace
+template <int D>
+void HilbertMap<D>::checkMemoryFor(const HilbertMapOptions& options, const Box<D>& bounds) {
+  const double m = options.components;
+  switch (options.features) {
+    case FeatureKind::Sparse:
+      (void)bounds;  // blocks follow the data: checked as they are allocated
+      return;
+    case FeatureKind::Fourier:
+      // Frequencies and phases, the map's state, and the SGD's block of feature rows.
+      checkMemory(m, (D + 1) * 8.0 + kBytesPerFeature + 8.0 * (kDenseChunk + 1),
+                  "option components = " + std::to_string(options.components) +
+                      " (fourier features: frequencies, weights and " +
+                      std::to_string(kDenseChunk) + "-point feature blocks)");
+      return;
+    case FeatureKind::Nystrom:
+      // About five M x M matrices while K_mm^{-1/2} is computed (K, its eigenvectors, the
+      // solver's workspace, the normalisation and a product), plus two feature-row blocks.
+      checkMemory(m, 5 * 8.0 * m + D * 8.0 + kBytesPerFeature + 2 * 8.0 * kDenseChunk,
+                  "option components = " + std::to_string(options.components) +
+                      " (nystrom features: M x M kernel matrices)");
+      return;
+  }
+}
 
 template <int D>
 std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& points,
                                                            const HilbertMapOptions& options) {
   options.validate();
   if (points.rows() == 0) throw InvalidArgument("HilbertMap: no training points");
+  const Vec<D> origin = points.colwise().minCoeff().transpose().array() - options.margin;
+  Box<D> extent;
+  extent.lo = origin;
+  extent.hi = points.colwise().maxCoeff().transpose().array() + options.margin;
+  checkMemoryFor(options, extent);
   switch (options.features) {
     case FeatureKind::Sparse: {
-      const Vec<D> origin = points.colwise().minCoeff().transpose().array() - options.margin;
       auto f = std::make_unique<SparseFeatures<D>>(origin, options.spacing, options.gamma,
                                                    options.cutoff);
-      f->allocate(points, bytesPerFeature(options),
-                  "sparse features (spacing " + num(options.spacing) + " m) for " +
-                      formatCount(static_cast<double>(points.rows())) + " points");
+      f->allocate(points, kBytesPerFeature,
+                  "option spacing = " + shortNum(options.spacing) + " m (sparse features for " +
+                      formatCount(static_cast<double>(points.rows())) + " points)");
       return f;
     }
     case FeatureKind::Fourier:
@@ -333,7 +341,7 @@ void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
   // w = scale * u, so a step costs O(M) without touching every weight twice.
   const Eigen::Index n = data.size();
   const int m = features_->size();
-  const Eigen::Index chunk = 1024;
+  const Eigen::Index chunk = kDenseChunk;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> phi(chunk, m);
   PointSet<D> x(chunk, D);
   double scale = 1.0;
@@ -393,9 +401,9 @@ void HilbertMap<D>::train(const LabelledPoints<D>& data, int epochs,
   if (sparse) {
     checkMemory(static_cast<double>(n), 7 * sizeof(std::uint32_t), "SGD schedule");
     auto& f = static_cast<SparseFeatures<D>&>(*features_);
-    f.allocate(data.points, bytesPerFeature(options_),
-               "sparse features (spacing " + num(f.spacing()) + " m) for " +
-                   formatCount(static_cast<double>(n)) + " points");
+    f.allocate(data.points, kBytesPerFeature,
+               "option spacing = " + shortNum(f.spacing()) + " m (sparse features for " +
+                   formatCount(static_cast<double>(n)) + " points)");
     growWeights();
     schedule = std::make_unique<SgdSchedule<D>>(f, data.points);
   }

@@ -4,6 +4,7 @@
 #include "sfgmp/nystrom_features.hpp"
 
 #include "feature_checks.hpp"
+#include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -23,6 +24,9 @@ NystromFeatures<D>::NystromFeatures(const PointSet<D>& centres, double gamma)
   if (!centres.allFinite()) throw InvalidArgument("nystrom features: non-finite inducing points");
   detail::requirePositive(gamma, "nystrom features: gamma");
   const Eigen::Index m = centres.rows();
+  // K, its eigenvectors, the solver's workspace, the normalisation and a product: ~5 M x M.
+  checkMemory(static_cast<double>(m), 5 * 8.0 * static_cast<double>(m),
+              "nystrom features: " + std::to_string(m) + " inducing points (M x M matrices)");
   Eigen::MatrixXd k(m, m);
   for (Eigen::Index a = 0; a < m; ++a)
     for (Eigen::Index b = a; b < m; ++b)

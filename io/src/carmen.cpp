@@ -5,6 +5,8 @@
 
 #include "sfgmp/io/text.hpp"
 
+#include "sfgmp/memory_budget.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -55,18 +57,7 @@ bool isIdentifier(std::string_view token) {
 class Reader {
  public:
   Reader(const std::string& name, const CarmenOptions& options) : name_(name), options_(options) {
-    if (!(options.defaultMaxRange > 0) || !std::isfinite(options.defaultMaxRange))
-      throw InvalidArgument("CarmenOptions::defaultMaxRange must be a positive number, got " +
-                            std::to_string(options.defaultMaxRange));
-    if (!(options.maxRange >= 0) || !std::isfinite(options.maxRange))
-      throw InvalidArgument("CarmenOptions::maxRange must be >= 0, got " +
-                            std::to_string(options.maxRange));
-    if (!(options.fovDegrees >= 0 && options.fovDegrees <= 360))
-      throw InvalidArgument("CarmenOptions::fovDegrees must be in [0, 360], got " +
-                            std::to_string(options.fovDegrees));
-    if (!(options.resolutionDegrees >= 0 && options.resolutionDegrees <= 360))
-      throw InvalidArgument("CarmenOptions::resolutionDegrees must be in [0, 360], got " +
-                            std::to_string(options.resolutionDegrees));
+    options.validate();
   }
 
   CarmenLog read(std::istream& in) {
@@ -276,6 +267,13 @@ class Reader {
   }
 
   void push(LaserScan scan, long lineNo) {
+    // The scans so far (ranges and angles, and the vectors' doubling): checked at every doubling.
+    scanBytes_ += sizeof(LaserScan) + sizeof(long) + 16.0 * static_cast<double>(scan.ranges.size());
+    if (scanBytes_ >= nextCheck_) {
+      checkMemory(2 * scanBytes_, 1,
+                  name_ + ":" + std::to_string(lineNo) + ": the scans read so far");
+      nextCheck_ = 2 * scanBytes_;
+    }
     log_.scans.push_back(std::move(scan));
     log_.scanLines.push_back(lineNo);
   }
@@ -287,6 +285,7 @@ class Reader {
   std::optional<double> paramFov_, paramResolution_, paramMaxRange_;
   std::map<std::string, long> ignoredCounts_;
   bool geometryNoted_ = false;
+  double scanBytes_ = 0, nextCheck_ = 1 << 20;
   std::size_t droppedWarnings_ = 0;
 };
 

@@ -158,8 +158,6 @@ std::string encodeMap(const HilbertMap<D>& map) {
 
 namespace {
 
-double bytesPerFeature(const HilbertMapOptions& o) { return o.l1 > 0 ? 16.0 : 8.0; }
-
 // Version 2 sparse features: the lattice and its blocks.
 template <int D>
 std::unique_ptr<SparseFeatures<D>> readBlocks(ByteReader& r, double bytesPerFeature) {
@@ -210,7 +208,8 @@ std::unique_ptr<SparseFeatures<D>> readDenseGrid(ByteReader& r, Eigen::VectorXd&
            " nodes needs more weights than the file holds");
   const std::uint64_t m = r.count("weight count", 8, kMaxSparse);
   if (m != total) r.fail(std::to_string(m) + " weights for " + std::to_string(total) + " features");
-  checkMemory(static_cast<double>(total), 8.0, r.name() + ": version-1 sparse grid");
+  checkMemory(static_cast<double>(total), 8 + HilbertMap<D>::kBytesPerFeature,
+              r.name() + ": sparse grid of " + std::to_string(total) + " nodes");
   std::vector<double> grid(static_cast<std::size_t>(total));
   for (double& w : grid) w = r.finite("weight");
   using Block = typename SparseFeatures<D>::Block;
@@ -237,7 +236,7 @@ std::unique_ptr<SparseFeatures<D>> readDenseGrid(ByteReader& r, Eigen::VectorXd&
   std::vector<Block> blocks;
   for (std::uint64_t k : keys) blocks.push_back(BlockIndex<D>::unpack(k));
   auto f = std::make_unique<SparseFeatures<D>>(origin, spacing, gamma, cutoff);
-  f->addBlocks(blocks, 8.0, r.name() + ": sparse feature blocks");
+  f->addBlocks(blocks, HilbertMap<D>::kBytesPerFeature, r.name() + ": sparse feature blocks");
   weights = Eigen::VectorXd::Zero(f->size());
   for (std::uint64_t j = 0; j < total; ++j) {
     const double w = grid[static_cast<std::size_t>(j)];
@@ -271,7 +270,7 @@ std::unique_ptr<HilbertMap<D>> decodeBody(ByteReader& r, FeatureKind kind,
   switch (kind) {
     case FeatureKind::Sparse: {
       auto sparse = version == 1 ? readDenseGrid<D>(r, denseWeights)
-                                 : readBlocks<D>(r, bytesPerFeature(options));
+                                 : readBlocks<D>(r, HilbertMap<D>::kBytesPerFeature);
       expectedWeights = static_cast<std::uint64_t>(sparse->size());
       features = std::move(sparse);
       break;
@@ -280,6 +279,8 @@ std::unique_ptr<HilbertMap<D>> decodeBody(ByteReader& r, FeatureKind kind,
       const double gamma = r.finite("fourier gamma");
       const std::uint64_t m = r.count("fourier component count", (D + 2) * 8, kMaxDense);
       if (m == 0) r.fail("fourier features with no components");
+      checkMemory(static_cast<double>(m), (D + 2) * 8 + HilbertMap<D>::kBytesPerFeature,
+                  r.name() + ": " + std::to_string(m) + " fourier components");
       PointSet<D> omega = readPoints<D>(r, m, "fourier frequency");
       Eigen::VectorXd phase(static_cast<Eigen::Index>(m));
       for (Eigen::Index i = 0; i < phase.size(); ++i) phase[i] = r.finite("fourier phase");
@@ -291,6 +292,9 @@ std::unique_ptr<HilbertMap<D>> decodeBody(ByteReader& r, FeatureKind kind,
       const double gamma = r.finite("nystrom gamma");
       const std::uint64_t m = r.count("nystrom centre count", (D + 1) * 8, kMaxNystrom);
       if (m == 0) r.fail("nystrom features with no centres");
+      checkMemory(static_cast<double>(m), 5 * 8.0 * static_cast<double>(m) + (D + 1) * 8 +
+                                              HilbertMap<D>::kBytesPerFeature,
+                  r.name() + ": " + std::to_string(m) + " nystrom centres (M x M matrices)");
       PointSet<D> centres = readPoints<D>(r, m, "nystrom centre");
       features = std::make_unique<NystromFeatures<D>>(centres, gamma);
       expectedWeights = m;

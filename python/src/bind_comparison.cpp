@@ -4,7 +4,9 @@
 /// plugin); and the pairs files it reads (io/csv.hpp, always).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/experiments/planners.hpp"
 #include "sfgmp/io/csv.hpp"
@@ -216,7 +218,10 @@ void bindComparisonDim(py::module_& m) {
           const std::string d = toPath(dir, "dir");
           const ex::FigureOptions o = options.value_or(ex::FigureOptions{});
           return withFile(d, FileAccess::Write,
-                          [&] { return ex::writeComparisonFigureData(c, field, d, o); });
+                          [&] {  // runs with the GIL released
+                            const ReadLock lock(field);
+                            return ex::writeComparisonFigureData(c, field, d, o);
+                          });
         },
         py::arg("field"), py::arg("dir"), py::arg("options") = py::none(),
         "Writes map.png (the field's occupancy raster) and figures.json (paths, traces, "
@@ -238,6 +243,7 @@ void bindComparisonDim(py::module_& m) {
         Comp result;
         {
           py::gil_scoped_release release;
+          const ReadLock lock(field);
           result = ex::runComparison<D>(field, p, o, cb);
         }
         return result;
@@ -290,14 +296,7 @@ void bindComparisonAll(py::module_& m) {
         return "PlannerStats(" + py::cast<std::string>(py::repr(statsDict(s))) + ")";
       });
 
-  OptionsBinder<ex::FigureOptions>(m, "FigureOptions",
-                                   "Options of Comparison2D.write_figure_data.")
-      .field("overlay_runs", &ex::FigureOptions::overlayRuns,
-             "paths kept per planner and pair (Fig. 6a-c show five)")
-      .field("pixel_size", &ex::FigureOptions::pixelSize, "m per pixel of the map image")
-      .field("all_pairs", &ex::FigureOptions::allPairs,
-             "data for every pair; False: only the first pair")
-      .finish();
+  bindOptions<ex::FigureOptions>(m, "FigureOptions", "Options of Comparison2D.write_figure_data.");
 
   bindComparisonDim<2>(m);
   bindComparisonDim<3>(m);

@@ -4,7 +4,9 @@
 /// raises sfgmp.FormatError (a ValueError) naming the file (and line).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/io/dataset_file.hpp"
@@ -27,13 +29,16 @@ sfgmp.FormatError
 
 template <int D>
 void addMapFileMethods(py::module_& m) {
-  using Map = HilbertMap<D>;
+  using Map = GuardedHilbertMap<D>;
   auto cls = py::reinterpret_borrow<py::class_<Map>>(m.attr(dimName("HilbertMap", D).c_str()));
   cls.def(
       "save",
       [](const Map& map, PathLike path) {
         const std::string p = toPath(path);
-        withFile(p, FileAccess::Write, [&] { io::saveMap<D>(map, p); });
+        withFile(p, FileAccess::Write, [&] {  // runs with the GIL released
+          const ReadLock lock(map);
+          io::saveMap<D>(map, p);
+        });
       },
       py::arg("path"),
       R"doc(Writes the map to a versioned, checksummed binary file (.hmap), atomically (a
@@ -51,7 +56,7 @@ OSError
       "load",
       [](PathLike path) {
         const std::string p = toPath(path);
-        return withFile(p, FileAccess::Read, [&] { return io::loadMapAs<D>(p); });
+        return withFile(p, FileAccess::Read, [&] { return Map(io::loadMapAs<D>(p)); });
       },
       py::arg("path"), loadDoc.c_str());
 }
@@ -95,8 +100,8 @@ void bindIo(py::module_& m) {
       [](PathLike path) -> py::object {
         const std::string p = toPath(path);
         io::MapFile file = withFile(p, FileAccess::Read, [&] { return io::loadMap(p); });
-        if (file.dimension == 2) return py::cast(std::move(*file.map2));
-        return py::cast(std::move(*file.map3));
+        if (file.dimension == 2) return py::cast(GuardedHilbertMap<2>(std::move(*file.map2)));
+        return py::cast(GuardedHilbertMap<3>(std::move(*file.map3)));
       },
       py::arg("path"),
       (std::string("Reads a map file written by HilbertMapND.save: a HilbertMap2D or HilbertMap3D, "
@@ -132,28 +137,13 @@ need not exist).)doc");
       (std::string("Loads a dataset file (native .hds or CSV) as a Dataset2D or Dataset3D, as "
                    "the file says.\n") + kFileErrors).c_str());
 
-  OptionsBinder<io::CarmenOptions>(m, "CarmenOptions",
-                                   R"doc(How a CARMEN log is read (FLASER, ROBOTLASER1, PARAM; other messages skipped).
+  bindOptions<io::CarmenOptions>(m, "CarmenOptions",
+                                 R"doc(How a CARMEN log is read (FLASER, ROBOTLASER1, PARAM; other messages skipped).
 
 FLASER beam i points at theta - F / 2 + i * F / n with F the field of view (fov_degrees, else
 the log's PARAM, else 180 degrees); a range >= the max range (max_range, else the log's, else
 default_max_range) means no return. Intel-Lab (180 beams, no PARAM, 81.83 = no return) reads
-correctly with the defaults.)doc")
-      .field("lenient", &io::CarmenOptions::lenient,
-             "skip and count malformed lines instead of raising")
-      .field("default_max_range", &io::CarmenOptions::defaultMaxRange,
-             "max range when neither the message nor a PARAM gives it (m)")
-      .field("max_range", &io::CarmenOptions::maxRange,
-             "when > 0, overrides every max range of the log (m)")
-      .field("fov_degrees", &io::CarmenOptions::fovDegrees,
-             "FLASER: when > 0, overrides the field of view (deg)")
-      .field("resolution_degrees", &io::CarmenOptions::resolutionDegrees,
-             "FLASER: when > 0, overrides the beam spacing (deg)")
-      .field("robot_laser", &io::CarmenOptions::robotLaser,
-             "read ROBOTLASER1 messages (else skip them)")
-      .field("max_warnings", &io::CarmenOptions::maxWarnings,
-             "warnings kept in CarmenLog.warnings (the rest counted)")
-      .finish();
+correctly with the defaults.)doc");
 
   py::class_<io::CarmenLog>(m, "CarmenLog", "The scans of a CARMEN log and what was skipped.")
       .def_readonly("scans", &io::CarmenLog::scans,

@@ -3,7 +3,9 @@
 /// path_metrics.hpp (evaluate_path, densify, path_length).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/classification_metrics.hpp"
 #include "sfgmp/path_metrics.hpp"
@@ -47,11 +49,13 @@ void bindEvaluatePath(py::module_& m, const char* doc) {
         const PathMetricsOptions o = options.value_or(PathMetricsOptions{});
         if (signedDistance.is_none()) {
           py::gil_scoped_release release;
+          const ReadLock lock(field);
           return evaluatePath<D>(field, polyline, s, g, o);
         }
         if (py::isinstance<World<D>>(signedDistance)) {
           const SignedDistance<D> sd = py::cast<const World<D>&>(signedDistance).signedDistanceFunction();
           py::gil_scoped_release release;
+          const ReadLock lock(field);
           return evaluatePath<D>(field, polyline, s, g, o, sd);
         }
         // A Python callable: called with the GIL held, one (D,) point at a time.
@@ -152,14 +156,8 @@ ValueError
 }
 
 void bindPathMetrics(py::module_& m) {
-  OptionsBinder<PathMetricsOptions>(m, "PathMetricsOptions", "How a path is measured.")
-      .field("spacing", &PathMetricsOptions::spacing,
-             "sampling spacing along the path (m); 0 picks min(0.02, resolution / 2) of the field")
-      .field("success_threshold", &PathMetricsOptions::successThreshold,
-             "success needs max occupancy below this")
-      .field("endpoint_tolerance", &PathMetricsOptions::endpointTolerance,
-             "success needs the ends within this of start / goal (m)")
-      .finish();
+  bindOptions<PathMetricsOptions>(m, "PathMetricsOptions",
+                        "How a path is measured.");
 
   py::class_<PathMetrics>(m, "PathMetrics", "The figures of one path (the paper's Table I).")
       .def(py::init<>())

@@ -3,7 +3,9 @@
 /// PNG files (the pictures `sfgmp render` draws; sfgmp.plot adds axes and text with matplotlib).
 
 #include "bind_common.hpp"
+#include "bind_options.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/io/render.hpp"
 
@@ -44,10 +46,7 @@ io::Marker markerFromString(const std::string& s) {
 }  // namespace
 
 void bindRender(py::module_& m) {
-  OptionsBinder<io::RenderOptions>(m, "RenderOptions", "Options of render_occupancy.")
-      .field("pixel_size", &io::RenderOptions::pixelSize,
-             "metres per pixel (the window is rounded up to whole pixels)")
-      .finish();
+  bindOptions<io::RenderOptions>(m, "RenderOptions", "Options of render_occupancy.");
 
   py::class_<io::MapImage>(m, "MapImage",
                            "A rendered 2D occupancy raster (viridis: free dark, unknown teal, "
@@ -117,6 +116,7 @@ void bindRender(py::module_& m) {
         const Box<2> w = window.value_or(field.bounds());
         const io::RenderOptions o = options.value_or(io::RenderOptions{});
         py::gil_scoped_release release;
+        const ReadLock lock(field);
         return io::renderOccupancy(field, w, o);
       },
       py::arg("field"), py::arg("window") = py::none(), py::arg("options") = py::none(),

@@ -3,6 +3,7 @@
 /// \brief The interface of approximate RBF-kernel feature maps phi(x) for Hilbert maps
 /// (Ramos & Ott, RSS 2015), and the sparse row they write into.
 
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/types.hpp"
 
 #include <Eigen/Core>
@@ -16,6 +17,15 @@ namespace sfgmp {
 
 /// \brief Which kernel approximation a FeatureMap is.
 enum class FeatureKind : int { Sparse = 0, Fourier = 1, Nystrom = 2 };
+
+/// \brief Names of FeatureKind values.
+template <>
+struct EnumNames<FeatureKind> {
+  static constexpr std::array<std::pair<FeatureKind, const char*>, 3> values{
+      {{FeatureKind::Sparse, "sparse"},
+       {FeatureKind::Fourier, "fourier"},
+       {FeatureKind::Nystrom, "nystrom"}}};
+};
 
 /// \brief "sparse", "fourier" or "nystrom".
 std::string toString(FeatureKind kind);

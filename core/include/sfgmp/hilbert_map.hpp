@@ -8,6 +8,7 @@
 #include "sfgmp/features.hpp"
 #include "sfgmp/occupancy_field.hpp"
 #include "sfgmp/sgd_schedule.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -23,31 +24,30 @@ namespace sfgmp {
 /// minimised by SGD over observations in a seeded random order. Step size at step t (counted over
 /// all observations seen, across epochs and partial fits):
 ///   eta_t = learningRate / (1 + t / decaySteps)^decayPower.
-/// The regularisers are applied lazily, so a sparse step costs O(active features), not O(M): L2
-/// exactly, by keeping w = s u with one scale s for all weights (a step shrinks s and updates the
-/// touched coordinates of u), L1 by the cumulative-penalty method of Tsuruoka et al. 2009 on the
-/// coordinates a step touches.
+/// The regularisers are applied lazily to the coordinates a step touches (exactly for L2, by the
+/// cumulative-penalty method of Tsuruoka et al. 2009 for L1), so a sparse step costs O(active
+/// features), not O(M): L2 by keeping w = s u with one scale s for all weights.
 ///
 /// Sparse features train on all cores: each epoch follows the space-partitioned order of
 /// SgdSchedule, whose phases update disjoint weights, so the map is exactly the serial SGD over
-/// that order and the same for any number of threads.
+/// that order and the same for any number of threads. Every field's meaning, unit and range:
+/// OptionTable<HilbertMapOptions>.
 struct HilbertMapOptions {
-  FeatureKind features = FeatureKind::Sparse;  ///< kernel approximation
-  double gamma = 60.0;            ///< RBF kernel exp(-gamma ||x - x'||^2) (1/m^2)
-  double spacing = 0.1;           ///< sparse: grid spacing of the feature centres (m)
-  double cutoff = 1e-3;           ///< sparse: kernel values below this are zero
-  int components = 1000;          ///< Fourier / Nystrom: number of features M
-  NystromCentres centres = NystromCentres::KMeans;  ///< Nystrom: how inducing points are picked
-  double margin = 1.0;            ///< sparse: grid extends this far beyond the data (m)
-  double l2 = 1e-6;               ///< L2 weight per observation
-  double l1 = 0.0;                ///< L1 weight per observation
-  double learningRate = 0.5;      ///< eta_0
-  double decaySteps = 2.0e5;      ///< steps over which eta halves (decayPower = 1)
-  double decayPower = 1.0;        ///< exponent of the step-size decay
-  int epochs = 2;                 ///< passes over the data in fit()
-  std::uint64_t seed = 0;         ///< seeds the features and the order of SGD steps
-  int threads = 0;                ///< sparse: training threads, 0 = all cores (the result does
-                                  ///< not depend on it; not stored in map files)
+  FeatureKind features = FeatureKind::Sparse;
+  double gamma = 60.0;
+  double spacing = 0.1;
+  double cutoff = 1e-3;
+  int components = 1000;
+  NystromCentres centres = NystromCentres::KMeans;
+  double margin = 1.0;
+  double l2 = 1e-6;
+  double l1 = 0.0;
+  double learningRate = 0.5;
+  double decaySteps = 2.0e5;
+  double decayPower = 1.0;
+  int epochs = 2;
+  std::uint64_t seed = 0;
+  int threads = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
@@ -62,6 +62,40 @@ struct HilbertMapOptions {
   static HilbertMapOptions defaultsFor(FeatureKind kind, double dataResolution = 0);
   /// \brief The RBF parameter the defaults pair with a sparse lattice spacing: 0.6 / spacing^2.
   static double defaultGammaFor(double spacing);
+};
+
+/// \brief The fields of HilbertMapOptions: meaning, unit and range.
+template <>
+struct OptionTable<HilbertMapOptions> {
+  static constexpr const char* name = "HilbertMapOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = HilbertMapOptions;
+    v(field("features", &O::features, "", "kernel approximation: sparse, fourier or nystrom"));
+    v(field("gamma", &O::gamma, "1/m^2", "RBF kernel exp(-gamma ||x - x'||^2)").positive());
+    v(field("spacing", &O::spacing, "m", "sparse: grid spacing of the feature centres")
+          .positive());
+    v(field("cutoff", &O::cutoff, "", "sparse: kernel values below this are zero")
+          .inOpenRange(0, 1));
+    v(field("components", &O::components, "", "Fourier / Nystrom: number of features M")
+          .atLeast(1));
+    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid)"));
+    v(field("margin", &O::margin, "m", "sparse: the grid extends this far beyond the data")
+          .nonNegative());
+    v(field("l2", &O::l2, "", "L2 weight per observation").nonNegative());
+    v(field("l1", &O::l1, "", "L1 weight per observation").nonNegative());
+    v(field("learningRate", &O::learningRate, "", "SGD step size eta_0").positive());
+    v(field("decaySteps", &O::decaySteps, "",
+            "steps over which eta halves: eta_t = eta_0 / (1 + t / decaySteps)^decayPower")
+          .positive());
+    v(field("decayPower", &O::decayPower, "", "exponent of the step-size decay").nonNegative());
+    v(field("epochs", &O::epochs, "", "passes over the data in fit()").nonNegative());
+    v(field("seed", &O::seed, "", "seeds the features and the order of SGD steps"));
+    v(field("threads", &O::threads, "",
+            "sparse: training threads, 0 = all cores (the map is the same for any number; not "
+            "stored in map files)")
+          .nonNegative());
+  }
 };
 
 /// \brief Called with (fraction done in [0, 1], a short message) during long work.
@@ -79,7 +113,7 @@ using ProgressCallback = std::function<void(double, const char*)>;
 /// their observations reach (features().size() and weights().size() grow; existing weights keep
 /// their indices), after checking the memory budget (ResourceLimit when it would be exceeded).
 template <int D>
-class HilbertMap final : public OccupancyField<D> {
+class HilbertMap : public OccupancyField<D> {
  public:
   using Point = Vec<D>;
 
@@ -91,9 +125,21 @@ class HilbertMap final : public OccupancyField<D> {
   HilbertMap(HilbertMap&&) noexcept = default;
   HilbertMap& operator=(HilbertMap&&) noexcept = default;
 
+  /// \brief Upper bound of the bytes a map holds per feature: its weight, the L1 record of the
+  /// lazy regulariser and (Nystrom) a query weight.
+  static constexpr double kBytesPerFeature = 3 * sizeof(double);
+
+  /// \brief Checks (sfgmp::checkMemory) that what `options` fix before seeing data fits the
+  /// memory budget: the Fourier / Nystrom features over `bounds`, the map's weights and the
+  /// training scratch; throws ResourceLimit naming the option (components), the memory it would
+  /// need and the budget. Sparse features take memory where data are, not over `bounds`: their
+  /// blocks are checked as they are allocated (makeFeatures, train, partialFit).
+  static void checkMemoryFor(const HilbertMapOptions& options, const Box<D>& bounds);
+
   /// \brief The features `options` describe for data spread like `points`: sparse features on
   /// the lattice with a node at the points' lower corner minus the margin, with the blocks the
-  /// points reach allocated; Nystrom centres come from the points.
+  /// points reach allocated (a ResourceLimit naming option spacing when they would exceed the
+  /// memory budget); Nystrom centres come from the points.
   static std::unique_ptr<FeatureMap<D>> makeFeatures(const PointSet<D>& points,
                                                      const HilbertMapOptions& options);
 

@@ -11,6 +11,15 @@ namespace sfgmp {
 /// \brief How Nystrom inducing points are chosen.
 enum class NystromCentres : int { KMeans = 0, Grid = 1 };
 
+/// \brief Names of NystromCentres values.
+template <>
+struct EnumNames<NystromCentres> {
+  static constexpr std::array<std::pair<NystromCentres, const char*>, 3> values{
+      {{NystromCentres::KMeans, "kmeans"},
+       {NystromCentres::Grid, "grid"},
+       {NystromCentres::KMeans, "k-means"}}};
+};
+
 /// \brief Nystrom features phi(x) = K_mm^{-1/2} k_m(x), k_m(x)_j = exp(-gamma ||x - c_j||^2).
 template <int D>
 class NystromFeatures final : public FeatureMap<D> {
