@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <optional>
 #include <string>
 #include <vector>
@@ -84,6 +85,7 @@ struct Args {
 
 struct Fit {
   double seconds = 0;
+  double cpuSeconds = 0;  // process CPU time (all threads): what a loaded machine cannot take away
   ClassificationReport report;
   std::optional<HilbertMapOptions> options;
 };
@@ -93,16 +95,18 @@ template <int D>
 Fit fitOn(const LabelledPoints<D>& train, const LabelledPoints<D>& test, HilbertMapOptions o,
           int threads, int reps, std::optional<HilbertMap<D>>& map) {
   o.threads = threads;
-  std::vector<double> times;
+  std::vector<double> times, cpu;
   for (int r = 0; r < reps; ++r) {
     map.reset();  // the previous map's memory is not held during the next fit
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     map.emplace(HilbertMap<D>::fit(train, o));
+    cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     times.push_back(bench::secondsSince(t0));
   }
   Eigen::VectorXd p(test.size());
   map->occupancyBatch(test.points, p);
-  return {median(times), classificationReport(p, test.labels), o};
+  return {median(times), median(cpu), classificationReport(p, test.labels), o};
 }
 
 template <int D>
@@ -129,25 +133,29 @@ nlohmann::json benchmarkMap(const std::string& name, const LabelledPoints<D>& al
   std::optional<HilbertMap<D>> serialMap, map;
   if (args.serial && threads > 1) {
     const Fit s = fitOn(train, test, o, 1, reps, serialMap);
-    j["fit_1_thread"] = {{"seconds", s.seconds}, {"auc", s.report.auc}, {"nll", s.report.nll},
+    j["fit_1_thread"] = {{"seconds", s.seconds}, {"cpu_seconds", s.cpuSeconds}, {"auc", s.report.auc}, {"nll", s.report.nll},
                          {"accuracy", s.report.accuracy}};
-    std::fprintf(stderr, "  1 thread: fit %.3f s AUC %.4f\n", s.seconds, s.report.auc);
+    std::fprintf(stderr, "  1 thread: fit %.3f s (%.3f CPU-s) AUC %.4f\n", s.seconds, s.cpuSeconds,
+                 s.report.auc);
     // Keep only the weights: two maps of fr_campus's size need not fit beside each other.
     const Eigen::VectorXd w1 = serialMap->weights();
     serialMap.reset();
     const Fit f = fitOn(train, test, o, threads, reps, map);
-    j["fit_threads"] = {{"threads", threads}, {"seconds", f.seconds}, {"auc", f.report.auc},
+    j["fit_threads"] = {{"threads", threads}, {"seconds", f.seconds}, {"cpu_seconds", f.cpuSeconds},
+                        {"auc", f.report.auc},
                         {"nll", f.report.nll}, {"accuracy", f.report.accuracy}};
     j["speedup"] = s.seconds / f.seconds;
     j["max_weight_difference_vs_1_thread"] =
         w1.size() == map->weights().size() ? (w1 - map->weights()).cwiseAbs().maxCoeff() : -1.0;
   } else {
     const Fit f = fitOn(train, test, o, threads, reps, map);
-    j["fit_threads"] = {{"threads", threads}, {"seconds", f.seconds}, {"auc", f.report.auc},
+    j["fit_threads"] = {{"threads", threads}, {"seconds", f.seconds}, {"cpu_seconds", f.cpuSeconds},
+                        {"auc", f.report.auc},
                         {"nll", f.report.nll}, {"accuracy", f.report.accuracy}};
   }
-  std::fprintf(stderr, "  %d threads: fit %.3f s AUC %.4f\n", threads,
-               j["fit_threads"]["seconds"].get<double>(), j["fit_threads"]["auc"].get<double>());
+  std::fprintf(stderr, "  %d threads: fit %.3f s (%.3f CPU-s) AUC %.4f\n", threads,
+               j["fit_threads"]["seconds"].get<double>(),
+               j["fit_threads"]["cpu_seconds"].get<double>(), j["fit_threads"]["auc"].get<double>());
 
   const MapMemory m = mapMemory(*map, train.points);
   j["memory"] = {{"map_bytes", m.bytes},

@@ -56,9 +56,11 @@ TEST(MemoryLimits, MapFileWeightsAreCheckedBeyondTheFileSize) {
   saveMap(HilbertMap<2>::fit(grid(400), o), path);
   const auto bytes = static_cast<std::uint64_t>(std::filesystem::file_size(path));
   {
-    // Room for the file, not for the map it decodes to (five times its weights).
+    // Room for the file, not for the map it decodes to (its blocks' weights and per-feature
+    // state, three times the weights).
     ScopedMemoryBudget budget(2 * bytes);
-    expectNames(limitMessage([&] { loadMap(path); }), {"m.hmap", "sparse grid of", "memory budget"});
+    expectNames(limitMessage([&] { loadMap(path); }),
+                {"m.hmap", "sparse feature blocks", "memory budget"});
   }
   {
     ScopedMemoryBudget budget(bytes / 2);
