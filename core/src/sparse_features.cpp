@@ -250,7 +250,7 @@ void SparseFeatures<D>::init() {
                           std::to_string(cutoff_));
   radius_ = std::sqrt(std::log(1.0 / cutoff_) / gamma_);
   const double span = std::floor(2 * radius_ / spacing_) + 1;
-  if (span > kMaxPerAxis)
+  if (!(span <= kMaxPerAxis))  // also a NaN or infinite span (tiny gamma or spacing)
     throw InvalidArgument("sparse features: support radius " + std::to_string(radius_) +
                           " m spans more than " + std::to_string(kMaxPerAxis) +
                           " nodes of spacing " + std::to_string(spacing_) +
