@@ -6,8 +6,10 @@
 #   address  ASan + UBSan, plus libFuzzer's coverage so that the same objects serve the
 #            sanitizer test suite and the fuzz targets (SFGMP_BUILD_FUZZ); no benchmarks;
 #   thread   TSan, with LLVM's OpenMP (its Archer tool makes TSan see OpenMP's synchronisation).
-# Both skip the Python module's link-time optimisation (pybind11's default): minutes of linking
-# that a checked build does not need.
+# Both compile at -O1 instead of Release's -O3 (what the sanitizers' documentation recommends:
+# reports stay exact, and the instrumented code compiles in about half the time) and skip the
+# Python module's link-time optimisation (pybind11's default): minutes of linking that a checked
+# build does not need.
 # SFGMP_TARGETS (space-separated) builds only those targets; SFGMP_JOBS sets the parallelism
 # (default: the number of cores).
 set -euo pipefail
@@ -19,6 +21,7 @@ PYTHON="${PYTHON:-python3}"
 LAUNCHER=()
 command -v ccache >/dev/null 2>&1 && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 KIND=()
+CHECKED=("-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF)
 case "${SFGMP_SANITIZER:-}" in
   "") ;;
   address)
@@ -29,7 +32,7 @@ case "${SFGMP_SANITIZER:-}" in
           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
           "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
           "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined"
-          -DSFGMP_BUILD_FUZZ=ON -DSFGMP_BUILD_BENCH=OFF -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF)
+          -DSFGMP_BUILD_FUZZ=ON -DSFGMP_BUILD_BENCH=OFF "${CHECKED[@]}")
     ;;
   thread)
     flags="-fsanitize=thread -fno-omit-frame-pointer -gline-tables-only"
@@ -37,7 +40,7 @@ case "${SFGMP_SANITIZER:-}" in
           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread"
           "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread"
           "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=thread"
-          -DSFGMP_BUILD_BENCH=OFF -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF)
+          -DSFGMP_BUILD_BENCH=OFF "${CHECKED[@]}")
     ;;
   *) echo "build: SFGMP_SANITIZER must be address or thread, got '$SFGMP_SANITIZER'" >&2; exit 2 ;;
 esac
