@@ -62,7 +62,12 @@ length (plus clearance_weight times the occupancy integral when > 0).)doc")
       .field("good_enough", &Coarse::goodEnough,
              "stop the attempts early once a collision-free path is at most this times the "
              "straight-line distance; 0: always run every attempt")
-      .field("time_budget", &Coarse::timeBudget, "cap on all attempts together (s)")
+      .field("max_iterations", &Coarse::maxIterations,
+             "each attempt stops after this many termination checks (one per RRT-Connect "
+             "iteration) without a path, and ends the attempts; 0: no cap")
+      .field("time_budget", &Coarse::timeBudget,
+             "wall-clock cap on all attempts together (s); 0: none (the result then depends on "
+             "the seed only)")
       .field("valid_threshold", &Coarse::validThreshold, "P_valid of the coarse planner")
       .field("motion_spacing", &Coarse::motionSpacing,
              "motion-check spacing (m); 0: resolution / 2, the coarsest allowed (SFGMP refines "

@@ -256,6 +256,30 @@ TEST(OmplPlanner, UnreachableGoalGivesNoExactSolution) {
   }
 }
 
+TEST(OmplCoarsePath, UnreachableGoalEndsOnTheIterationCapWithoutAClock) {
+  // The closed room above: no wall-clock cap (the default), so only the iteration cap ends the
+  // search; the first attempt without a path ends the attempts, and the outcome is the same
+  // every time.
+  const std::vector<Box<2>> walls = {
+      test::makeBox<2>({6, 0.5}, {9.5, 1}), test::makeBox<2>({6, 3}, {9.5, 3.5}),
+      test::makeBox<2>({6, 0.5}, {6.5, 3.5}), test::makeBox<2>({9, 0.5}, {9.5, 3.5})};
+  const auto field = test::boxField<2>(test::makeBox<2>({0, 0}, {10, 10}), walls, 0.05, 0.1);
+  CoarsePathOptions<2> o;
+  ASSERT_EQ(o.timeBudget, 0.0);
+  o.maxIterations = 300;
+  const auto a = coarsePath<2>(field, Vec<2>(2, 2), Vec<2>(7.75, 2), o);
+  const auto b = coarsePath<2>(field, Vec<2>(2, 2), Vec<2>(7.75, 2), o);
+  EXPECT_NE(a.status, PlannerStatus::ExactSolution);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_TRUE(a.path.rows() == b.path.rows() && a.path == b.path);
+  // The first attempt ended without a path, so no other attempt ran: the trees are exactly those
+  // of a single attempt (same seed sequence), not 16 attempts' worth.
+  CoarsePathOptions<2> one = o;
+  one.attempts = 1;
+  EXPECT_EQ(coarsePath<2>(field, Vec<2>(2, 2), Vec<2>(7.75, 2), one).iterations, a.iterations);
+}
+
 TEST(OmplPlanner, InvalidQueriesAndOptions) {
   const auto field = wallWorld2();
   OmplPlanner<2> planner(field, PlannerKind::RrtConnect);
@@ -288,6 +312,27 @@ TEST(OmplPlanner, InvalidQueriesAndOptions) {
   CoarsePathOptions<2> coarse;
   coarse.simplifyRounds = -1;
   EXPECT_THROW(coarsePath<2>(field, Vec<2>(2, 2), Vec<2>(8, 2), coarse), InvalidArgument);
+  const auto badCoarse = [&](auto mutate) {
+    CoarsePathOptions<2> c;
+    mutate(c);
+    EXPECT_THROW(coarsePath<2>(field, Vec<2>(2, 2), Vec<2>(8, 2), c), InvalidArgument);
+  };
+  badCoarse([](CoarsePathOptions<2>& c) { c.maxIterations = -1; });
+  badCoarse([](CoarsePathOptions<2>& c) { c.timeBudget = -1; });
+  badCoarse([](CoarsePathOptions<2>& c) { c.maxIterations = 0; });  // and no time budget: no end
+  // A clock cap alone, or both caps, that the attempts do not reach: the same path as the
+  // iteration cap alone (each attempt ends at its first solution).
+  CoarsePathOptions<2> capped;
+  capped.seed = 5;
+  const auto c = coarsePath<2>(field, Vec<2>(2, 2), Vec<2>(8, 2), capped);
+  ASSERT_EQ(c.status, PlannerStatus::ExactSolution);
+  CoarsePathOptions<2> timed = capped;
+  timed.timeBudget = 60.0;
+  for (long cap : {0L, capped.maxIterations}) {
+    timed.maxIterations = cap;
+    const auto t = coarsePath<2>(field, Vec<2>(2, 2), Vec<2>(8, 2), timed);
+    EXPECT_TRUE(t.path.rows() == c.path.rows() && t.path == c.path) << cap;
+  }
 }
 
 TEST(OmplObjective, OccupancyWeightedLengthIsTheIntegral) {

@@ -105,8 +105,9 @@ struct QuerySettings {
   double costSpacing;
   double goalBias;
   double goalTolerance;
-  double timeBudget;
-  long maxIterations;
+  double timeBudget;   ///< wall-clock cap on all attempts together (s); 0: none
+  long maxIterations;  ///< cap on each attempt's termination checks; 0: none
+  bool stopAtFailure;  ///< skip the remaining attempts once one ends without a path
   int simplifyRounds;  ///< rounds of reduceVertices + shortcutPath; 0: none
   int attempts;        ///< independent planner runs; the shortest complete path is kept
   double goodEnough;   ///< stop the attempts once an exact path is <= this x |goal - start|
@@ -191,8 +192,11 @@ PlannerResult<D> runQuery(const OccupancyField<D>& field, PlannerKind kind,
   // Independent attempts (one for the baselines; coarsePath may ask for several) within one
   // overall budget; the shortest complete path wins. Every OMPL object is created after
   // seedOmpl(), in the same order for the same query, so the attempts are reproducible.
+  // No wall-clock cap (timeBudget 0): every attempt ends on its iteration cap or its first
+  // solution, so the result depends on the seed only, never on the machine's load.
+  const bool timed = q.timeBudget > 0;
   const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(q.timeBudget);
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(timed ? q.timeBudget : 0);
   ob::PlannerStatus lastStatus = ob::PlannerStatus::UNKNOWN;
   bool havePath = false;
   bool bestExact = false;
@@ -200,13 +204,14 @@ PlannerResult<D> runQuery(const OccupancyField<D>& field, PlannerKind kind,
   for (int attempt = 0; attempt < q.attempts; ++attempt) {
     const double remaining =
         std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
-    if (attempt > 0 && remaining <= 0) break;
+    if (timed && attempt > 0 && remaining <= 0) break;
     pdef->clearSolutionPaths();
     const ob::PlannerPtr planner = makePlanner();
     planner->setProblemDefinition(pdef);
     planner->setup();
     ob::PlannerTerminationCondition ptc =
-        ob::timedPlannerTerminationCondition(std::max(remaining, 1e-6));
+        timed ? ob::timedPlannerTerminationCondition(std::max(remaining, 1e-6))
+              : ob::plannerNonTerminatingCondition();
     if (q.maxIterations > 0) {
       auto calls = std::make_shared<long>(0);
       const long cap = q.maxIterations;
@@ -223,25 +228,32 @@ PlannerResult<D> runQuery(const OccupancyField<D>& field, PlannerKind kind,
       planner->getPlannerData(data);
       result.iterations += static_cast<int>(data.numVertices());
     }
-    if (!pdef->hasSolution()) continue;
     const bool exact = pdef->hasExactSolution();
-    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    if (q.simplifyRounds > 0 && path->getStateCount() > 2) {
-      og::PathSimplifier simplifier(si, ob::GoalPtr(), objective);
-      simplifyRounds(simplifier, *path, q.simplifyRounds);
+    if (pdef->hasSolution()) {
+      auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+      if (q.simplifyRounds > 0 && path->getStateCount() > 2) {
+        og::PathSimplifier simplifier(si, ob::GoalPtr(), objective);
+        simplifyRounds(simplifier, *path, q.simplifyRounds);
+      }
+      const double length = path->length();
+      // An exact solution beats any approximate one; then the shorter path wins.
+      const bool better = !havePath || (exact && !bestExact) ||
+                          (exact == bestExact && length < bestLength);
+      if (better) {
+        const auto n = static_cast<Eigen::Index>(path->getStateCount());
+        result.path.resize(n, D);
+        for (Eigen::Index k = 0; k < n; ++k)
+          result.path.row(k) = toPoint<D>(path->getState(static_cast<unsigned>(k))).transpose();
+        havePath = true;
+        bestExact = exact;
+        bestLength = length;
+      }
+      if (bestExact && bestLength <= q.goodEnough * (goal - start).norm()) break;
     }
-    const double length = path->length();
-    // An exact solution beats any approximate one; then the shorter path wins.
-    if (havePath && (bestExact && !exact)) continue;
-    if (havePath && bestExact == exact && length >= bestLength) continue;
-    const auto n = static_cast<Eigen::Index>(path->getStateCount());
-    result.path.resize(n, D);
-    for (Eigen::Index k = 0; k < n; ++k)
-      result.path.row(k) = toPoint<D>(path->getState(static_cast<unsigned>(k))).transpose();
-    havePath = true;
-    bestExact = exact;
-    bestLength = length;
-    if (bestExact && bestLength <= q.goodEnough * (goal - start).norm()) break;
+    // An attempt that ended without reaching the goal (no path, or OMPL's approximate one):
+    // the same query from another seed rarely connects what a whole attempt did not, and
+    // without this an unreachable goal would cost attempts x maxIterations.
+    if (!exact && q.stopAtFailure) break;
   }
 
   if (havePath) {
@@ -303,7 +315,14 @@ void OmplOptions<D>::validate() const {
 
 template <int D>
 void CoarsePathOptions<D>::validate() const {
-  requirePositive(timeBudget, "CoarsePathOptions::timeBudget");
+  requireNonNegative(timeBudget, "CoarsePathOptions::timeBudget");
+  if (maxIterations < 0)
+    throw InvalidArgument("CoarsePathOptions::maxIterations = " + std::to_string(maxIterations) +
+                          " must be >= 0");
+  if (maxIterations == 0 && !(timeBudget > 0))
+    throw InvalidArgument(
+        "CoarsePathOptions: maxIterations and timeBudget are both 0 (no limit): an unreachable "
+        "goal would never end; set either");
   requirePositive(validThreshold, "CoarsePathOptions::validThreshold");
   requireNonNegative(motionSpacing, "CoarsePathOptions::motionSpacing");
   requireNonNegative(range, "CoarsePathOptions::range");
@@ -364,6 +383,7 @@ PlannerResult<D> OmplPlanner<D>::solve(const Point& start, const Point& goal) {
   q.goalTolerance = options_.goalTolerance;
   q.timeBudget = options_.timeBudget;
   q.maxIterations = options_.maxIterations;
+  q.stopAtFailure = false;
   q.simplifyRounds = options_.simplify ? 3 : 0;
   q.attempts = 1;
   q.goodEnough = 0;
@@ -386,7 +406,8 @@ PlannerResult<D> coarsePath(const OccupancyField<D>& field, const Vec<D>& start,
   q.goalBias = 0.05;
   q.goalTolerance = 1e-6;
   q.timeBudget = options.timeBudget;
-  q.maxIterations = 0;
+  q.maxIterations = options.maxIterations;
+  q.stopAtFailure = true;
   q.simplifyRounds = options.simplifyRounds;
   q.attempts = options.attempts;
   q.goodEnough = options.goodEnough;

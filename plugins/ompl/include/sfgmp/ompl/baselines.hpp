@@ -96,7 +96,14 @@ struct CoarsePathOptions {
   /// Stop the attempts early once a collision-free path is at most this times the straight-line
   /// distance (it cannot be much improved); 0: always run every attempt.
   double goodEnough = 1.1;
-  double timeBudget = 0.1;       ///< cap on all attempts together (s)
+  /// Each attempt stops after this many evaluations of its termination condition (one per
+  /// RRT-Connect iteration) when it has no path by then; 0: no cap. An attempt that ends
+  /// without a path ends the attempts (the free space likely does not connect).
+  long maxIterations = 10000;
+  /// Wall-clock cap on all attempts together (s); 0: none. With a cap the outcome depends on the
+  /// machine's speed and load (fewer attempts when it is slow); without one it depends on the
+  /// seed only.
+  double timeBudget = 0.0;
   double validThreshold = 0.5;   ///< P_valid of the coarse planner
   /// Motion-check spacing (m); 0: resolution / 2, the coarsest allowed (SFGMP refines the path).
   double motionSpacing = 0.0;
@@ -164,7 +171,7 @@ class OmplPlanner {
 /// shortcutPath rounds); the shortest is returned (the runs stop early at a `goodEnough` one).
 /// The status follows OmplPlanner::solve; the path is the simplified polyline (start and goal
 /// included); iterations sums the tree sizes.
-/// Deterministic for a seed whenever every attempt finishes within the budget.
+/// Deterministic for a seed unless options.timeBudget (a wall-clock cap) is set and reached.
 template <int D>
 PlannerResult<D> coarsePath(const OccupancyField<D>& field, const Vec<D>& start,
                             const Vec<D>& goal, const CoarsePathOptions<D>& options = {});
