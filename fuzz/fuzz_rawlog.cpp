@@ -11,10 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::init();
   const std::string path = fuzz::writeInput(data, size, ".rawlog");
   fuzz::expectNoCrash([&] {
-    const std::vector<LaserScan> scans = sfgmp::mrpt::readRawlogScans(path);
-    for (const LaserScan& s : scans)
-      fuzz::require(s.ranges.size() == s.angles.size(), "an angle per range");
-    scansToPoints(scans, ScanSamplingOptions{});
+    fuzz::useScans(sfgmp::mrpt::readRawlogScans(path));
   });
   return 0;
 }

@@ -4,6 +4,7 @@
 /// path, the memory budget, and the rule that a reader may reject an input with an exception
 /// but never crash, hang, or allocate without checking (std::bad_alloc is a finding).
 
+#include "sfgmp/dataset.hpp"
 #include "sfgmp/memory_budget.hpp"
 
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sfgmp::fuzz {
 
@@ -86,6 +88,14 @@ inline void require(bool ok, const char* what) {
     std::fprintf(stderr, "finding: %s\n", what);
     std::abort();
   }
+}
+
+/// \brief What scans read from a log must satisfy: an angle per range; then they become
+/// training points (the beams sampled as for fitting) without error.
+inline void useScans(const std::vector<LaserScan>& scans) {
+  for (const LaserScan& s : scans)
+    require(s.ranges.size() == s.angles.size(), "an angle per range");
+  scansToPoints(scans, ScanSamplingOptions{});
 }
 
 }  // namespace sfgmp::fuzz
