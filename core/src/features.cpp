@@ -103,12 +103,14 @@ void SparseFeatures<D>::init() {
                           " features is more than the 5e8 supported");
   size_ = static_cast<int>(total);
   radius_ = std::sqrt(std::log(1.0 / cutoff_) / gamma_);
-  const int perAxis = static_cast<int>(std::floor(2 * radius_ / spacing_)) + 1;
-  if (perAxis > kMaxPerAxis)
+  // In double: a tiny gamma or spacing makes the span infinite, which no int holds.
+  const double span = std::floor(2 * radius_ / spacing_) + 1;
+  if (!(span <= kMaxPerAxis))
     throw InvalidArgument("sparse features: support radius " + std::to_string(radius_) +
                           " m spans more than " + std::to_string(kMaxPerAxis) +
                           " nodes of spacing " + std::to_string(spacing_) +
                           " m; raise gamma or the cutoff");
+  const int perAxis = static_cast<int>(span);
   reach_ = perAxis;
   maxActive_ = 1;
   for (int i = 0; i < D; ++i) maxActive_ *= std::min(perAxis, counts_[i]);
@@ -140,10 +142,12 @@ bool axisWindow(const Vec<D>& x, const Vec<D>& origin, const Eigen::Matrix<int, 
   for (int i = 0; i < D; ++i) {
     const double u = (x[i] - origin[i]) / spacing;
     const double r = radius / spacing;
-    const double loF = std::ceil(u - r), hiF = std::floor(u + r);
-    const int lo = static_cast<int>(std::max(loF, 0.0));
-    const int hi = static_cast<int>(std::min(hiF, static_cast<double>(counts[i] - 1)));
-    if (!(loF <= hiF) || lo > hi) return false;  // also catches NaN
+    // Clipped to the grid in double before any cast: a point far outside the grid (or a huge
+    // one) gives window ends no int holds.
+    const double loF = std::max(std::ceil(u - r), 0.0);
+    const double hiF = std::min(std::floor(u + r), static_cast<double>(counts[i] - 1));
+    if (!(loF <= hiF)) return false;  // also catches NaN
+    const int lo = static_cast<int>(loF), hi = static_cast<int>(hiF);
     w.first[i] = lo;
     w.count[i] = std::min(hi - lo + 1, kMaxPerAxis);
     for (int k = 0; k < w.count[i]; ++k) {

@@ -259,7 +259,7 @@ MapFile decodeMap(std::string_view bytes, const std::string& path) {
               "; the file may come from a newer sfgmp)");
   const std::uint32_t dimension = head.u32("dimension");
   const std::uint32_t kind = head.u32("feature kind");
-  head.u32("reserved");
+  const std::uint32_t reserved = head.u32("reserved");
 
   const std::string_view body(bytes.data(), bytes.size() - kChecksumBytes);
   ByteReader tail(bytes.substr(body.size()), path);
@@ -268,6 +268,10 @@ MapFile decodeMap(std::string_view bytes, const std::string& path) {
   if (dimension != 2 && dimension != 3)
     head.fail("dimension " + std::to_string(dimension) + " is not 2 or 3");
   if (kind > 2) head.fail("unknown feature kind " + std::to_string(kind));
+  // Written as 0: anything else is a file this version does not understand (and would not
+  // save back as it came).
+  if (reserved != 0)
+    head.fail("reserved header field is " + std::to_string(reserved) + ", not 0");
 
   ByteReader r(body.substr(kHeaderBytes), path);
   MapFile file;

@@ -153,6 +153,18 @@ TEST(Features, SparseCentreIndexing3D) {
   EXPECT_NEAR(row.value[best], 1.0, 1e-12);
 }
 
+TEST(Features, SparseQueriesFarOutsideTheGridHaveNoActiveFeature) {
+  // Found by fuzz_map: window ends beyond any int were cast before being clipped to the grid.
+  Box<2> b;
+  b.hi << 1, 1;
+  const SparseFeatures<2> f(b, 0.1, 60, 1e-3);
+  for (const Vec<2>& x : {Vec<2>(1e300, 0.5), Vec<2>(0.5, -1e300), Vec<2>(-3e9, 4e9)}) {
+    FeatureRow<2> row;
+    f.evaluate(x, row, true);
+    EXPECT_EQ(row.size, 0) << x.transpose();
+  }
+}
+
 TEST(Features, InvalidParametersThrowNamingThem) {
   Box<2> b;
   b.hi << 1, 1;
@@ -166,6 +178,10 @@ TEST(Features, InvalidParametersThrowNamingThem) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos);
   }
+  // A support so wide that its node span is infinite (found by fuzz_map): the same error, no
+  // float-to-int overflow.
+  EXPECT_THROW(SparseFeatures<2>(b, 0.1, 1e-320, 1e-3), InvalidArgument);
+  EXPECT_THROW(SparseFeatures<2>(b, 1e-320, 60, 1e-3), InvalidArgument);
   EXPECT_THROW(featureKindFromString("wavelet"), InvalidArgument);
   EXPECT_EQ(featureKindFromString("nystrom"), FeatureKind::Nystrom);
 }

@@ -202,6 +202,14 @@ TEST(MapFile, ForeignNewerAndMissingFiles) {
   EXPECT_NE(loadError(path).find("version 9 is not supported"), std::string::npos)
       << loadError(path);
 
+  // A non-zero reserved header field (found by fuzz_map: it loaded, then saved differently).
+  std::string reserved = bytes;
+  reserved[23] = 1;
+  test::fixChecksum(reserved);
+  test::writeBytes(path, reserved);
+  EXPECT_NE(loadError(path).find("reserved header field is 16777216, not 0"), std::string::npos)
+      << loadError(path);
+
   test::writeBytes(path, "P6 this is not a map at all, not even close to one....");
   EXPECT_NE(loadError(path).find("bad magic"), std::string::npos) << loadError(path);
 
