@@ -18,7 +18,7 @@ JOBS="${FUZZ_JOBS:-$(nproc)}"
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
   BUILD_DIR="$BUILD_DIR" SFGMP_SANITIZER=address SFGMP_TARGETS=sfgmp_fuzzers bash scripts/build.sh
 else
-  cmake --build "$BUILD_DIR" -j"$(nproc)" --target sfgmp_fuzzers
+  cmake --build "$BUILD_DIR" -j"${SFGMP_JOBS:-$(nproc)}" --target sfgmp_fuzzers
 fi
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
@@ -37,6 +37,7 @@ mkdir -p "$out"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export SFGMP_FUZZ_TMP="${SFGMP_FUZZ_TMP:-$(mktemp -d)}"
+trap 'rm -rf "$SFGMP_FUZZ_TMP"' EXIT  # after the findings' replays below, which need it too
 
 run_one() {
   local name="$1" work="$out/corpus/$1" art="$out/artifacts/$1/"
@@ -44,9 +45,15 @@ run_one() {
   mkdir -p "$work" "$art"
   cp fuzz/corpus/"$name"/* "$work"/ 2>/dev/null || true
   [ -d fuzz/regressions/"$name" ] && cp fuzz/regressions/"$name"/* "$work"/ 2>/dev/null || true
+  # fuzz/NAME.options: libFuzzer flags of that target (one per line, '#' comments), after the
+  # defaults so that they override them; each says why.
+  local extra=()
+  if [ -f fuzz/"$name".options ]; then
+    while read -r flag; do extra+=("$flag"); done < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' fuzz/"$name".options)
+  fi
   local rc=0
   "$BUILD_DIR/fuzz/fuzz_$name" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=2048 \
-    -max_len=16384 -print_final_stats=1 -artifact_prefix="$art" "$work" \
+    -max_len=16384 -print_final_stats=1 "${extra[@]}" -artifact_prefix="$art" "$work" \
     >"$out/$name.log" 2>&1 || rc=$?
   echo "$rc" >"$out/$name.rc"
 }
@@ -61,25 +68,53 @@ for name in "${targets[@]}"; do
   fi
 done
 for p in "${pids[@]}"; do wait "$p"; done
-rm -rf "$SFGMP_FUZZ_TMP"
+
+# An out-of-memory input is a finding unless the allocation that hit the limit is a third-party
+# library's own (scripts/sanitizers/fuzz_oom.supp): replayed, the first frame of its stack outside
+# the sanitizer, libFuzzer and the C++ standard library must match a listed pattern.
+OOM_SUPP=scripts/sanitizers/fuzz_oom.supp
+known_oom() {
+  local name="$1" input="$2" frame
+  frame=$("$BUILD_DIR/fuzz/fuzz_$name" -malloc_limit_mb=512 -rss_limit_mb=2048 "$input" 2>&1 |
+    sed -n 's/^ *#[0-9]* 0x[0-9a-f]* in //p' |
+    grep -v -E '^(__sanitizer|__asan|__lsan|__interceptor|fuzzer::|operator new|malloc|calloc|realloc|std::|void std::|__gnu_cxx::)' |
+    head -1)
+  [ -n "$frame" ] && grep -q -F -f <(grep -v -E '^[[:space:]]*(#|$)' "$OOM_SUPP") <<<"$frame"
+}
 
 total=0
 failed=0
 json="["
-printf '%-22s %12s %10s %9s\n' target executions exec/s findings
+printf '%-22s %12s %10s %9s %11s\n' target executions exec/s findings "known OOMs"
 for name in "${targets[@]}"; do
   log="$out/$name.log"
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  findings=$(find "$out/artifacts/$name" -type f | wc -l)
+  if [ -z "$execs" ]; then  # fork mode (fuzz/NAME.options): its last status line
+    last=$(grep -E '^#[0-9]+: cov:' "$log" | tail -1)
+    execs=$(sed -n 's/^#\([0-9]*\):.*/\1/p' <<<"$last")
+    rate=$(sed -n 's/.* exec\/s \([0-9]*\) .*/\1/p' <<<"$last")
+  fi
+  # Slow inputs (slow-unit-*) are reported by libFuzzer but are no finding: hangs end in a
+  # timeout-* input (-timeout).
+  findings=0
+  known=0
+  for a in "$out/artifacts/$name"/*; do
+    [ -f "$a" ] || continue
+    case "$(basename "$a")" in
+      slow-unit-*) ;;
+      oom-*) if known_oom "$name" "$a"; then known=$((known + 1)); else findings=$((findings + 1)); fi ;;
+      *) findings=$((findings + 1)) ;;
+    esac
+  done
   rc=$(cat "$out/$name.rc")
   [ "$rc" -ne 0 ] && [ "$findings" -eq 0 ] && findings=1  # e.g. a crash before any stats
   execs=${execs:-0}
   rate=${rate:-0}
   total=$((total + execs))
   [ "$findings" -gt 0 ] && failed=$((failed + 1))
-  printf '%-22s %12s %10s %9s\n' "$name" "$execs" "$rate" "$findings"
-  json+="{\"target\":\"$name\",\"executions\":$execs,\"exec_per_sec\":$rate,\"findings\":$findings},"
+  printf '%-22s %12s %10s %9s %11s\n' "$name" "$execs" "$rate" "$findings" "$known"
+  json+="{\"target\":\"$name\",\"executions\":$execs,\"exec_per_sec\":$rate,\"findings\":$findings,\"known_third_party_ooms\":$known},"
 done
 json="${json%,}]"
 printf '%-22s %12s\n' total "$total"

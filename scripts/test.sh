@@ -75,7 +75,7 @@ if has unit; then
   bash scripts/build.sh
   run_suites "${BUILD_DIR:-build}"
 fi
-if has asan || has fuzz; then
+if has asan; then
   stage "asan: ASan + UBSan build (serves the fuzzers too)"
   BUILD_DIR=build-asan SFGMP_SANITIZER=address bash scripts/build.sh
 fi
@@ -85,6 +85,7 @@ if has asan; then
     ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"
 fi
 if has fuzz; then
+  # Without the asan stage, scripts/fuzz.sh builds only the fuzz targets (and what they link).
   stage "fuzz: every target for ${FUZZ_SECONDS:-25} s"
   BUILD_DIR=build-asan bash scripts/fuzz.sh
 fi
