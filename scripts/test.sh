@@ -97,7 +97,10 @@ if has tsan; then
   archer="$(dirname "$(clang++ -print-file-name=libomp.so)")/libarcher.so"
   [ -f "$archer" ] || archer=/usr/lib/llvm-14/lib/libarcher.so
   export OMP_TOOL_LIBRARIES="$archer"
-  build-tsan/test/concurrency/test_concurrency
+  # libomp itself is not instrumented: Archer reports its own internal locking as races unless
+  # TSan ignores what uninstrumented modules do on their own (what Archer asks for at start-up).
+  TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" \
+    build-tsan/test/concurrency/test_concurrency
   # The TSan runtime cannot be preloaded into python3: the interpreter runs as an executable of
   # the TSan build (python_launcher) instead. The interpreter and numpy are not instrumented: TSan
   # ignores what they do on their own (ignore_noninstrumented_modules), and numpy's BLAS runs on
