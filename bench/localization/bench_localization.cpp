@@ -372,7 +372,7 @@ int main(int argc, char** argv) {
     j["maps"] = {{"hilbert_fit_seconds", maps.hilbertFitSeconds},
                  {"grid_insert_seconds", maps.gridSeconds},
                  {"hilbert_likelihood_decimation",
-                  maps.hilbert->likelihoodOptions.model.decimation},
+                  maps.hilbert->likelihoodOptions.decimation},
                  {"grid_likelihood_decimation", maps.grid->likelihoodOptions.LF_decimation}};
     std::printf("maps from %zu training scans of %zu: Hilbert fit %.2f s, grid insertion %.2f s\n",
                 log.scans.size() - log.scans.size() / 10, log.scans.size(),

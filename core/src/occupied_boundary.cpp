@@ -19,13 +19,10 @@ constexpr double kLookahead = 3.0;  // field resolutions searched for known free
 }  // namespace
 
 void BoundaryOptions::validate() const {
-  if (!(step >= 0) || !std::isfinite(step))
-    throw InvalidArgument("BoundaryOptions: step must be >= 0, got " + std::to_string(step));
-  if (!(occupiedThreshold > 0 && occupiedThreshold < 1))
-    throw InvalidArgument("BoundaryOptions: occupiedThreshold must lie in (0, 1), got " +
-                          std::to_string(occupiedThreshold));
-  if (!(freeThreshold > 0 && freeThreshold <= occupiedThreshold))
-    throw InvalidArgument("BoundaryOptions: freeThreshold must lie in (0, occupiedThreshold], got " +
+  validateFields(*this);
+  if (freeThreshold > occupiedThreshold)
+    throw InvalidArgument("BoundaryOptions::freeThreshold must be <= occupiedThreshold (" +
+                          std::to_string(occupiedThreshold) + "), got " +
                           std::to_string(freeThreshold));
 }
 

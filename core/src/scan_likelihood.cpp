@@ -13,44 +13,9 @@
 namespace sfgmp {
 namespace {
 
-void require(bool ok, const char* field, const char* what, double value) {
-  if (!ok)
-    throw InvalidArgument(std::string("ScanLikelihoodOptions: ") + field + " must " + what +
-                          ", got " + std::to_string(value));
-}
-
 constexpr float kUnset = std::numeric_limits<float>::quiet_NaN();
 
 }  // namespace
-
-void ScanLikelihoodOptions::validate() const {
-  require(decimation >= 1, "decimation", "be >= 1", decimation);
-  require(rangeLimit > 0 && std::isfinite(rangeLimit), "rangeLimit", "be > 0", rangeLimit);
-  require(zHit >= 0 && zHit <= 1, "zHit", "lie in [0, 1]", zHit);
-  require(zRandom > 0 && zRandom <= 1, "zRandom", "lie in (0, 1]", zRandom);
-  require(randomRange > 0 && std::isfinite(randomRange), "randomRange", "be > 0", randomRange);
-  require(sigmaHit > 0 && std::isfinite(sigmaHit), "sigmaHit", "be > 0", sigmaHit);
-  require(maxDistance > 0 && std::isfinite(maxDistance), "maxDistance", "be > 0", maxDistance);
-  require(occupiedThreshold > 0 && occupiedThreshold < 1, "occupiedThreshold", "lie in (0, 1)",
-          occupiedThreshold);
-  require(freeWeight >= 0 && std::isfinite(freeWeight), "freeWeight", "be >= 0", freeWeight);
-  require(freeStep > 0 && std::isfinite(freeStep), "freeStep", "be > 0", freeStep);
-  require(freeSamples >= 0, "freeSamples", "be >= 0", freeSamples);
-  require(freeMargin >= 0 && std::isfinite(freeMargin), "freeMargin", "be >= 0", freeMargin);
-  require(freeOutlier > 0 && freeOutlier <= 1, "freeOutlier", "lie in (0, 1]", freeOutlier);
-  require(cacheResolution >= 0 && std::isfinite(cacheResolution), "cacheResolution", "be >= 0",
-          cacheResolution);
-}
-
-bool operator==(const ScanLikelihoodOptions& a, const ScanLikelihoodOptions& b) {
-  return a.decimation == b.decimation && a.rangeLimit == b.rangeLimit && a.zHit == b.zHit &&
-         a.zRandom == b.zRandom && a.randomRange == b.randomRange && a.sigmaHit == b.sigmaHit &&
-         a.maxDistance == b.maxDistance && a.occupiedThreshold == b.occupiedThreshold &&
-         a.freeWeight == b.freeWeight && a.freeStep == b.freeStep &&
-         a.freeSamples == b.freeSamples && a.freeMargin == b.freeMargin &&
-         a.freeOutlier == b.freeOutlier && a.cache == b.cache &&
-         a.cacheResolution == b.cacheResolution;
-}
 
 // A lattice of both terms over the field's bounds; NaN marks a node not computed yet. Racing
 // threads that fill the same node compute and store the same values.

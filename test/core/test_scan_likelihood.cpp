@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -236,4 +238,32 @@ TEST(ScanLikelihood, BadOptionsAndOversizedCachesAreRefused) {
   sfgmp::ScanLikelihoodOptions fine;
   fine.cacheResolution = 1e-3;  // 9000^2 nodes
   EXPECT_THROW(sfgmp::ScanLikelihoodModel(room, fine), sfgmp::ResourceLimit);
+}
+
+// The MRPT map rebuilds its model when sameFields says the options changed: every field counts.
+TEST(ScanLikelihood, EveryOptionFieldIsInTheTableAndCompared) {
+  const sfgmp::ScanLikelihoodOptions defaults;
+  EXPECT_NO_THROW(sfgmp::validateFields(defaults));
+  int fields = 0;
+  sfgmp::forEachLeaf(defaults, [&](const std::string& path, const sfgmp::FieldInfo& info,
+                                   const auto&) {
+    ++fields;
+    EXPECT_GT(std::string(info.doc).size(), 5u) << path;
+    sfgmp::ScanLikelihoodOptions changed = defaults;
+    // A valid different value: halve numbers (cacheResolution 0 -> 0.1), flip booleans.
+    sfgmp::forEachLeaf(changed, [&](const std::string& p, const sfgmp::FieldInfo&, auto& v) {
+      if (p != path) return;
+      using M = std::remove_reference_t<decltype(v)>;
+      if constexpr (std::is_same_v<M, bool>)
+        v = !v;
+      else if constexpr (std::is_integral_v<M>)
+        v = v == 1 ? 2 : v / 2 + 1;
+      else
+        v = v == 0 ? 0.1 : v / 2;
+    });
+    EXPECT_NO_THROW(sfgmp::validateFields(changed)) << path;
+    EXPECT_FALSE(sfgmp::sameFields(defaults, changed)) << path;
+  });
+  EXPECT_EQ(fields, 15);
+  EXPECT_TRUE(sfgmp::sameFields(defaults, sfgmp::ScanLikelihoodOptions{}));
 }

@@ -143,8 +143,8 @@ TEST(CHilbertMap, CreatedFromIniThroughMrptRegistry) {
   EXPECT_EQ(map->insertionOptions.seed, 3u);
   EXPECT_EQ(map->insertionOptions.passes, 2);
   EXPECT_DOUBLE_EQ(map->insertionOptions.rangeLimit, 30);
-  EXPECT_EQ(map->likelihoodOptions.model.decimation, 2);
-  EXPECT_DOUBLE_EQ(map->likelihoodOptions.model.rangeLimit, 25);
+  EXPECT_EQ(map->likelihoodOptions.decimation, 2);
+  EXPECT_DOUBLE_EQ(map->likelihoodOptions.rangeLimit, 25);
   EXPECT_DOUBLE_EQ(map->renderOptions.pixelSize, 0.1);
   EXPECT_TRUE(map->isEmpty());
 
@@ -237,6 +237,83 @@ TEST(CHilbertMap, OptionsSaveAndLoadThroughConfigFiles) {
   EXPECT_NE(text.str().find("freePerMetre"), std::string::npos);
 }
 
+// Every field of the likelihood options (the sensor model's, the boundary's, the matching
+// radius) is an .ini key of [..._likelihoodOpts], as every field of MRPT's grid likelihood
+// options is; values round-trip exactly, and the cross-field check names its key.
+TEST(CHilbertMap, EveryLikelihoodOptionIsAnIniKey) {
+  mrpt::config::CConfigFileMemory cfg(R"ini(
+[L]
+decimation = 3
+rangeLimit = 30.5
+zHit = 0.9
+zRandom = 0.1
+randomRange = 60
+sigmaHit = 0.2        ; m
+maxDistance = 0.4
+occupiedThreshold = 0.85
+freeWeight = 0.3
+freeSamples = 2
+freeStep = 0.25
+freeMargin = 0.1
+freeOutlier = 0.02
+cache = false
+cacheResolution = 0.05
+boundary.step = 0.03
+boundary.occupiedThreshold = 0.65
+boundary.freeThreshold = 0.25
+searchRadius = 0.7
+)ini");
+  CHilbertMap::TLikelihoodOptions a;
+  a.loadFromConfigFile(cfg, "L");
+  EXPECT_EQ(a.decimation, 3);
+  EXPECT_DOUBLE_EQ(a.rangeLimit, 30.5);
+  EXPECT_DOUBLE_EQ(a.zHit, 0.9);
+  EXPECT_DOUBLE_EQ(a.zRandom, 0.1);
+  EXPECT_DOUBLE_EQ(a.randomRange, 60);
+  EXPECT_DOUBLE_EQ(a.sigmaHit, 0.2);
+  EXPECT_DOUBLE_EQ(a.maxDistance, 0.4);
+  EXPECT_DOUBLE_EQ(a.occupiedThreshold, 0.85);
+  EXPECT_DOUBLE_EQ(a.freeWeight, 0.3);
+  EXPECT_EQ(a.freeSamples, 2);
+  EXPECT_DOUBLE_EQ(a.freeStep, 0.25);
+  EXPECT_DOUBLE_EQ(a.freeMargin, 0.1);
+  EXPECT_DOUBLE_EQ(a.freeOutlier, 0.02);
+  EXPECT_FALSE(a.cache);
+  EXPECT_DOUBLE_EQ(a.cacheResolution, 0.05);
+  EXPECT_DOUBLE_EQ(a.boundary.step, 0.03);
+  EXPECT_DOUBLE_EQ(a.boundary.occupiedThreshold, 0.65);
+  EXPECT_DOUBLE_EQ(a.boundary.freeThreshold, 0.25);
+  EXPECT_DOUBLE_EQ(a.searchRadius, 0.7);
+
+  // Exact round trip (the MRPT archive stores the options as this text), thirds included.
+  a.sigmaHit = 1.0 / 3.0;
+  mrpt::config::CConfigFileMemory saved;
+  a.saveToConfigFile(saved, "S");
+  CHilbertMap::TLikelihoodOptions b;
+  b.loadFromConfigFile(saved, "S");
+  EXPECT_TRUE(sfgmp::sameFields<CHilbertMap::TLikelihoodOptions>(a, b));
+  std::ostringstream dump;
+  b.dumpToTextStream(dump);
+  for (const char* key : {"zRandom", "freeOutlier", "boundary.freeThreshold", "searchRadius"})
+    EXPECT_NE(dump.str().find(key), std::string::npos) << key;
+
+  auto error = [](const std::string& body) -> std::string {
+    mrpt::config::CConfigFileMemory c("[L]\n" + body);
+    CHilbertMap::TLikelihoodOptions o;
+    try {
+      o.loadFromConfigFile(c, "L");
+    } catch (const sfgmp::InvalidArgument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string m = error("zHit = 1.5\n");
+  EXPECT_NE(m.find("zHit"), std::string::npos) << m;
+  m = error("boundary.occupiedThreshold = 0.4\nboundary.freeThreshold = 0.5\n");
+  EXPECT_NE(m.find("freeThreshold"), std::string::npos) << m;
+  EXPECT_NE(m.find("L"), std::string::npos) << m;
+}
+
 TEST(CHilbertMap, InsertedScansOfAKnownRoomTrainTheMap) {
   const sfgmp::test::Room room = roomWithBox();
   CHilbertMap map = trainedRoomMap(room, sfgmp::FeatureKind::Sparse);
@@ -299,7 +376,7 @@ TEST(CHilbertMap, LikelihoodPrefersTheTruePoseInTheFixtureRoom) {
     }
     // The same value as the core sensor model gives for the scan seen from the world (up to
     // the float ranges of an MRPT scan).
-    const sfgmp::ScanLikelihoodModel model(map.occupancyField(), map.likelihoodOptions.model);
+    const sfgmp::ScanLikelihoodModel model(map.occupancyField(), map.likelihoodOptions.model());
     EXPECT_NEAR(atTruth, model.logLikelihood(s), 1e-4 * std::abs(atTruth));
   }
   // Changing the options (they are public) takes effect at once; so does training.
@@ -307,16 +384,16 @@ TEST(CHilbertMap, LikelihoodPrefersTheTruePoseInTheFixtureRoom) {
   mrpt::poses::CPose2D pose;
   sfgmp::mrpt::toMrptScan(sfgmp::test::scanRoom(room, 0.5, 2.0, 0.0, 90, -1.5, 1.5), obs, pose);
   const double before = map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
-  map.likelihoodOptions.model.decimation = 1;
+  map.likelihoodOptions.decimation = 1;
   const double all = map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
   EXPECT_NE(all, before);
   EXPECT_THROW(
       {
-        map.likelihoodOptions.model.sigmaHit = -1;
+        map.likelihoodOptions.sigmaHit = -1;
         map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose));
       },
       sfgmp::InvalidArgument);
-  map.likelihoodOptions.model.sigmaHit = 0.15;
+  map.likelihoodOptions.sigmaHit = 0.15;
   map.clear();
   EXPECT_NE(map.computeObservationLikelihood(obs, mrpt::poses::CPose3D(pose)), all);
   mrpt::obs::CObservationOdometry odometry;

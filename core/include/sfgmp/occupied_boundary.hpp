@@ -4,22 +4,40 @@
 /// matchers (ICP) match laser returns against.
 
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 
 namespace sfgmp {
 
-/// \brief How occupiedBoundary samples the field.
+/// \brief How occupiedBoundary samples the field (fields: OptionTable<BoundaryOptions>).
+///
+/// The default occupiedThreshold is above 0.5: a wall's returns outweigh the free samples near
+/// it, so a Hilbert map's p = 0.5 contour lies up to a kernel width into free space, and a higher
+/// level set lies closer to where the returns were. freeThreshold keeps the edge of what was
+/// observed (where p tends to 0.5 from above) from giving boundary points.
 struct BoundaryOptions {
-  double step = 0.0;               ///< lattice step (m); 0: half the field's resolution()
-  /// The occupied region is p > this. Above 0.5 by default: a wall's returns outweigh the free
-  /// samples near it, so a Hilbert map's p = 0.5 contour lies up to a kernel width into free
-  /// space, and a higher level set lies closer to where the returns were.
+  double step = 0.0;
   double occupiedThreshold = 0.7;
-  /// A boundary point must face space the field knows to be free (p below this), so that the
-  /// edge of what was observed (p -> 0.5 where no data reached) gives none.
   double freeThreshold = 0.3;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
+};
+
+/// \brief The fields of BoundaryOptions.
+template <>
+struct OptionTable<BoundaryOptions> {
+  static constexpr const char* name = "BoundaryOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = BoundaryOptions;
+    v(field("step", &O::step, "m", "lattice step; 0: half the field's resolution()")
+          .nonNegative());
+    v(field("occupiedThreshold", &O::occupiedThreshold, "", "the occupied region is p > this")
+          .inOpenRange(0, 1));
+    v(field("freeThreshold", &O::freeThreshold, "",
+            "a boundary point faces space known free, p below this (<= occupiedThreshold)")
+          .inOpenRange(0, 1));
+  }
 };
 
 /// \brief Points on the level set p = occupiedThreshold that separates the occupied region from

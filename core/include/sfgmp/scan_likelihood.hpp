@@ -32,6 +32,7 @@
 
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <atomic>
 #include <memory>
@@ -39,30 +40,79 @@
 
 namespace sfgmp {
 
-/// \brief The parameters of ScanLikelihoodModel (see the file comment for the model).
+/// \brief The parameters of ScanLikelihoodModel (see the file comment for the model; fields:
+/// OptionTable<ScanLikelihoodOptions>).
 struct ScanLikelihoodOptions {
-  int decimation = 5;              ///< use every decimation-th beam (MRPT LF_decimation)
-  double rangeLimit = 40.0;        ///< returns farther than this are ignored (m)
-  double zHit = 0.95;              ///< weight of the hit term (MRPT LF_zHit)
-  double zRandom = 0.05;           ///< weight of the uniform outlier term (MRPT LF_zRandom)
-  double randomRange = 81.0;       ///< the outlier density is zRandom / randomRange (m) (MRPT LF_maxRange)
-  double sigmaHit = 0.15;          ///< standard deviation of the hit term in the distance (m) (MRPT LF_stdHit)
-  double maxDistance = 0.3;        ///< distances to the occupied region are clipped here (m) (MRPT LF_maxCorrsDistance)
-  double occupiedThreshold = 0.9;  ///< the occupied region (the walls' core) is p > this
-  double freeWeight = 0.2;         ///< weight of each free-space sample's term
-  int freeSamples = 1;             ///< free-space samples per beam; 0: no free-space evidence
-  double freeStep = 0.2;           ///< spacing of the free-space samples along a beam (m)
-  double freeMargin = 0.15;        ///< distance from the return to the nearest free-space sample (m)
-  double freeOutlier = 0.05;       ///< mixture weight bounding one free-space sample's penalty
-  bool cache = true;               ///< read the terms from a lazily filled lattice (else query each exactly)
-  double cacheResolution = 0.0;    ///< lattice step of the cache (m); 0: the field's resolution()
+  int decimation = 5;
+  double rangeLimit = 40.0;
+  double zHit = 0.95;
+  double zRandom = 0.05;
+  double randomRange = 81.0;
+  double sigmaHit = 0.15;
+  double maxDistance = 0.3;
+  double occupiedThreshold = 0.9;
+  double freeWeight = 0.2;
+  int freeSamples = 1;
+  double freeStep = 0.2;
+  double freeMargin = 0.15;
+  double freeOutlier = 0.05;
+  bool cache = true;
+  double cacheResolution = 0.0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 };
 
-/// \brief True when every field is equal.
-bool operator==(const ScanLikelihoodOptions& a, const ScanLikelihoodOptions& b);
+/// \brief The fields of ScanLikelihoodOptions (MRPT's COccupancyGridMap2D::TLikelihoodOptions
+/// names in brackets).
+template <>
+struct OptionTable<ScanLikelihoodOptions> {
+  static constexpr const char* name = "ScanLikelihoodOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = ScanLikelihoodOptions;
+    v(field("decimation", &O::decimation, "", "use every decimation-th beam [LF_decimation]")
+          .atLeast(1));
+    v(field("rangeLimit", &O::rangeLimit, "m", "returns farther than this are ignored")
+          .positive());
+    v(field("zHit", &O::zHit, "", "weight of the hit term [LF_zHit]").inRange(0, 1));
+    v(field("zRandom", &O::zRandom, "", "weight of the uniform outlier term [LF_zRandom]")
+          .inLeftOpenRange(0, 1));
+    v(field("randomRange", &O::randomRange, "m",
+            "the outlier density is zRandom / randomRange [LF_maxRange]")
+          .positive());
+    v(field("sigmaHit", &O::sigmaHit, "m",
+            "standard deviation of the hit term in the distance to the walls [LF_stdHit]")
+          .positive());
+    v(field("maxDistance", &O::maxDistance, "m",
+            "distances to the occupied region are clipped here [LF_maxCorrsDistance]")
+          .positive());
+    v(field("occupiedThreshold", &O::occupiedThreshold, "",
+            "the occupied region (the walls' core) is p > this")
+          .inOpenRange(0, 1));
+    v(field("freeWeight", &O::freeWeight, "", "weight of each free-space sample's term")
+          .nonNegative());
+    v(field("freeSamples", &O::freeSamples, "",
+            "free-space samples per beam; 0: no free-space evidence")
+          .nonNegative());
+    v(field("freeStep", &O::freeStep, "m", "spacing of the free-space samples along a beam")
+          .positive());
+    v(field("freeMargin", &O::freeMargin, "m",
+            "distance from the return to the nearest free-space sample")
+          .nonNegative());
+    v(field("freeOutlier", &O::freeOutlier, "",
+            "mixture weight bounding one free-space sample's penalty")
+          .inLeftOpenRange(0, 1));
+    v(field("cache", &O::cache, "",
+            "read the terms from a lazily filled lattice (else query each exactly) "
+            "[enableLikelihoodCache]"));
+    v(field("cacheResolution", &O::cacheResolution, "m",
+            "lattice step of the cache; 0: the field's resolution()")
+          .nonNegative());
+  }
+};
+
+inline void ScanLikelihoodOptions::validate() const { validateFields(*this); }
 
 /// \brief Beams of a scan ready for repeated evaluation at many poses (ScanLikelihoodModel::
 /// prepare): the used beams' directions and ranges in the frame the scan's pose is given in.

@@ -63,9 +63,9 @@ std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::likelihoodModel() const 
 std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::modelLocked() const {
   // Built for the current map and options; options changed since (they are public) rebuild it,
   // and the prepared beams (which depend on decimation and rangeLimit) with it.
-  if (!derived_.model || !(derived_.model->options() == likelihoodOptions.model)) {
+  if (!derived_.model || !sameFields(derived_.model->options(), likelihoodOptions.model())) {
     likelihoodOptions.validate();
-    derived_.model = std::make_shared<const ScanLikelihoodModel>(map_, likelihoodOptions.model);
+    derived_.model = std::make_shared<const ScanLikelihoodModel>(map_, likelihoodOptions.model());
     derived_.scan.reset();
   }
   return derived_.model;

@@ -12,19 +12,10 @@
 #include <memory>
 
 namespace sfgmp::mrpt {
-namespace {
-
-bool sameBoundary(const BoundaryOptions& a, const BoundaryOptions& b) {
-  return a.step == b.step && a.occupiedThreshold == b.occupiedThreshold &&
-         a.freeThreshold == b.freeThreshold;
-}
-
-}  // namespace
-
 const mrpt::maps::CSimplePointsMap& CHilbertMap::boundaryPoints(bool for3d) const {
   std::lock_guard<std::mutex> lock(derived_.mutex);
   const BoundaryOptions& o = likelihoodOptions.boundary;
-  if (!derived_.boundary || !sameBoundary(derived_.boundaryOptions, o)) {
+  if (!derived_.boundary || !sameFields(derived_.boundaryOptions, o)) {
     const PointSet<2> points = occupiedBoundary(map_, o);
     auto cloud = std::make_shared<mrpt::maps::CSimplePointsMap>();
     cloud->reserve(static_cast<size_t>(points.rows()));

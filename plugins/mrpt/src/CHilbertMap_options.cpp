@@ -59,40 +59,23 @@ ScanSamplingOptions CHilbertMap::TInsertionOptions::sampling(std::int64_t k) con
 
 void CHilbertMap::TLikelihoodOptions::loadFromConfigFile(const CConfigFileBase& s,
                                                          const std::string& sec) {
-  model.decimation = readInt(s, sec, "decimation", model.decimation);
-  model.rangeLimit = readDouble(s, sec, "rangeLimit", model.rangeLimit);
-  boundary.occupiedThreshold =
-      readDouble(s, sec, "occupiedThreshold", boundary.occupiedThreshold);
-  boundary.step = readDouble(s, sec, "searchStep", boundary.step);
-  searchRadius = readDouble(s, sec, "searchRadius", searchRadius);
+  loadFields(s, sec, *this);
   inSection(sec, [&] { validate(); });
 }
 
 void CHilbertMap::TLikelihoodOptions::saveToConfigFile(CConfigFileBase& t,
                                                        const std::string& sec) const {
-  t.write(sec, "decimation", model.decimation, -1, -1, "use every decimation-th beam");
-  writeDouble(t, sec, "rangeLimit", model.rangeLimit, "returns farther than this are ignored (m)");
-  writeDouble(t, sec, "occupiedThreshold", boundary.occupiedThreshold,
-              "matching: the boundary of p > this");
-  writeDouble(t, sec, "searchStep", boundary.step, "matching: boundary lattice step (m), 0 = auto");
-  writeDouble(t, sec, "searchRadius", searchRadius,
-          "squareDistanceToClosestCorrespondence radius (m)");
+  saveFields(t, sec, *this);
 }
 
 void CHilbertMap::TLikelihoodOptions::dumpToTextStream(std::ostream& out) const {
-  out << "\n----------- [CHilbertMap::TLikelihoodOptions] ------------\n\n"
-      << "decimation                              = " << model.decimation << "\n"
-      << "rangeLimit                              = " << model.rangeLimit << "\n"
-      << "occupiedThreshold                       = " << boundary.occupiedThreshold << "\n"
-      << "searchStep                              = " << boundary.step << "\n"
-      << "searchRadius                            = " << searchRadius << "\n";
+  out << "\n----------- [CHilbertMap::TLikelihoodOptions] ------------\n\n";
+  dumpFields(out, *this);
 }
 
 void CHilbertMap::TLikelihoodOptions::validate() const {
-  model.validate();
-  boundary.validate();
-  if (!(searchRadius > 0))
-    throw InvalidArgument("searchRadius must be > 0, got " + std::to_string(searchRadius));
+  validateFields(*this);
+  boundary.validate();  // its cross-field check
 }
 
 // ============================== TRenderOptions ==============================

@@ -11,7 +11,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -82,15 +81,6 @@ inline bool readBool(const CConfigFileBase& s, const std::string& section, const
   if (v == "1" || v == "true" || v == "TRUE" || v == "True" || v == "yes") return true;
   if (v == "0" || v == "false" || v == "FALSE" || v == "False" || v == "no") return false;
   throw InvalidArgument(where(section, key) + " = '" + v + "' is not a boolean (true/false/1/0)");
-}
-
-// Writes a double that reads back bit-exactly (MRPT's write(double) keeps 6 digits): the
-// plugin's archives store its options as .ini text.
-inline void writeDouble(::mrpt::config::CConfigFileBase& t, const std::string& section,
-                        const std::string& key, double v, const std::string& comment) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  t.write(section, key, std::string(text), -1, -1, comment);
 }
 
 // Rethrows an InvalidArgument from a validate() with the section prepended.

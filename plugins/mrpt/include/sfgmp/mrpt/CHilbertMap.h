@@ -82,8 +82,10 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
   /// \brief Options used by insertObservation.
   TInsertionOptions insertionOptions;
 
-  /// \brief Options of the observation likelihood and of the matching functions.
-  class TLikelihoodOptions : public mrpt::config::CLoadableOptions {
+  /// \brief Options of the observation likelihood (the sfgmp::ScanLikelihoodOptions it derives
+  /// from, the keys of MRPT's grid likelihood options where there is one) and of the matching
+  /// functions. Fields: OptionTable<CHilbertMap::TLikelihoodOptions>.
+  class TLikelihoodOptions : public mrpt::config::CLoadableOptions, public ScanLikelihoodOptions {
    public:
     /// \brief Reads the fields present in `section`; throws InvalidArgument on bad values.
     void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
@@ -95,13 +97,11 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
     void dumpToTextStream(std::ostream& out) const override;
     /// \brief Throws InvalidArgument naming the first field out of range.
     void validate() const;
+    /// \brief The sensor model's options (this, as the base).
+    const ScanLikelihoodOptions& model() const { return *this; }
 
-    /// The sensor model of computeObservationLikelihood (sfgmp::ScanLikelihoodOptions).
-    ScanLikelihoodOptions model;
-    /// The boundary of getAsSimplePointsMap and matching (.ini keys occupiedThreshold and
-    /// searchStep: its occupiedThreshold and step).
     BoundaryOptions boundary;
-    double searchRadius = 0.5;  ///< squareDistanceToClosestCorrespondence gives at most its square (m)
+    double searchRadius = 0.5;
   };
   /// \brief Options used by computeObservationLikelihood and the matching functions.
   TLikelihoodOptions likelihoodOptions;
@@ -252,6 +252,23 @@ struct OptionTable<mrpt::CHilbertMap::TInsertionOptions> {
     v(field("horizontalTolerance", &O::horizontalTolerance, "rad",
             "scans tilted more than this from the horizontal plane are ignored")
           .inRightOpenRange(0, 1.5707963267948966));
+  }
+};
+
+/// \brief The fields of CHilbertMap::TLikelihoodOptions (`likelihoodOpts` in the .ini): the
+/// sensor model's, then the boundary points' (keys boundary.step, ...) and the matching radius.
+template <>
+struct OptionTable<mrpt::CHilbertMap::TLikelihoodOptions> {
+  static constexpr const char* name = "CHilbertMap::TLikelihoodOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::CHilbertMap::TLikelihoodOptions;
+    OptionTable<ScanLikelihoodOptions>::visit(v);
+    v(field("boundary", &O::boundary, "",
+            "the occupied boundary of getAsSimplePointsMap and the matching functions"));
+    v(field("searchRadius", &O::searchRadius, "m",
+            "squareDistanceToClosestCorrespondence gives at most its square")
+          .positive());
   }
 };
 
