@@ -551,6 +551,51 @@ TEST(CHilbertMap, TheArchiveHoldsTheHmapBytes) {
   EXPECT_EQ(copy->insertionOptions.freePerMetre, map.insertionOptions.freePerMetre);
 }
 
+// A version-1 archive (written before the likelihood options were tabled) named the boundary's
+// threshold and step occupiedThreshold and searchStep: they load as boundary.*, and the sensor
+// model keeps its default threshold.
+TEST(CHilbertMap, VersionOneArchivesKeepTheirBoundaryOptions) {
+  const CHilbertMap map = trainedRoomMap(roomWithBox(), sfgmp::FeatureKind::Sparse, 1, 64, 1);
+  const std::vector<uint8_t> v2 = archiveBytes(map);
+  const std::string text(v2.begin(), v2.end());
+  const size_t magic = text.find("SFGMPMAP");
+  ASSERT_NE(magic, std::string::npos);
+  ASSERT_EQ(v2[magic - 9], 2u);  // the version byte precedes the map bytes' 64-bit length
+  // The options text is length-prefixed: rewrite it as version 1 wrote it.
+  const size_t at = text.find("[insertOpts]");
+  ASSERT_NE(at, std::string::npos);
+  uint64_t length = 0;
+  std::memcpy(&length, &v2[at - 8], 8);
+  std::string options = text.substr(at, length);
+  const size_t section = options.find("[likelihoodOpts]");
+  ASSERT_NE(section, std::string::npos);
+  const size_t next = options.find("\n[", section + 1);
+  options.replace(section, next - section,
+                  "[likelihoodOpts]\ndecimation = 7\nrangeLimit = 33\noccupiedThreshold = 0.6\n"
+                  "searchStep = 0.04\nsearchRadius = 0.45\n");
+  std::vector<uint8_t> v1(v2.begin(), v2.begin() + static_cast<long>(at - 8));
+  v1[magic - 9] = 1;
+  const uint64_t n = options.size();
+  v1.insert(v1.end(), reinterpret_cast<const uint8_t*>(&n), reinterpret_cast<const uint8_t*>(&n) + 8);
+  v1.insert(v1.end(), options.begin(), options.end());
+  v1.insert(v1.end(), v2.begin() + static_cast<long>(at + length), v2.end());
+
+  mrpt::io::CMemoryStream stream;
+  stream.assignMemoryNotOwn(v1.data(), v1.size());
+  auto in = mrpt::serialization::archiveFrom(stream);
+  const auto object = in.ReadObject();
+  const auto* copy = dynamic_cast<const CHilbertMap*>(object.get());
+  ASSERT_NE(copy, nullptr);
+  const auto& o = copy->likelihoodOptions;
+  EXPECT_EQ(o.decimation, 7);
+  EXPECT_DOUBLE_EQ(o.rangeLimit, 33);
+  EXPECT_DOUBLE_EQ(o.boundary.occupiedThreshold, 0.6);
+  EXPECT_DOUBLE_EQ(o.boundary.step, 0.04);
+  EXPECT_DOUBLE_EQ(o.searchRadius, 0.45);
+  EXPECT_DOUBLE_EQ(o.occupiedThreshold, sfgmp::ScanLikelihoodOptions{}.occupiedThreshold);
+  EXPECT_EQ(copy->hilbertMap().weights(), map.hilbertMap().weights());
+}
+
 TEST(CHilbertMap, TruncatedOrCorruptArchivesThrow) {
   const CHilbertMap map = trainedRoomMap(roomWithBox(), sfgmp::FeatureKind::Fourier, 1, 77, 1);
   const std::vector<uint8_t> full = archiveBytes(map);

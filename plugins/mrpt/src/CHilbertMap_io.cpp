@@ -1,12 +1,13 @@
 /// \file CHilbertMap_io.cpp
 /// \brief sfgmp::mrpt::CHilbertMap in MRPT archives and as files.
 ///
-/// Archive version 1: the map is the bytes of its .hmap file (sfgmp::io::encodeMap, checksummed,
+/// Archive version 2: the map is the bytes of its .hmap file (sfgmp::io::encodeMap, checksummed,
 /// so this file restates nothing of the map format), then the scans inserted so far, the
 /// plugin's options as .ini text (sections insertOpts, likelihoodOpts, renderOpts, written and
 /// read by the options' own save / load, so a field added to them needs no new archive version)
-/// and MRPT's generic map parameters. Version 0 (the map's fields written one by one) is no
-/// longer read.
+/// and MRPT's generic map parameters. Version 1 is the same but for two likelihoodOpts keys
+/// (occupiedThreshold and searchStep were the boundary's, now boundary.occupiedThreshold and
+/// boundary.step); version 0 (the map's fields written one by one) is no longer read.
 
 #include "CHilbertMap_internal.hpp"
 #include "sfgmp/io/map_file.hpp"
@@ -61,7 +62,7 @@ std::string readBytes(::mrpt::serialization::CArchive& in, const char* what) {
 
 }  // namespace
 
-uint8_t CHilbertMap::serializeGetVersion() const { return 1; }
+uint8_t CHilbertMap::serializeGetVersion() const { return 2; }
 
 void CHilbertMap::serializeTo(mrpt::serialization::CArchive& out) const {
   writeBytes(out, sfgmp::io::encodeMap(map_));
@@ -79,12 +80,19 @@ void CHilbertMap::serializeFrom(mrpt::serialization::CArchive& in, uint8_t versi
     throw std::runtime_error(std::string(kArchive) +
                              ": archive version 0 (written before the map was stored as its "
                              ".hmap bytes) is no longer read; rebuild or re-save the map");
-  if (version != 1) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
+  if (version != 1 && version != 2) MRPT_THROW_UNKNOWN_SERIALIZATION_VERSION(version);
   HilbertMap<2> map = sfgmp::io::decodeMapAs<2>(readBytes(in, "map bytes"), kArchive);
   int64_t inserted = 0;
   in >> inserted;
   if (inserted < 0) corrupt("negative count of inserted scans " + std::to_string(inserted));
-  const ::mrpt::config::CConfigFileMemory options(readBytes(in, "options"));
+  ::mrpt::config::CConfigFileMemory options(readBytes(in, "options"));
+  if (version == 1) {
+    // Its occupiedThreshold and searchStep were the boundary's; the sensor model had no keys.
+    const std::string s = kLikelihoodSection;
+    options.write(s, "boundary.occupiedThreshold", options.read_string(s, "occupiedThreshold", ""));
+    options.write(s, "boundary.step", options.read_string(s, "searchStep", ""));
+    options.write(s, "occupiedThreshold", toText(ScanLikelihoodOptions{}.occupiedThreshold));
+  }
   TInsertionOptions io;
   TLikelihoodOptions lo;
   TRenderOptions ro;
