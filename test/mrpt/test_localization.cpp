@@ -4,7 +4,7 @@
 /// degrees with noisy odometry; ICP (Levenberg-Marquardt and classic) aligns a scan with the
 /// map's boundary points (getAsSimplePointsMap).
 
-#include "room.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 #include "sfgmp/mrpt/scan_conversion.hpp"
 

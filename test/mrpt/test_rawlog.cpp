@@ -3,7 +3,7 @@
 /// poses and ranges (read back by MRPT itself as well as by us), and malformed files rejected
 /// with a message naming them.
 
-#include "room.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/mrpt/rawlog.hpp"
 

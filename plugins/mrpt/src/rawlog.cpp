@@ -5,6 +5,7 @@
 #include "sfgmp/mrpt/rawlog.hpp"
 
 #include "sfgmp/io/atomic_file.hpp"
+#include "sfgmp/memory_budget.hpp"
 
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/maps/CSimpleMap.h>
@@ -19,6 +20,8 @@
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>
 #include <mrpt/serialization/CArchive.h>
+
+#include <zlib.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -58,6 +61,38 @@ std::string gist(const std::exception& e) {
   return g;
 }
 
+// The file's bytes, gunzipped when compressed (zlib reads a plain file as it is). Read in
+// chunks so that the decompressed size is checked against the memory budget as it grows: a
+// small corrupt or hostile .gz can expand without bound.
+std::vector<uint8_t> readDecompressed(const std::string& path, const std::string& name) {
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (in == nullptr) throw std::runtime_error(name + ": cannot be opened");
+  std::vector<uint8_t> bytes;
+  constexpr std::size_t kChunk = 1 << 20;
+  try {
+    while (true) {
+      if (bytes.size() + kChunk > bytes.capacity())  // growing: the vector may double
+        checkMemory(2.0 * static_cast<double>(bytes.size() + kChunk), 1,
+                    name + ": decompressed bytes");
+      const std::size_t done = bytes.size();
+      bytes.resize(done + kChunk);
+      const int n = gzread(in, bytes.data() + done, static_cast<unsigned>(kChunk));
+      if (n < 0) {
+        int code = 0;
+        const std::string why = gzerror(in, &code);
+        throw std::runtime_error(name + ": cannot be decompressed: " + why);
+      }
+      bytes.resize(done + static_cast<std::size_t>(n));
+      if (n == 0) break;
+    }
+  } catch (...) {
+    gzclose(in);
+    throw;
+  }
+  gzclose(in);
+  return bytes;
+}
+
 // The decompressed bytes of a gzip (or plain) MRPT file; `kind` names the file in messages.
 std::vector<uint8_t> decompressFile(const std::string& path, const char* kind) {
   const std::string name = std::string(kind) + " " + path;
@@ -65,15 +100,7 @@ std::vector<uint8_t> decompressFile(const std::string& path, const char* kind) {
   if (!std::filesystem::exists(path, ec)) throw std::runtime_error(name + ": no such file");
   if (!std::filesystem::is_regular_file(path, ec))
     throw std::runtime_error(name + ": not a regular file");
-  std::vector<uint8_t> bytes;
-  bool ok = false;
-  try {
-    ok = ::mrpt::io::zip::decompress_gz_file(path, bytes);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(name + ": cannot be read: " + gist(e));
-  }
-  if (!ok) throw std::runtime_error(name + ": cannot be read or decompressed");
-  return bytes;
+  return readDecompressed(path, name);
 }
 
 // MRPT scans for `scans`, with the robot pose of each. Everything is converted before anything
