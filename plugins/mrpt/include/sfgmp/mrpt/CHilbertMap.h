@@ -31,12 +31,13 @@ namespace sfgmp::mrpt {
 ///   types are not inserted (insertObservation returns false).
 /// - The likelihood of a 2D scan is sfgmp::ScanLikelihoodModel's (a likelihood field from the
 ///   occupancy and its gradient at the returns, free-space evidence along the beams, MRPT's
-///   robust mixture against outliers; likelihoodOptions.model), its terms cached over the map as
-///   COccupancyGridMap2D caches its likelihood field, the cache dropped whenever the map or the
-///   options change. The beams of the last observation are kept while the same object is
-///   evaluated at many poses (a particle filter's update); as with MRPT's own per-observation
-///   caches, an observation changed in place is new when its ranges, geometry or timestamp
-///   change (its validity flags alone are not looked at). Other observations have none.
+///   robust mixture against outliers; likelihoodOptions, a ScanLikelihoodOptions), its terms
+///   cached over the map as COccupancyGridMap2D caches its likelihood field, the cache dropped
+///   whenever the map or the options change. The beams of the last observation are kept while
+///   the same object is evaluated at many poses (a particle filter's update); as with MRPT's own
+///   per-observation caches, an observation changed in place is new when its ranges, geometry or
+///   timestamp change (its validity flags alone are not looked at). Other observations have
+///   none.
 /// - getAsSimplePointsMap is the occupied region's boundary as points (sfgmp::occupiedBoundary:
 ///   where p crosses the occupied threshold next to known free space), built when first asked
 ///   for and kept while the map stays the same; determineMatching2D, compute3DMatchingRatio and
