@@ -240,7 +240,8 @@ TEST(ScanLikelihood, BadOptionsAndOversizedCachesAreRefused) {
   EXPECT_THROW(sfgmp::ScanLikelihoodModel(room, fine), sfgmp::ResourceLimit);
 }
 
-// The MRPT map rebuilds its model when sameFields says the options changed: every field counts.
+// Every option is in the table (so in the .ini, and compared when the MRPT map decides whether
+// to rebuild its model), with a valid default and a documented meaning.
 TEST(ScanLikelihood, EveryOptionFieldIsInTheTableAndCompared) {
   const sfgmp::ScanLikelihoodOptions defaults;
   EXPECT_NO_THROW(sfgmp::validateFields(defaults));
@@ -262,8 +263,7 @@ TEST(ScanLikelihood, EveryOptionFieldIsInTheTableAndCompared) {
         v = v == 0 ? 0.1 : v / 2;
     });
     EXPECT_NO_THROW(sfgmp::validateFields(changed)) << path;
-    EXPECT_FALSE(sfgmp::sameFields(defaults, changed)) << path;
+    EXPECT_NE(sfgmp::fieldsToText(defaults), sfgmp::fieldsToText(changed)) << path;
   });
   EXPECT_EQ(fields, 15);
-  EXPECT_TRUE(sfgmp::sameFields(defaults, sfgmp::ScanLikelihoodOptions{}));
 }

@@ -291,7 +291,7 @@ searchRadius = 0.7
   a.saveToConfigFile(saved, "S");
   CHilbertMap::TLikelihoodOptions b;
   b.loadFromConfigFile(saved, "S");
-  EXPECT_TRUE(sfgmp::sameFields<CHilbertMap::TLikelihoodOptions>(a, b));
+  EXPECT_EQ(sfgmp::fieldsToText(a), sfgmp::fieldsToText(b));
   std::ostringstream dump;
   b.dumpToTextStream(dump);
   for (const char* key : {"zRandom", "freeOutlier", "boundary.freeThreshold", "searchRadius"})

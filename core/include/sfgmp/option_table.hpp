@@ -419,40 +419,6 @@ void forEachLeaf(T& options, F&& f, const std::string& prefix = "") {
   });
 }
 
-namespace detail {
-
-// Equality of one leaf; Eigen's == needs equal sizes, so a point set compares its rows first.
-template <class M>
-bool sameLeaf(const M& a, const M& b) {
-  if constexpr (PointSetTraits<M>::value) {
-    return a.rows() == b.rows() && a == b;
-  } else if constexpr (BoxTraits<M>::value) {
-    return a.lo == b.lo && a.hi == b.hi;
-  } else {
-    return a == b;
-  }
-}
-
-}  // namespace detail
-
-/// \brief True when every leaf of `a` equals the same leaf of `b` (nested tables recursively).
-/// Cheap enough for a hot path (no text): e.g. to tell whether something computed from options
-/// is still valid.
-template <class T>
-bool sameFields(const T& a, const T& b) {
-  bool same = true;
-  OptionTable<T>::visit([&](const auto& fld) {
-    const auto& x = a.*(fld.member);
-    const auto& y = b.*(fld.member);
-    using M = std::remove_const_t<std::remove_reference_t<decltype(x)>>;
-    if constexpr (HasOptionTable<M>::value)
-      same = same && sameFields(x, y);
-    else
-      same = same && detail::sameLeaf(x, y);
-  });
-  return same;
-}
-
 /// \brief Checks every field of `options` against its table: numbers in range (and finite
 /// unless allowed), points and matrices finite; nested tables recursively. Throws
 /// InvalidArgument "<owner>::<path> must be <range>, got <value>".

@@ -3,6 +3,7 @@
 /// the map, the model kept while the map and its options stay the same, and the last
 /// observation's beams kept while it is evaluated at many poses (a particle filter's update).
 
+#include "config_fields.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 #include "sfgmp/mrpt/scan_conversion.hpp"
 
@@ -63,7 +64,7 @@ std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::likelihoodModel() const 
 std::shared_ptr<const ScanLikelihoodModel> CHilbertMap::modelLocked() const {
   // Built for the current map and options; options changed since (they are public) rebuild it,
   // and the prepared beams (which depend on decimation and rangeLimit) with it.
-  if (!derived_.model || !sameFields(derived_.model->options(), likelihoodOptions.model())) {
+  if (!derived_.model || !detail::sameFields(derived_.model->options(), likelihoodOptions.model())) {
     likelihoodOptions.validate();
     derived_.model = std::make_shared<const ScanLikelihoodModel>(map_, likelihoodOptions.model());
     derived_.scan.reset();

@@ -2,6 +2,7 @@
 /// \brief sfgmp::mrpt::CHilbertMap as points for scan matchers: the occupied boundary
 /// (getAsSimplePointsMap), and the matching functions of that points map.
 
+#include "config_fields.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 
 #include <mrpt/maps/CPointsMap.h>
@@ -15,7 +16,7 @@ namespace sfgmp::mrpt {
 const mrpt::maps::CSimplePointsMap& CHilbertMap::boundaryPoints(bool for3d) const {
   std::lock_guard<std::mutex> lock(derived_.mutex);
   const BoundaryOptions& o = likelihoodOptions.boundary;
-  if (!derived_.boundary || !sameFields(derived_.boundaryOptions, o)) {
+  if (!derived_.boundary || !detail::sameFields(derived_.boundaryOptions, o)) {
     const PointSet<2> points = occupiedBoundary(map_, o);
     auto cloud = std::make_shared<mrpt::maps::CSimplePointsMap>();
     cloud->reserve(static_cast<size_t>(points.rows()));

@@ -14,6 +14,7 @@
 #include <iomanip>
 #include <ostream>
 #include <string>
+#include <type_traits>
 
 namespace sfgmp::mrpt::detail {
 
@@ -71,6 +72,27 @@ void saveFields(CConfigFileBase& target, const std::string& section, const T& op
   forEachLeaf(options, [&](const std::string& path, const FieldInfo&, const auto& value) {
     target.write(section, path, iniText(value));
   });
+}
+
+/// \brief True when every leaf of `a` equals the same leaf of `b` (nested tables recursively):
+/// whether what was computed from options (the sensor model, the boundary points) still holds.
+/// Cheap enough for a particle filter's every update (no text). Numbers, booleans and enums.
+template <class T>
+bool sameFields(const T& a, const T& b) {
+  bool same = true;
+  OptionTable<T>::visit([&](const auto& fld) {
+    const auto& x = a.*(fld.member);
+    const auto& y = b.*(fld.member);
+    using M = std::decay_t<decltype(x)>;
+    if constexpr (HasOptionTable<M>::value) {
+      same = same && sameFields(x, y);
+    } else {
+      static_assert(std::is_arithmetic_v<M> || std::is_enum_v<M>,
+                    "sameFields: numbers, booleans and enums only");
+      same = same && x == y;
+    }
+  });
+  return same;
 }
 
 /// \brief Writes every field as MRPT's dumpToTextStream does: "name = value // doc [unit]".
