@@ -36,7 +36,8 @@ Examples
 
 from . import _core
 from ._core import *  # noqa: F401,F403  (the public API is the compiled module's)
-from ._core import FormatError, HAVE_OCTOMAP, HAVE_OMPL, __version__
+from ._core import FormatError, HAVE_OCTOMAP, HAVE_OMPL, NotFittedError, __version__
+from . import _estimator  # noqa: F401  (HilbertMap2D / 3D become scikit-learn estimators)
 
 __all__ = [name for name in dir(_core) if not name.startswith("_")]
 __all__ += ["fit_map", "plan", "__version__"]
@@ -54,11 +55,21 @@ def _dimension(points, labels=None):
     return shape[1]
 
 
-def fit_map(points, labels=None, options=None, scan=None):
-    """Fits a Hilbert map of the data's dimension.
+def _with_fields(cls, options, fields):
+    """`options` (or the defaults of `cls`) with `fields` set by keyword; a misspelt field
+    raises TypeError naming the closest one."""
+    if not fields:
+        return options
+    base = options.to_dict() if options is not None else {}
+    return cls(**{**base, **fields})
 
-    ``HilbertMap2D.fit`` or ``HilbertMap3D.fit``, chosen by ``points.shape[1]`` (or the dataset's
-    type).
+
+def fit_map(points, labels=None, options=None, scan=None, **fields):
+    """Fits a new Hilbert map of the data's dimension.
+
+    ``HilbertMap2D.fit_new`` or ``HilbertMap3D.fit_new``, chosen by ``points.shape[1]`` (or the
+    dataset's type). Options may be given as an object, as keywords, or both (keywords win):
+    ``fit_map(X, y, gamma=60)``.
 
     Parameters
     ----------
@@ -68,16 +79,20 @@ def fit_map(points, labels=None, options=None, scan=None):
         1 = occupied, 0 or -1 = free.
     options : HilbertMapOptions, optional
     scan : array_like of int, shape (N,), optional
+    **fields
+        HilbertMapOptions fields by keyword (gamma=60, features="fourier", ...).
 
     Returns
     -------
     HilbertMap2D or HilbertMap3D
     """
+    options = _with_fields(_core.HilbertMapOptions, options, fields)
     cls = _core.HilbertMap2D if _dimension(points) == 2 else _core.HilbertMap3D
-    return cls.fit(points, labels, options, scan)
+    return cls.fit_new(points, labels, options, scan)
 
 
-def plan(field, start, goal, options=None, *, planner=None, initial=None, callback=None):
+def plan(field, start, goal, options=None, *, planner=None, initial=None, callback=None,
+         **fields):
     """Plans a path from `start` to `goal` on an occupancy field.
 
     Parameters
@@ -92,6 +107,9 @@ def plan(field, start, goal, options=None, *, planner=None, initial=None, callba
         SFGMP only: the initial path (polyline or GP prior mean).
     callback : callable, optional
         SFGMP / RKHS: called after every iteration with (IterationRecord, path).
+    **fields
+        Fields of the planner's options by keyword (``plan(m, s, g, seed=1)``), over
+        `options` when both are given.
 
     Returns
     -------
@@ -102,6 +120,8 @@ def plan(field, start, goal, options=None, *, planner=None, initial=None, callba
     if planner is None:
         planner = "sfgmp" if options is None else _core.planner_for_options(options)
     planner = _core.planner_name(str(planner).lower())  # ValueError unless a known, built planner
+    kind = {"sfgmp": "SfgmpOptions", "rkhs": "RkhsOptions"}.get(planner, "OmplOptions")
+    options = _with_fields(getattr(_core, kind + suffix), options, fields)
     if planner == "sfgmp":
         return getattr(_core, "SfgmpPlanner" + suffix)(field, options).solve(
             start, goal, initial=initial, callback=callback)

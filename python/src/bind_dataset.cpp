@@ -77,7 +77,9 @@ The arrays returned by `points`, `labels` and `scan` are copies.
           "validate", [](const Data& d) { d.validate("dataset"); },
           "Raises ValueError when sizes disagree, a label is not 0/1 or a coordinate is not "
           "finite.")
-      .def("bounds", &Data::bounds, "Bounding box of the points (BoxND); ValueError when empty.")
+      .def_property_readonly("bounds", &Data::bounds,
+                             "Bounding box of the points (BoxND), a property as on maps; "
+                             "ValueError when empty.")
       .def(
           "split_by_scan_blocks",
           [](const Data& d, int blockSize, int every) {

@@ -41,36 +41,52 @@ Logistic regression on approximate RBF-kernel features, trained by SGD (see Hilb
 An OccupancyField)doc" + std::to_string(D) + R"doc(D: occupancy(points), occupancy_and_gradient(points),
 bounds and resolution are inherited from it.
 
-Build one with the static method fit(points, labels, options); or construct an untrained map
-(p = 0.5 everywhere) on given features and stream data into it with partial_fit.
+A scikit-learn estimator (a binary classifier, 1 = occupied): HilbertMap)doc" +
+                          std::to_string(D) + R"doc(D(**params) takes the
+fields of HilbertMapOptions as keyword parameters and is not fitted; fit(X, y) trains it in
+place and returns it; partial_fit(X, y) streams batches (the first one decides the bounds);
+predict_proba(X) is (N, 2) [P(free), P(occupied)], predict(X) the labels, decision_function(X)
+the logit w^T phi(x), score(X, y) the accuracy; get_params / set_params make sklearn's clone,
+cross_val_score, GridSearchCV and Pipeline work. Using a map before it is fitted raises
+sfgmp.NotFittedError.
+
+fit_new(points, labels, options) builds a new fitted map in one call; on_features(features,
+bounds, options) an untrained one (p = 0.5 everywhere) on given features.
 
 Parameters
 ----------
-features : FeatureMapND
-    The feature map (copied).
-bounds : BoxND or (lo, hi)
-    Region where the map is defined (m).
-options : HilbertMapOptions, optional
-    Training options (the defaults when None).
+**params
+    Any HilbertMapOptions field by keyword (features, gamma, spacing, ..., seed).
 
 Examples
 --------
 >>> import numpy as np, sfgmp
->>> m = sfgmp.HilbertMap2D.fit(points, labels, sfgmp.HilbertMapOptions(gamma=60.0))
->>> p, grad = m.occupancy_and_gradient(np.array([[1.0, 2.0]]))
+>>> m = sfgmp.HilbertMap)doc" + std::to_string(D) + R"doc(D(gamma=60.0).fit(points, labels)
+>>> p = m.predict_proba(points)[:, 1]
 )doc";
   // The C++ map type, so that bindings taking a HilbertMap accept the Python objects; every
   // method lives on the guarded class below.
   py::class_<Base, OccupancyField<D>>(m, ("_" + name + "Base").c_str());
-  py::class_<Map, Base> cls(m, name.c_str());
+  py::class_<Map, Base> cls(m, name.c_str(), py::dynamic_attr());  // __dict__: the params
   cls.attr("__doc__") = doc;
-  cls.def(py::init([](const FeatureMap<D>& features, const Box<D>& bounds,
-                      const std::optional<HilbertMapOptions>& options) {
-            return Map(features.clone(), options.value_or(HilbertMapOptions{}), bounds);
+  // The C++ half of HilbertMapND(**params) (python/sfgmp/_estimator.py passes the options).
+  cls.def(py::init([](const std::optional<HilbertMapOptions>& options) {
+            const HilbertMapOptions o = options.value_or(HilbertMapOptions{});
+            o.validate();
+            return Map::unfitted(o);
           }),
-          py::arg("features"), py::arg("bounds"), py::arg("options") = py::none());
+          py::arg("options") = py::none());
   cls.def_static(
-      "fit",
+      "on_features",
+      [](const FeatureMap<D>& features, const Box<D>& bounds,
+         const std::optional<HilbertMapOptions>& options) {
+        return Map(features.clone(), options.value_or(HilbertMapOptions{}), bounds);
+      },
+      py::arg("features"), py::arg("bounds"), py::arg("options") = py::none(),
+      R"doc(A new untrained map (w = 0, p = 0.5 everywhere) on the given features (copied), defined
+over `bounds` (BoxND or (lo, hi), m); train it with partial_fit or train.)doc");
+  cls.def_static(
+      "fit_new",
       [](ArrayLike points, ArrayLike labels, const std::optional<HilbertMapOptions>& options,
          ArrayLike scan) {
         LabelledPoints<D> data = toDataset<D>(points, labels, scan);
@@ -80,10 +96,11 @@ Examples
       },
       py::arg("points"), py::arg("labels") = py::none(), py::arg("options") = py::none(),
       py::arg("scan") = py::none(),
-      R"doc(Builds features for the data and trains for options.epochs epochs.
+      R"doc(Builds a new map: features for the data, then options.epochs epochs of SGD.
 
-The map's bounds are the data's bounding box grown by options.margin; sparse features cover
-them, Nystrom centres are picked from the points. Deterministic for a given options.seed.
+The same as HilbertMapND(**options fields).fit(points, labels): the map's bounds are the
+data's bounding box grown by options.margin; sparse features cover them, Nystrom centres are
+picked from the points. Deterministic for a given options.seed.
 
 Parameters
 ----------
@@ -105,6 +122,35 @@ ValueError
     On wrong shapes, non-finite coordinates, labels other than 1 / 0 / -1, no points, or
     options out of range (the message names the option).
 )doc");
+  cls.def(
+      "_fit",
+      [](Map& map, const HilbertMapOptions& options, ArrayLike points, ArrayLike labels,
+         ArrayLike scan) {
+        LabelledPoints<D> data = toDataset<D>(points, labels, scan);
+        py::gil_scoped_release release;
+        Base fitted = Base::fit(data, options);  // trained outside the lock: readers go on
+        const WriteLock lock(map);
+        map.replace(std::move(fitted));
+      },
+      py::arg("options"), py::arg("points"), py::arg("labels") = py::none(),
+      py::arg("scan") = py::none(),
+      "fit() in place with these options (the estimator's fit builds them from its params).");
+  cls.def(
+      "_start",
+      [](Map& map, const HilbertMapOptions& options, ArrayLike points) {
+        PointsIn<D> in(points, "X", false, /*allowEmpty=*/false);
+        PointSet<D> copy = in.copy();
+        py::gil_scoped_release release;
+        Base fresh = Base::untrained(copy, options);
+        const WriteLock lock(map);
+        map.replace(std::move(fresh));
+      },
+      py::arg("options"), py::arg("points"),
+      "Becomes an untrained map whose features and bounds suit data spread like `points` "
+      "(the first partial_fit of an unfitted estimator).");
+  cls.def_property_readonly(
+      "fitted", [](const Map& map) { return map.fitted(); },
+      "False for an estimator made by HilbertMapND(**params) until fit / partial_fit.");
   cls.def_static(
       "make_features",
       [](ArrayLike points, const std::optional<HilbertMapOptions>& options) {
@@ -130,7 +176,7 @@ ValueError
       "Runs `epochs` shuffled SGD passes over the data, continuing the step-size schedule. "
       "`points` may be a DatasetND.");
   cls.def(
-      "partial_fit",
+      "_partial_fit",
       [](Map& map, ArrayLike points, ArrayLike labels, ArrayLike scan) {
         LabelledPoints<D> data = toDataset<D>(points, labels, scan);
         py::gil_scoped_release release;
@@ -178,8 +224,13 @@ scan : array_like of int, shape (N,), optional
         map.setWeights(weights);
       },
       "Trained weights w (M,) (a copy); assigning replaces them (size M, finite).");
-  cls.def_property_readonly("features", &Map::features, py::return_value_policy::reference_internal,
-                            "The feature map (FeatureMapND).");
+  cls.def_property_readonly(
+      "features",
+      [](const Map& map) -> const FeatureMap<D>& {
+        map.requireFitted();
+        return map.features();
+      },
+      py::return_value_policy::reference_internal, "The feature map (FeatureMapND).");
   cls.def_property_readonly("options", [](const Map& map) { return HilbertMapOptions(map.options()); },
                             "The options the map was built with (a copy).");
   cls.def_property(
@@ -197,6 +248,7 @@ scan : array_like of int, shape (N,), optional
       "SGD steps taken so far (drives the step-size schedule).");
   const auto copy = [](const Map& map) {
     py::gil_scoped_release release;
+    if (!map.fitted()) return Map(map);  // only options to copy (fitted_ never goes back)
     const ReadLock lock(map);
     return Map(map);
   };
@@ -204,7 +256,8 @@ scan : array_like of int, shape (N,), optional
   cls.def("__copy__", copy);
   cls.def("__deepcopy__", [copy](const Map& map, py::handle) { return copy(map); },
           py::arg("memo"));
-  cls.def("__repr__", [name](const Map& map) {
+  cls.def("_summary", [name](const Map& map) {
+    map.requireFitted();
     std::int64_t steps = 0;
     {
       py::gil_scoped_release release;
@@ -226,6 +279,25 @@ scan : array_like of int, shape (N,), optional
 }  // namespace
 
 void bindHilbertMap(py::module_& m) {
+  // scikit-learn's NotFittedError is a ValueError and an AttributeError; so is ours (sklearn is
+  // not a dependency of the package).
+  static PyObject* notFitted = nullptr;  // owned by the module (never freed)
+  notFitted = PyErr_NewExceptionWithDoc(
+      "sfgmp._core.NotFittedError",
+      "A map made as an estimator (HilbertMap2D(**params)) was used before fit / partial_fit. "
+      "A subclass of ValueError and AttributeError, as scikit-learn's NotFittedError.",
+      py::make_tuple(py::handle(PyExc_ValueError), py::handle(PyExc_AttributeError)).ptr(),
+      nullptr);
+  if (!notFitted) throw py::error_already_set();
+  m.add_object("NotFittedError", py::handle(notFitted));
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const NotFitted& e) {
+      PyErr_SetString(notFitted, e.what());
+    }
+  });
+
   bindOptions<HilbertMapOptions>(m, "HilbertMapOptions",
                         R"doc(Everything that defines how a Hilbert map is built and trained.
 

@@ -19,9 +19,18 @@
 #include <atomic>
 #include <shared_mutex>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sfgmp::python {
+
+/// \brief Raised (as sfgmp.NotFittedError, a ValueError and AttributeError like scikit-learn's)
+/// when a map built as an estimator, HilbertMap2D(**options), is used before fit/partial_fit.
+struct NotFitted : std::exception {
+  explicit NotFitted(std::string m) : message(std::move(m)) {}
+  const char* what() const noexcept override { return message.c_str(); }
+  std::string message;
+};
 
 /// \brief The lock of one map (a copy of a map gets a lock of its own).
 class MapGuard {
@@ -32,6 +41,9 @@ class MapGuard {
   virtual ~MapGuard() = default;
 
  protected:
+  /// \brief Called by ReadLock with the lock held: throws when there is nothing to read yet.
+  virtual void checkReadable() const {}
+
   /// \brief Runs f() with the map read-locked: at no cost when a ReadLock is held on it (by this
   /// call's thread, or by the call whose parallel workers run f), else under a shared lock of
   /// its own: correct even for a reader that took no ReadLock, only slower.
@@ -69,6 +81,12 @@ class ReadLock {
       return;
     }
     guard_->mutex_.lock_shared();
+    try {
+      guard_->checkReadable();
+    } catch (...) {
+      guard_->mutex_.unlock_shared();
+      throw;
+    }
     guard_->readers_.fetch_add(1, std::memory_order_acq_rel);
     held.push_back(guard_);
   }
@@ -113,6 +131,11 @@ class WriteLock {
 
 /// \brief The HilbertMap a Python HilbertMap2D / 3D object holds: the map and its lock. Its
 /// point queries (what planners call) run under the lock of the call that made them.
+///
+/// A map made as a scikit-learn estimator, HilbertMap2D(**options), starts unfitted: it holds
+/// its options and a one-feature placeholder that nothing reads (every reading call takes a
+/// ReadLock, which raises NotFitted; bounds() and resolution() raise it too) until fit() or
+/// the first partial_fit() replaces it with a real map (under the WriteLock).
 template <int D>
 class GuardedHilbertMap final : public HilbertMap<D>, public MapGuard {
  public:
@@ -121,7 +144,40 @@ class GuardedHilbertMap final : public HilbertMap<D>, public MapGuard {
   GuardedHilbertMap(std::unique_ptr<FeatureMap<D>> features, const HilbertMapOptions& options,
                     const Box<D>& bounds)
       : HilbertMap<D>(std::move(features), options, bounds) {}
+  GuardedHilbertMap(const GuardedHilbertMap& other)
+      : HilbertMap<D>(other), MapGuard(other), fitted_(other.fitted()) {}
 
+  /// \brief An estimator not fitted yet, with `options` for its first fit.
+  static GuardedHilbertMap unfitted(const HilbertMapOptions& options) {
+    GuardedHilbertMap map(std::make_unique<RandomFourierFeatures<D>>(1, 1.0, 0), options, Box<D>{});
+    map.fitted_ = false;
+    return map;
+  }
+
+  /// \brief False until fit() or partial_fit() gave the map features and bounds.
+  bool fitted() const { return fitted_.load(std::memory_order_acquire); }
+
+  /// \brief Becomes `map` (fit in place). Call with the WriteLock held.
+  void replace(HilbertMap<D>&& map) {
+    HilbertMap<D>::operator=(std::move(map));
+    fitted_.store(true, std::memory_order_release);
+  }
+
+  /// \brief Raises NotFitted naming the class unless the map is fitted.
+  void requireFitted() const {
+    if (!fitted())
+      throw NotFitted("this HilbertMap" + std::to_string(D) +
+                      "D is not fitted yet: call fit(X, y) or partial_fit(X, y) first");
+  }
+
+  Box<D> bounds() const override {
+    requireFitted();
+    return HilbertMap<D>::bounds();
+  }
+  double resolution() const override {
+    requireFitted();
+    return HilbertMap<D>::resolution();
+  }
   double occupancy(const Point& x) const override {
     return whileReadLocked([&] { return HilbertMap<D>::occupancy(x); });
   }
@@ -138,6 +194,12 @@ class GuardedHilbertMap final : public HilbertMap<D>, public MapGuard {
     const ReadLock lock(*this);
     HilbertMap<D>::occupancyBatch(x, p, gradient);
   }
+
+ protected:
+  void checkReadable() const override { requireFitted(); }
+
+ private:
+  std::atomic<bool> fitted_{true};
 };
 
 }  // namespace sfgmp::python

@@ -60,7 +60,7 @@ def ring_map(ring):
     """A sparse-feature Hilbert map fitted on ring_world()."""
     points, labels, _ = ring
     options = sfgmp.HilbertMapOptions(gamma=20.0, spacing=0.2, epochs=5, seed=3, margin=0.5)
-    return sfgmp.HilbertMap2D.fit(points, labels, options)
+    return sfgmp.HilbertMap2D.fit_new(points, labels, options)
 
 
 @pytest.fixture(scope="session")
@@ -79,7 +79,7 @@ def world_map(fixture_world):
     """fixture_world's Hilbert map, built as the C++ fixture builds it."""
     data = sfgmp.sample_training_data(fixture_world, sfgmp.WorldSamplingOptions(seed=5))
     options = sfgmp.HilbertMapOptions(gamma=10.0, spacing=0.2, margin=0.5, epochs=5)
-    return sfgmp.HilbertMap2D.fit(data, options=options)
+    return sfgmp.HilbertMap2D.fit_new(data, options=options)
 
 
 @pytest.fixture(scope="session")
@@ -99,4 +99,4 @@ def two_disc_map(two_disc_world):
     data = sfgmp.sample_training_data(
         two_disc_world, sfgmp.WorldSamplingOptions(seed=2, free_density=6.0))
     options = sfgmp.HilbertMapOptions(gamma=10.0, spacing=0.25, epochs=5, seed=1)
-    return sfgmp.HilbertMap2D.fit(data, options=options)
+    return sfgmp.HilbertMap2D.fit_new(data, options=options)

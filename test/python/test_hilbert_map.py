@@ -68,7 +68,7 @@ def test_gradient_matches_finite_differences(kind, dim):
     options = sfgmp.HilbertMapOptions(features=kind, gamma=4.0, spacing=0.25, components=150,
                                       epochs=2, seed=4, margin=0.3)
     cls = sfgmp.HilbertMap2D if dim == 2 else sfgmp.HilbertMap3D
-    hmap = cls.fit(points, labels, options)
+    hmap = cls.fit_new(points, labels, options)
     assert hmap.features.kind == sfgmp.FeatureKind(kind)
     x = rng.uniform(-0.8, 0.8, (25, dim))
     p, grad = hmap.occupancy_and_gradient(x)
@@ -89,19 +89,19 @@ def test_gradient_matches_finite_differences(kind, dim):
 def test_fit_is_deterministic_for_a_seed(ring):
     points, labels, _ = ring
     options = sfgmp.HilbertMapOptions(gamma=20.0, spacing=0.3, epochs=2, seed=9)
-    a = sfgmp.HilbertMap2D.fit(points, labels, options)
-    b = sfgmp.HilbertMap2D.fit(points, labels, options)
+    a = sfgmp.HilbertMap2D.fit_new(points, labels, options)
+    b = sfgmp.HilbertMap2D.fit_new(points, labels, options)
     np.testing.assert_array_equal(a.weights, b.weights)
-    c = sfgmp.HilbertMap2D.fit(points, labels, options.copy())
+    c = sfgmp.HilbertMap2D.fit_new(points, labels, options.copy())
     np.testing.assert_array_equal(a.weights, c.weights)
     other = options.copy()
     other.seed = 10
-    d = sfgmp.HilbertMap2D.fit(points, labels, other)
+    d = sfgmp.HilbertMap2D.fit_new(points, labels, other)
     assert not np.array_equal(a.weights, d.weights)
     # Random Fourier features depend on the seed too, and are reproducible.
     rff = sfgmp.HilbertMapOptions(features="fourier", components=64, gamma=5.0, seed=2, epochs=1)
-    e = sfgmp.HilbertMap2D.fit(points, labels, rff)
-    f = sfgmp.HilbertMap2D.fit(points, labels, rff)
+    e = sfgmp.HilbertMap2D.fit_new(points, labels, rff)
+    f = sfgmp.HilbertMap2D.fit_new(points, labels, rff)
     np.testing.assert_array_equal(e.features.omega, f.features.omega)
     np.testing.assert_array_equal(e.weights, f.weights)
 
@@ -109,9 +109,9 @@ def test_fit_is_deterministic_for_a_seed(ring):
 def test_labels_minus_one_and_bool_are_free(ring):
     points, labels, _ = ring
     options = sfgmp.HilbertMapOptions(gamma=20.0, spacing=0.3, epochs=1, seed=1)
-    a = sfgmp.HilbertMap2D.fit(points, labels, options)
-    b = sfgmp.HilbertMap2D.fit(points, np.where(labels > 0, 1, -1), options)
-    c = sfgmp.HilbertMap2D.fit(points, labels.astype(bool), options)
+    a = sfgmp.HilbertMap2D.fit_new(points, labels, options)
+    b = sfgmp.HilbertMap2D.fit_new(points, np.where(labels > 0, 1, -1), options)
+    c = sfgmp.HilbertMap2D.fit_new(points, labels.astype(bool), options)
     d = sfgmp.fit_map(sfgmp.Dataset2D(points, labels), options=options)
     for m in (b, c, d):
         np.testing.assert_array_equal(a.weights, m.weights)
@@ -121,7 +121,7 @@ def test_partial_fit_streams_scans(ring):
     points, labels, _ = ring
     options = sfgmp.HilbertMapOptions(gamma=20.0, spacing=0.2, seed=0)
     features = sfgmp.SparseFeatures2D(((-0.5, -0.5), (6.5, 6.5)), 0.2, 20.0)
-    hmap = sfgmp.HilbertMap2D(features, ((-0.5, -0.5), (6.5, 6.5)), options)
+    hmap = sfgmp.HilbertMap2D.on_features(features, ((-0.5, -0.5), (6.5, 6.5)), options)
     assert np.all(hmap.occupancy(points) == 0.5)  # untrained
     order = np.random.default_rng(0).permutation(len(points))
     before = hmap.objective(points, labels)
@@ -170,14 +170,14 @@ def test_options_defaults_repr_and_kwargs():
     with pytest.raises(ValueError, match="gamma"):
         bad.validate()
     with pytest.raises(ValueError, match="gamma"):
-        sfgmp.HilbertMap2D.fit(np.zeros((3, 2)), np.array([1, 0, 1]), bad)
+        sfgmp.HilbertMap2D.fit_new(np.zeros((3, 2)), np.array([1, 0, 1]), bad)
     assert f"gamma : float, default {o.gamma!r}" in sfgmp.HilbertMapOptions.__doc__
 
 
 def test_help_is_useful():
     doc = sfgmp.HilbertMap2D.__doc__
     assert "p(x) = sigma(w^T phi(x))" in doc
-    fit_doc = sfgmp.HilbertMap2D.fit.__doc__
+    fit_doc = sfgmp.HilbertMap2D.fit_new.__doc__
     assert "Parameters" in fit_doc and "labels" in fit_doc and "Raises" in fit_doc
     assert "Returns" in sfgmp.HilbertMap2D.occupancy_and_gradient.__doc__
 

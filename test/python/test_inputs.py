@@ -46,23 +46,23 @@ def test_not_numbers_raise(ring_map):
 def test_fit_argument_errors():
     pts = np.random.default_rng(0).uniform(size=(10, 2))
     with pytest.raises(ValueError, match=r"labels must have shape \(10,\)"):
-        sfgmp.HilbertMap2D.fit(pts, np.ones(9))
+        sfgmp.HilbertMap2D.fit_new(pts, np.ones(9))
     with pytest.raises(ValueError, match=r"labels\[3\] is 0\.5"):
-        sfgmp.HilbertMap2D.fit(pts, np.r_[np.ones(3), 0.5, np.zeros(6)])
+        sfgmp.HilbertMap2D.fit_new(pts, np.r_[np.ones(3), 0.5, np.zeros(6)])
     with pytest.raises(ValueError, match=r"labels\[0\] is 2"):
-        sfgmp.HilbertMap2D.fit(pts, np.full(10, 2))
+        sfgmp.HilbertMap2D.fit_new(pts, np.full(10, 2))
     with pytest.raises(ValueError, match="labels are required"):
-        sfgmp.HilbertMap2D.fit(pts)
+        sfgmp.HilbertMap2D.fit_new(pts)
     bad = pts.copy()
     bad[4, 0] = np.nan
     with pytest.raises(ValueError, match=r"points\[4, 0\] is nan"):
-        sfgmp.HilbertMap2D.fit(bad, np.ones(10))
+        sfgmp.HilbertMap2D.fit_new(bad, np.ones(10))
     with pytest.raises(ValueError, match=r"points must have shape \(N, 3\)"):
-        sfgmp.HilbertMap3D.fit(pts, np.ones(10))
+        sfgmp.HilbertMap3D.fit_new(pts, np.ones(10))
     with pytest.raises(ValueError, match="no training points"):
-        sfgmp.HilbertMap2D.fit(np.zeros((0, 2)), np.zeros(0))
+        sfgmp.HilbertMap2D.fit_new(np.zeros((0, 2)), np.zeros(0))
     with pytest.raises(ValueError, match=r"scan\[1\] is 0\.5"):
-        sfgmp.HilbertMap2D.fit(pts, np.ones(10), scan=np.r_[0, 0.5, np.zeros(8)])
+        sfgmp.HilbertMap2D.fit_new(pts, np.ones(10), scan=np.r_[0, 0.5, np.zeros(8)])
     with pytest.raises(ValueError, match=r"shape \(N, 2\) or \(N, 3\)"):
         sfgmp.fit_map(np.zeros((4, 5)), np.ones(4))
 
@@ -122,6 +122,6 @@ def test_dataset_checks():
     d.append(sub)
     assert len(d) == 6
     assert repr(d) == "Dataset2D(n=6, occupied=3, free=3)"
-    np.testing.assert_array_equal(d.bounds().hi, [6, 7])
+    np.testing.assert_array_equal(d.bounds.hi, [6, 7])
     with pytest.raises(ValueError):
-        sfgmp.Dataset2D(np.zeros((0, 2)), np.zeros(0)).bounds()
+        sfgmp.Dataset2D(np.zeros((0, 2)), np.zeros(0)).bounds

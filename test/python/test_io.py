@@ -35,7 +35,7 @@ def test_map_save_load_round_trip_is_exact(ring_map, tmp_path):
 def test_dense_feature_maps_round_trip(kind, ring, tmp_path):
     points, labels, _ = ring
     options = sfgmp.HilbertMapOptions(features=kind, components=60, gamma=3.0, epochs=1, seed=2)
-    hmap = sfgmp.HilbertMap2D.fit(points, labels, options)
+    hmap = sfgmp.HilbertMap2D.fit_new(points, labels, options)
     path = tmp_path / f"{kind}.hmap"
     hmap.save(path)
     loaded = sfgmp.load_map(path)

@@ -37,11 +37,11 @@ def test_feature_options_are_checked_before_allocating(budget, ring):
     sfgmp.set_memory_budget("1G")
     options = sfgmp.HilbertMapOptions(features="fourier", gamma=2.0, components=200_000_000)
     with pytest.raises(sfgmp.ResourceLimit, match="option components = 200000000") as info:
-        sfgmp.HilbertMap2D.fit(points, labels, options)
+        sfgmp.HilbertMap2D.fit_new(points, labels, options)
     assert isinstance(info.value, ValueError) and isinstance(info.value, MemoryError)
     assert "memory budget of 1 GiB" in str(info.value)
     with pytest.raises(sfgmp.ResourceLimit, match="option spacing = 1e-05 m"):
-        sfgmp.HilbertMap2D.fit(points, labels, sfgmp.HilbertMapOptions(spacing=1e-5))
+        sfgmp.HilbertMap2D.fit_new(points, labels, sfgmp.HilbertMapOptions(spacing=1e-5))
 
 
 def test_files_are_checked_against_the_budget(budget, ring_map, tmp_path):

@@ -40,7 +40,7 @@ def streaming_map(ring):
     """A small map trained on half of ring_world(), and the other half to stream into it."""
     points, labels, _ = ring
     options = sfgmp.HilbertMapOptions(gamma=20.0, spacing=0.2, epochs=1, seed=3, margin=0.5)
-    hmap = sfgmp.HilbertMap2D.fit(points[::2], labels[::2], options)
+    hmap = sfgmp.HilbertMap2D.fit_new(points[::2], labels[::2], options)
     return hmap, points[1::2], labels[1::2]
 
 
