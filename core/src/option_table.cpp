@@ -3,6 +3,8 @@
 
 #include "sfgmp/option_table.hpp"
 
+#include "sfgmp/names.hpp"
+
 #include <cctype>
 #include <cerrno>
 
@@ -147,7 +149,7 @@ void badChoice(const std::string& text, const std::string& what,
   std::string list;
   for (std::size_t i = 0; i < choices.size(); ++i)
     list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
-  throw InvalidArgument(what + " = '" + text + "': expected " + list);
+  throw InvalidArgument(what + " = '" + text + "': expected " + list + didYouMean(text, choices));
 }
 
 }  // namespace detail

@@ -3,6 +3,8 @@
 
 #include "bind_common.hpp"
 
+#include "sfgmp/io/paths.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
@@ -220,6 +222,17 @@ std::string toPath(py::handle obj, const char* name) {
   }
   if (py::isinstance<py::bytes>(path)) return py::cast<std::string>(path);
   return py::cast<std::string>(path);
+}
+
+std::string inputPath(py::handle obj, const char* name) {
+  const std::string path = toPath(obj, name);
+  try {
+    return io::resolveInput(path);
+  } catch (const io::InputNotFound& e) {
+    py::object args = py::make_tuple(ENOENT, std::string(e.what()), path);
+    PyErr_SetObject(PyExc_FileNotFoundError, args.ptr());
+    throw py::error_already_set();
+  }
 }
 
 void registerFormatError(py::module_& m) {

@@ -15,6 +15,7 @@
 ///  - the GIL is released around every computation that does not touch Python objects.
 
 #include "sfgmp/dataset.hpp"
+#include "sfgmp/names.hpp"
 #include "sfgmp/types.hpp"
 
 #include <pybind11/eigen.h>
@@ -22,6 +23,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -174,6 +176,11 @@ py::array_t<double> toNumpy(const Vec<D>& x) {
 
 /// \brief A file-system path from str, bytes or os.PathLike.
 std::string toPath(py::handle obj, const char* name = "path");
+
+/// \brief An input file's path from str, bytes or os.PathLike, found by the rule of every face
+/// (io::resolveInput: as given when it exists, else in sfgmp.data_dir(), else in the source
+/// tree); raises FileNotFoundError naming every place tried.
+std::string inputPath(py::handle obj, const char* name = "path");
 
 /// \brief Whether a failed file operation was reading or writing (decides the error type).
 enum class FileAccess { Read, Write };
@@ -391,11 +398,11 @@ class OptionsBinder {
                py::object obj = py::cast(T{});
                for (auto item : kwargs) {
                  const auto key = py::cast<std::string>(item.first);
-                 bool known = false;
-                 for (const auto& f : *fields) known = known || key == f.name;
-                 if (!known)
+                 std::vector<std::string> names;
+                 for (const auto& f : *fields) names.push_back(f.name);
+                 if (std::find(names.begin(), names.end(), key) == names.end())
                    throw py::type_error(name + "() got an unexpected keyword argument '" + key +
-                                        "'");
+                                        "'" + didYouMean(key, names));
                  py::setattr(obj, key.c_str(), item.second);
                }
                return py::cast<T>(obj);

@@ -63,7 +63,7 @@ void bindPairs(py::module_& m) {
   m.def(
       "read_pairs",
       [](PathLike path) -> py::object {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         const int dim = withFile(p, FileAccess::Read, [&] { return io::pairsDimension(p); });
         if (dim == 2)
           return pairsToNumpy<2>(withFile(p, FileAccess::Read, [&] { return io::readPairs<2>(p); }));

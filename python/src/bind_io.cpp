@@ -54,7 +54,7 @@ OSError
   cls.def_static(
       "load",
       [](PathLike path) {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         return withFile(p, FileAccess::Read, [&] { return Map(io::loadMapAs<D>(p)); });
       },
       py::arg("path"), loadDoc.c_str());
@@ -80,7 +80,7 @@ void addDatasetFileMethods(py::module_& m) {
   cls.def_static(
       "load",
       [](PathLike path) {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         return withFile(p, FileAccess::Read, [&] { return io::loadDataset<D>(p); });
       },
       py::arg("path"), loadDoc.c_str());
@@ -97,7 +97,7 @@ void bindIo(py::module_& m) {
   m.def(
       "load_map",
       [](PathLike path) -> py::object {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         io::MapFile file = withFile(p, FileAccess::Read, [&] { return io::loadMap(p); });
         if (file.dimension == 2) return py::cast(GuardedHilbertMap<2>(std::move(*file.map2)));
         return py::cast(GuardedHilbertMap<3>(std::move(*file.map3)));
@@ -119,14 +119,14 @@ need not exist).)doc");
   m.def(
       "dataset_dimension",
       [](PathLike path) {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         return withFile(p, FileAccess::Read, [&] { return io::datasetDimension(p); });
       },
       py::arg("path"), "The dimension (2 or 3) of a dataset file (native or CSV).");
   m.def(
       "load_dataset",
       [](PathLike path) -> py::object {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         const int dim = withFile(p, FileAccess::Read, [&] { return io::datasetDimension(p); });
         if (dim == 2)
           return py::cast(withFile(p, FileAccess::Read, [&] { return io::loadDataset<2>(p); }));
@@ -193,7 +193,7 @@ correctly with the defaults.)doc")
   m.def(
       "read_carmen_log",
       [](PathLike path, bool lenient, const std::optional<io::CarmenOptions>& options) {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         io::CarmenOptions o = options.value_or(io::CarmenOptions{});
         o.lenient = o.lenient || lenient;
         return withFile(p, FileAccess::Read, [&] { return io::readCarmenLog(p, o); });

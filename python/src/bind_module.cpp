@@ -29,6 +29,11 @@ Stochastic functional gradient motion planning on continuous occupancy (Hilbert)
 #endif
 
   registerFormatError(m);
+  m.def("closest_name", &sfgmp::closestName, py::arg("word"), py::arg("candidates"),
+        "The candidate closest to a mistyped word, or '' when none is close (the rule of every "
+        "'did you mean' of the CLI and the bindings).");
+  m.def("did_you_mean", &sfgmp::didYouMean, py::arg("word"), py::arg("candidates"),
+        py::arg("prefix") = "", "\" (did you mean 'NAME'?)\" for closest_name, or ''.");
   bindMemoryBudget(m);
   bindTypes(m);
   bindFeatures(m);

@@ -80,7 +80,7 @@ sfgmp.FormatError
   m.def(
       "octomap_to_points",
       [](PathLike path, const std::optional<O>& options) {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         const O o = options.value_or(O{});
         return withFile(p, FileAccess::Read, [&] { return octomap::octomapToPoints(p, o); });
       },
@@ -91,7 +91,7 @@ sfgmp.FormatError
   m.def(
       "octomap_info",
       [](PathLike path) {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         return withFile(p, FileAccess::Read, [&] { return octomap::octomapInfo(p); });
       },
       py::arg("path"),
@@ -99,7 +99,7 @@ sfgmp.FormatError
   m.def(
       "scan_graph_to_points",
       [](PathLike path, const std::optional<S>& options) {
-        const std::string p = toPath(path);
+        const std::string p = inputPath(path);
         const S o = options.value_or(S{});
         return withFile(p, FileAccess::Read, [&] { return octomap::scanGraphToPoints(p, o); });
       },
