@@ -94,7 +94,7 @@ void compare(const CompareOptions& o, const OccupancyField<D>& field) {
                 << "\n";
   }
   if (o.common.json)
-    std::cout << json << std::endl;
+    printJson(nlohmann::json::parse(json));
   else
     std::cout << table;
 }
@@ -128,7 +128,7 @@ const Register reg("compare", [](CLI::App& app) {
                   "Comma-separated planners: sfgmp, rrtstar, prmstar, rkhs, rrtconnect")
       ->delimiter(',')
       ->default_str("sfgmp,rrtstar,prmstar")
-      ->check(CLI::IsMember(experiments::availablePlanners()));
+      ->check(oneOf(experiments::availablePlanners()));
   cmd->add_option("--reps", o->reps, "Repetitions per planner and pair")
       ->default_val(10)
       ->check(CLI::PositiveNumber);
@@ -139,13 +139,13 @@ const Register reg("compare", [](CLI::App& app) {
   cmd->add_option("--init", o->init,
                   "SFGMP's prior mean: coarse (simplified RRT-Connect path) or straight")
       ->default_val("coarse")
-      ->check(CLI::IsMember({"coarse", "straight"}));
+      ->check(oneOf({"coarse", "straight"}));
   cmd->add_option("--out", o->out,
                   "Folder for comparison.json, table.md and the figure data (none: stdout only)");
   cmd->add_option("--figures", o->figures,
                   "Figure data with --out: for the first pair (as in the paper), all pairs, or none")
       ->default_val("first")
-      ->check(CLI::IsMember({"all", "first", "none"}));
+      ->check(oneOf({"all", "first", "none"}));
   cmd->add_flag("--json", o->common.json, "Print the comparison as one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
   cmd->callback([o] { run(*o); });

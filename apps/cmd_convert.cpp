@@ -154,14 +154,17 @@ const Register reg("convert", [](CLI::App& app) {
       "With an output ending in .rawlog, a laser log is rewritten as an MRPT rawlog instead.");
   cmd->add_option("LOG", o->input, "Input log or map (relative paths also tried in the data dir)")
       ->required();
-  cmd->add_option("-o,--output", o->output, "Training dataset to write (.hds or .csv), or a .rawlog")->required();
+  cmd->add_option("-o,--output", o->output, "Training dataset to write (.hds or .csv), or a .rawlog")
+      ->required()
+      ->check(outputFormat({".hds", ".csv", ".rawlog"}));
   cmd->add_option("--holdout-every", o->holdoutEvery,
                   "Hold out every K-th block of scans (scan i is held out when "
                   "floor(i / B) mod K = K - 1); 0 keeps all")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--block-size", o->blockSize, "Scans per block B")
       ->default_val(10)->check(CLI::PositiveNumber);
-  cmd->add_option("--test-out", o->testOutput, "Where the held-out points go (.hds or .csv)");
+  cmd->add_option("--test-out", o->testOutput, "Where the held-out points go (.hds or .csv)")
+      ->check(outputFormat({".hds", ".csv"}));
   cmd->add_option("--range-limit", o->sampling.rangeLimit, "Drop returns farther than this (m)")
       ->default_val(40.0)->check(CLI::PositiveNumber);
   cmd->add_option("--free-per-metre", o->sampling.freePerMetre,

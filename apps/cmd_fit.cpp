@@ -66,7 +66,9 @@ const Register reg("fit", [](CLI::App& app) {
       "Train a Hilbert map (logistic regression on RBF kernel features, SGD) on a dataset\n"
       "(.hds or CSV with header x,y[,z],label) and save it. Defaults suit the Intel-Lab map.");
   cmd->add_option("DATASET", o->dataset, "Training dataset (.hds or .csv)")->required();
-  cmd->add_option("-o,--output", o->output, "Map file to write (.hmap)")->required();
+  cmd->add_option("-o,--output", o->output, "Map file to write (.hmap)")
+      ->required()
+      ->check(outputFormat({".hmap"}));
   o->map.add<HilbertMapOptions>(*cmd, "Hilbert map options (HilbertMapOptions; gamma and "
                                       "components default to 2 and 1000 / 300 for fourier / nystrom)");
   cmd->add_flag("--json", o->common.json,

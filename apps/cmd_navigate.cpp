@@ -101,6 +101,12 @@ void run(const NavigateOptions& o) {
                         {"plan_seconds", r.planSeconds}};
     if (!o.png.empty()) j["png"] = o.png;
     if (!o.navlog.empty()) j["navlog"] = o.navlog;
+    j["success"] = r.reached && r.collisions == 0;
+    j["status"] = r.outcome;
+    if (!r.reached)
+      j["error"] = "the robot did not reach the goal (" + r.outcome + ")";
+    else if (r.collisions > 0)
+      j["error"] = "the robot collided " + std::to_string(r.collisions) + " times";
     printJson(j);
   } else {
     std::cout << "navigate: " << r.outcome << ", " << r.collisions << " collisions, max occupancy "
@@ -129,7 +135,8 @@ const Register reg("navigate", [](CLI::App& app) {
                   "MRPT navigation configuration (.ini, the format of MRPT's\n"
                   "reactive2d_config.ini, with an optional [CSfgmpPathPlanner] section);\n"
                   "default: the one shipped with sfgmp");
-  cmd->add_option("--png", o->png, "Write a figure of the map, the plans and the trajectory");
+  cmd->add_option("--png", o->png, "Write a figure of the map, the plans and the trajectory")
+      ->check(outputFormat({".png"}));
   cmd->add_option("--navlog", o->navlog, "Write MRPT's navigation log (for navlog-viewer)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);

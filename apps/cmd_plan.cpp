@@ -6,6 +6,8 @@
 #include "option_args.hpp"
 
 #include "sfgmp/io/csv.hpp"
+#include "sfgmp/io/paths.hpp"
+#include "sfgmp/names.hpp"
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/experiments/planners.hpp"
@@ -28,22 +30,32 @@ struct PlanOptions {
   OptionArgs planners;  // every SfgmpOptions field, and every RkhsOptions field as --rkhs.*
 };
 
-/// A point of D coordinates from "x,y[,z]"; a malformed or non-finite point is an input error
-/// (exit 1), like a point outside the map.
+/// A point of D coordinates from "x,y[,z]"; a malformed or non-finite point, or one of the
+/// wrong dimension, is a command-line error (exit 2); a point outside the map or in an obstacle
+/// is an input error (exit 1).
 template <int D>
 Vec<D> point(const std::string& text, const std::string& what) {
-  std::vector<double> v;
-  try {
-    v = parsePoint(text, what);
-  } catch (const CLI::ValidationError&) {
-    throw std::runtime_error(what + " '" + text + "' is not a point x,y[,z] of finite numbers");
-  }
+  const std::vector<double> v = parsePoint(text, what);
   if (static_cast<int>(v.size()) != D)
-    throw std::runtime_error(what + " '" + text + "' has " + std::to_string(v.size()) +
-                             " coordinates but the map is " + std::to_string(D) + "D");
+    throw CLI::ValidationError(what, "'" + text + "' has " + std::to_string(v.size()) +
+                                         " coordinates but the map is " + std::to_string(D) + "D");
   Vec<D> p;
   for (int i = 0; i < D; ++i) p[i] = v[static_cast<std::size_t>(i)];
   return p;
+}
+
+// The file of --init FILE. A missing file whose name is close to an initialisation's is a
+// mistyped name (a command-line error); otherwise it is a missing input, every place named.
+std::string initialPathFile(const PlanOptions& o) {
+  try {
+    return resolveInput(o.init, o.common);
+  } catch (const io::InputNotFound& e) {
+    const std::vector<std::string> names{"straight", "coarse"};
+    if (!closestName(o.init, names).empty())
+      throw CLI::ValidationError("--init", "'" + o.init + "' is neither straight, coarse nor a file" +
+                                               didYouMean(o.init, names));
+    throw std::runtime_error("--init: " + std::string(e.what()));
+  }
 }
 
 // The map raster around the path with the path and the start (star) and goal (pentagon).
@@ -96,7 +108,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   if (o.init == "coarse")
     po.sfgmpInit = experiments::SfgmpInit::Coarse;
   else if (o.init != "straight")
-    po.initialPath = io::readPolyline<D>(resolveInput(o.init, o.common));
+    po.initialPath = io::readPolyline<D>(initialPathFile(o));
 
   experiments::PlanOutcome<D> outcome;
   try {
@@ -124,19 +136,29 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
     s << "(" << p.transpose().format(Eigen::IOFormat(6, Eigen::DontAlignCols, ", ")) << ")";
     return s.str();
   };
-  if (result.status == PlannerStatus::InvalidStart || result.status == PlannerStatus::InvalidGoal) {
+  const PathMetrics& m = result.metrics;
+  // The error of a failed outcome (an occupied end: exit 1; a path that is not collision-free:
+  // exit 3); the JSON carries it too, so a script reads every outcome from one object.
+  std::string error;
+  const bool invalidEnd =
+      result.status == PlannerStatus::InvalidStart || result.status == PlannerStatus::InvalidGoal;
+  if (invalidEnd) {
     const bool isStart = result.status == PlannerStatus::InvalidStart;
-    const Vec<D>& p = isStart ? start : goal;
     std::ostringstream msg;
-    msg << (isStart ? "start " : "goal ") << text(p) << " is inside an obstacle (occupancy "
-        << std::setprecision(3) << map.occupancy(p) << " >= 0.5)";
-    throw std::runtime_error(msg.str());
+    msg << (isStart ? "start " : "goal ") << text(isStart ? start : goal)
+        << " is inside an obstacle (occupancy " << std::setprecision(3) << m.maxOccupancy
+        << " >= 0.5)";
+    error = msg.str();
+  } else if (!m.success) {
+    std::ostringstream msg;
+    msg << "the path is not collision-free (max occupancy " << std::setprecision(3)
+        << m.maxOccupancy << ")";
+    error = msg.str();
   }
-  if (!o.output.empty()) io::writePolyline<D>(result.path, o.output);
-  if (!o.png.empty()) {
+  if (!invalidEnd && !o.output.empty()) io::writePolyline<D>(result.path, o.output);
+  if (!invalidEnd && !o.png.empty()) {
     if constexpr (D == 2) writeImage(map, result.path, start, goal, o.png);
   }
-  const PathMetrics& m = result.metrics;
   if (o.common.json) {
     nlohmann::json j = {{"success", m.success},
                         {"max_occupancy", m.maxOccupancy},
@@ -150,10 +172,16 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
                         {"samples", m.samples},
                         {"path_points", result.path.rows()}};
     j.update(extra);
-    if (!o.output.empty()) j["output"] = o.output;
-    if (!o.png.empty()) j["png"] = o.png;
+    if (!invalidEnd && !o.output.empty()) j["output"] = o.output;
+    if (!invalidEnd && !o.png.empty()) j["png"] = o.png;
+    if (!error.empty()) j["error"] = error;
     printJson(j);
-  } else {
+  }
+  if (invalidEnd) {
+    std::cerr << "sfgmp: error: " << error << "\n";
+    throw Exit{kError};
+  }
+  if (!o.common.json) {
     std::cout << o.planner << " " << text(start) << " -> " << text(goal) << ": "
               << toString(result.status) << ", max occupancy " << m.maxOccupancy << ", length "
               << m.length << " m, " << result.iterations << " iterations, "
@@ -187,15 +215,17 @@ const Register reg("plan", [](CLI::App& app) {
       "plan",
       "Plan a path on a map with SFGMP (Algorithm 1; default) or a baseline (rkhs; with the\n"
       "OMPL plugin rrtstar, prmstar, rrtconnect).\n"
-      "Exit codes: 0 collision-free path; 3 path computed but not collision-free (the JSON is\n"
-      "still printed); 1 start/goal outside the map, inside an obstacle or not finite, or an\n"
-      "unreadable file.");
+      "Exit codes: 0 collision-free path; 3 path computed but not collision-free; 1 start/goal\n"
+      "outside the map or inside an obstacle, or an unreadable file; 2 a bad command line\n"
+      "(e.g. a malformed point). With --json every outcome prints one object with success,\n"
+      "status (the planner's: exact_solution, approximate_solution, invalid_start, ...;\n"
+      "usage_error or error when there is no plan) and, unless the exit code is 0, error.");
   cmd->add_option("MAP", o->map, "Map file (.hmap)")->required();
   cmd->add_option("--start", o->start, "Start x,y[,z] (m)")->required();
   cmd->add_option("--goal", o->goal, "Goal x,y[,z] (m)")->required();
   cmd->add_option("--planner", o->planner,
                   "sfgmp, rkhs (or, with the OMPL plugin, rrtstar, prmstar, rrtconnect)")
-      ->default_val("sfgmp")->check(CLI::IsMember(experiments::availablePlanners()));
+      ->default_val("sfgmp")->check(oneOf(experiments::availablePlanners()));
   cmd->add_option("--init", o->init,
                   "Initial path: 'straight' (default), 'coarse' (a simplified RRT-Connect path;\n"
                   "OMPL plugin) or a CSV file of vertices x,y[,z]")
@@ -204,8 +234,10 @@ const Register reg("plan", [](CLI::App& app) {
                   "Disc robot of this radius: 8 body points on its rim and the centre (m; 0: the "
                   "body points option)")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
-  cmd->add_option("-o,--output", o->output, "Write the path as CSV (x,y[,z])");
-  cmd->add_option("--png", o->png, "Write the map image around the path with the path (2D maps)");
+  cmd->add_option("-o,--output", o->output, "Write the path as CSV (x,y[,z])")
+      ->check(outputFormat({".csv"}));
+  cmd->add_option("--png", o->png, "Write the map image around the path with the path (2D maps)")
+      ->check(outputFormat({".png"}));
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
   o->planners.add<SfgmpOptions<2>>(*cmd, "SFGMP options (SfgmpOptions; 3D maps take 3D points)");

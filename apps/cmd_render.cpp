@@ -121,7 +121,9 @@ const Register reg("render", [](CLI::App& app) {
       "maps: a slice at --z). A figure with axes, colour bar and title: python3 -m sfgmp.plot\n"
       "map PNG --window=xmin,ymin,xmax,ymax (the --json output names both).");
   cmd->add_option("MAP", o->map, "Map file (.hmap)")->required();
-  cmd->add_option("-o,--output", o->output, "PNG file to write")->required();
+  cmd->add_option("-o,--output", o->output, "PNG file to write")
+      ->required()
+      ->check(outputFormat({".png"}));
   cmd->add_option("--pixel-size", o->pixelSize, "Metres per pixel")
       ->default_val(0.05)->check(CLI::PositiveNumber);
   cmd->add_option("--points", o->points, "Overlay the points of a dataset (occupied red, free blue)");

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #ifndef SFGMP_VERSION
 #define SFGMP_VERSION "unknown"
@@ -72,12 +74,23 @@ int main(int argc, char** argv) {
     std::cerr << "sfgmp: " << e.what() << "\n";
     return sfgmp::cli::kUsage;
   }
+  // Mistakes CLI11 would misname (an unknown command or option, `sfgmp help CMD`) first.
+  std::vector<std::string> args;
+  try {
+    args = sfgmp::cli::checkCommandLine(app, argc, argv);
+  } catch (const sfgmp::cli::UsageError& e) {
+    std::cerr << "sfgmp: " << e.what() << "\n";
+    sfgmp::cli::printFailureJson(argc, argv, "usage_error", e.what());
+    return sfgmp::cli::kUsage;
+  }
+  std::vector<char*> words;
+  for (std::string& a : args) words.push_back(a.data());
   installSignalHandlers();
   // Every file the command writes is renamed into place together when it ends; a failure or a
   // signal before then leaves every output as it was.
   sfgmp::io::OutputGroup outputs;
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(words.size()), words.data());
     outputs.commit();
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -89,6 +102,7 @@ int main(int argc, char** argv) {
     // Validation errors raised inside a callback are usage errors too.
     std::cerr << "sfgmp: " << e.what() << "\n";
     if (e.get_exit_code() == 0) return sfgmp::cli::kOk;
+    sfgmp::cli::printFailureJson(argc, argv, "usage_error", e.what());
     return sfgmp::cli::kUsage;
   } catch (const sfgmp::cli::Exit& e) {
     try {
@@ -100,6 +114,7 @@ int main(int argc, char** argv) {
     return e.code;
   } catch (const std::exception& e) {
     std::cerr << "sfgmp: error: " << e.what() << "\n";
+    sfgmp::cli::printFailureJson(argc, argv, "error", e.what());
     return sfgmp::cli::kError;
   }
   return sfgmp::cli::kOk;

@@ -5,6 +5,7 @@
 /// table's doc, unit, range and default in `--help`. Values are kept as text and applied to a
 /// struct after parsing, so one set of options serves the 2D and the 3D struct.
 
+#include "command.hpp"
 #include "sfgmp/option_table.hpp"
 
 #include <CLI/CLI.hpp>
@@ -48,8 +49,7 @@ class OptionArgs {
                      ->type_name(type)
                      ->default_str(toText(value));
       if constexpr (std::is_enum_v<M>) {
-        const auto choices = enumChoices<M>();
-        e.option->check(CLI::IsMember(choices));
+        e.option->check(oneOf(enumChoices<M>()));
       }
     });
   }

@@ -74,12 +74,15 @@ RkhsResult<D> RkhsPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal) {
   for (int i = 0; i < n; ++i) result.supportTimes[i] = static_cast<double>(i + 1) / (n + 1);
   result.coefficients = PointSet<D>::Zero(n, D);
   const double threshold = o.metrics.successThreshold;
-  if (field_.occupancy(start) >= threshold) {
+  // An occupied end: no path, and the metrics say how occupied (every path would touch it).
+  if (const double p = field_.occupancy(start); p >= threshold) {
+    result.metrics.maxOccupancy = p;
     result.status = PlannerStatus::InvalidStart;
     result.planSeconds = seconds(t0, Clock::now());
     return result;
   }
-  if (field_.occupancy(goal) >= threshold) {
+  if (const double p = field_.occupancy(goal); p >= threshold) {
+    result.metrics.maxOccupancy = p;
     result.status = PlannerStatus::InvalidGoal;
     result.planSeconds = seconds(t0, Clock::now());
     return result;

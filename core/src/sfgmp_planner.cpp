@@ -68,13 +68,16 @@ SfgmpResult<D> SfgmpPlanner<D>::run(const Vec<D>& start, const Vec<D>& goal, GPP
   SfgmpResult<D> result;
 
   const double threshold = o.metrics.successThreshold;
-  if (field_.occupancy(start) >= threshold) {
+  // An occupied end: no path, and the metrics say how occupied (every path would touch it).
+  if (const double p = field_.occupancy(start); p >= threshold) {
+    result.metrics.maxOccupancy = p;
     result.status = PlannerStatus::InvalidStart;
     result.gp = std::move(path);
     result.planSeconds = seconds(t0, Clock::now());
     return result;
   }
-  if (field_.occupancy(goal) >= threshold) {
+  if (const double p = field_.occupancy(goal); p >= threshold) {
+    result.metrics.maxOccupancy = p;
     result.status = PlannerStatus::InvalidGoal;
     result.gp = std::move(path);
     result.planSeconds = seconds(t0, Clock::now());

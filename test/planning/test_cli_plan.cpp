@@ -90,22 +90,37 @@ TEST_F(PlanCli, RkhsPlannerRuns) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["planner"], "rkhs");
 }
 
-TEST_F(PlanCli, BadStartsAreClearErrors) {
+TEST_F(PlanCli, BadStartsAreClearErrorsWithOneJsonObject) {
+  // Every outcome prints one JSON object with success, status and error: an occupied end or a
+  // point outside the map is an input error (1), a malformed point a command-line error (2).
   struct Case {
-    std::string args, message;
+    std::string args, message, status;
+    int code;
   };
-  for (const Case& c : {Case{"--start 3.55,2.25 --goal 5.3,2", "inside an obstacle"},
-                        Case{"--start 0.7,2 --goal 3.55,2.25", "goal"},
-                        Case{"--start 70,2 --goal 5.3,2", "outside the map"},
-                        Case{"--start nan,2 --goal 5.3,2", "finite"},
-                        Case{"--start 1,2,3 --goal 5.3,2", "2D"}}) {
+  for (const Case& c :
+       {Case{"--start 3.55,2.25 --goal 5.3,2", "inside an obstacle", "invalid_start", 1},
+        Case{"--start 0.7,2 --goal 3.55,2.25", "goal", "invalid_goal", 1},
+        Case{"--start 70,2 --goal 5.3,2", "outside the map", "error", 1},
+        Case{"--start nan,2 --goal 5.3,2", "finite", "usage_error", 2},
+        Case{"--start x,y --goal 5.3,2", "x,y", "usage_error", 2},
+        Case{"--start 1,2,3 --goal 5.3,2", "2D", "usage_error", 2}}) {
     const CliRun r = cli("plan " + map() + " " + c.args + " --json");
-    EXPECT_EQ(r.code, 1) << c.args;
-    EXPECT_TRUE(r.out.empty()) << c.args;
+    EXPECT_EQ(r.code, c.code) << c.args;
+    ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << c.args << ": " << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["success"].get<bool>()) << c.args;
+    EXPECT_EQ(j["status"], c.status) << c.args;
+    EXPECT_NE(j["error"].get<std::string>().find(c.message), std::string::npos) << c.args;
     const std::string err = lastStderr();
     EXPECT_NE(err.find(c.message), std::string::npos) << c.args << ": " << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   }
+  // An occupied start: the JSON's max_occupancy is the map's occupancy there, as in Python.
+  const CliRun r = cli("plan " + map() + " --start 3.55,2.25 --goal 5.3,2 --json");
+  const auto j = nlohmann::json::parse(r.out);
+  const double p = io::loadMapAs<2>(map()).occupancy(Vec<2>(3.55, 2.25));
+  EXPECT_GE(p, 0.5);
+  EXPECT_DOUBLE_EQ(j["max_occupancy"].get<double>(), p);
   EXPECT_EQ(cli("plan " + (dir_ / "missing.hmap").string() + " --start 1,1 --goal 2,2").code, 1);
 }
 

@@ -139,12 +139,17 @@ PlannerResult<D> runQuery(const OccupancyField<D>& field, PlannerKind kind,
 
   PlannerResult<D> result;
   const double threshold = q.validThreshold;
+  // An occupied end: no path, and the metrics say how occupied (every path would touch it).
   if (bodyOccupancy<D>(field, body, start, threshold) >= threshold) {
+    result.metrics.maxOccupancy =
+        bodyOccupancy<D>(field, body, start, std::numeric_limits<double>::infinity());
     result.status = PlannerStatus::InvalidStart;
     result.planSeconds = elapsed();
     return result;
   }
   if (bodyOccupancy<D>(field, body, goal, threshold) >= threshold) {
+    result.metrics.maxOccupancy =
+        bodyOccupancy<D>(field, body, goal, std::numeric_limits<double>::infinity());
     result.status = PlannerStatus::InvalidGoal;
     result.planSeconds = elapsed();
     return result;
