@@ -102,12 +102,12 @@ std::vector<std::string> checkCommandLine(const CLI::App& app, int argc, char** 
     const std::string& word = args[at];
     if (word == "--") return args;
     if (!isOptionWord(word)) break;
+    // An option the main app does not know may be a command's (`sfgmp -q bogus`): the command
+    // word decides; CLI11 names it when the command is known.
     const CLI::Option* option = optionOf(app, word);
-    if (option == nullptr)
-      throw UsageError("unknown option '" + word.substr(0, word.find('=')) + "'" +
-                       didYouMean(word.substr(0, word.find('=')), flagsOf(app)) +
-                       " before the command (sfgmp --help)");
-    if (word.find('=') == std::string::npos && option->get_items_expected_min() > 0) ++at;
+    if (option != nullptr && word.find('=') == std::string::npos &&
+        option->get_items_expected_min() > 0)
+      ++at;
   }
   if (at >= args.size()) {
     for (const std::string& word : args)

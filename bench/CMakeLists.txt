@@ -1,5 +1,5 @@
 # Benchmarks: each prints every figure beside its baseline, measured in the same run.
-# They are built with the project and run individually; never by ctest.
+# They are built with the project and run individually (bench/README.md); never by ctest.
 add_subdirectory(common)
 file(GLOB SFGMP_BENCH_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${SFGMP_BENCH_DIRS})
@@ -11,7 +11,7 @@ endforeach()
 # Every benchmark answers --help without running (checked by ctest; the benchmarks themselves
 # are never run by it).
 foreach(bench bench_compare sfgmp_pick_pairs bench_hilbert bench_mrpt_grid bench_planning
-              bench_navigation)
+              bench_navigation bench_localization)
   if(TARGET ${bench} AND SFGMP_BUILD_TESTS)
     add_test(NAME bench.${bench}.help COMMAND ${bench} --help)
     set_tests_properties(bench.${bench}.help PROPERTIES
