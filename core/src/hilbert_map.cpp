@@ -148,21 +148,14 @@ std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& po
 }
 
 template <int D>
-HilbertMap<D> HilbertMap<D>::untrained(const PointSet<D>& points,
-                                       const HilbertMapOptions& options) {
-  if (points.rows() == 0) throw InvalidArgument("HilbertMap: no training points");
-  Box<D> bounds;
-  bounds.lo = points.colwise().minCoeff().transpose().array() - options.margin;
-  bounds.hi = points.colwise().maxCoeff().transpose().array() + options.margin;
-  return HilbertMap(makeFeatures(points, options), options, bounds);
-}
-
-template <int D>
 HilbertMap<D> HilbertMap<D>::fit(const LabelledPoints<D>& data, const HilbertMapOptions& options,
                                  const ProgressCallback& progress) {
   data.validate("training data");
   if (data.size() == 0) throw InvalidArgument("HilbertMap::fit: no training points");
-  HilbertMap map = untrained(data.points, options);
+  Box<D> bounds = data.bounds();
+  bounds.lo.array() -= options.margin;
+  bounds.hi.array() += options.margin;
+  HilbertMap map(makeFeatures(data.points, options), options, bounds);
   map.train(data, options.epochs, progress);
   return map;
 }

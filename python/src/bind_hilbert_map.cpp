@@ -141,7 +141,11 @@ ValueError
         PointsIn<D> in(points, "X", false, /*allowEmpty=*/false);
         PointSet<D> copy = in.copy();
         py::gil_scoped_release release;
-        Base fresh = Base::untrained(copy, options);
+        // The bounds HilbertMap::fit gives data spread like `points`: their box grown by margin.
+        Box<D> bounds;
+        bounds.lo = copy.colwise().minCoeff().transpose().array() - options.margin;
+        bounds.hi = copy.colwise().maxCoeff().transpose().array() + options.margin;
+        Base fresh(Base::makeFeatures(copy, options), options, bounds);
         const WriteLock lock(map);
         map.replace(std::move(fresh));
       },

@@ -24,7 +24,10 @@ SHELL = [
     (r"^pip install \.$", ("skip", "installs into the environment; CI builds the same module")),
     (r"^cmake ", ("skip", "the build itself, done before any test runs")),
     (r"^PYTHONPATH=build/python python3 -m pytest", ("skip", "scripts/test.sh runs this suite")),
-    (r"^python -c ", "run"),
+    (r"^python3 -c ", "run"),
+    (r"observations2map map\.ini|out_sfgmp__mrpt__CHilbertMap_00\.hmap",
+     ("skip", "needs the .ini of test/mrpt/observations2map_path.sh, which ctest runs: exactly "
+              "this path")),
     (r"^python3 bench/", "help"),
     (r"^build/bench/", "help"),
     (r"^sfgmp simulate ", [("--seeds 10", "--seeds 1")]),

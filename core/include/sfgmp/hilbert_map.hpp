@@ -118,12 +118,7 @@ class HilbertMap : public OccupancyField<D> {
   static std::unique_ptr<FeatureMap<D>> makeFeatures(const PointSet<D>& points,
                                                      const HilbertMapOptions& options);
 
-  /// \brief An untrained map whose features and bounds suit data spread like `points` (the
-  /// bounds are their bounding box grown by options.margin): what fit() trains, and where a
-  /// stream of partialFit() calls starts when the first batch is all there is to go on.
-  static HilbertMap untrained(const PointSet<D>& points, const HilbertMapOptions& options);
-
-  /// \brief Builds features for `data` (untrained()) and trains for options.epochs epochs.
+  /// \brief Builds features for `data` and trains for options.epochs epochs.
   static HilbertMap fit(const LabelledPoints<D>& data, const HilbertMapOptions& options,
                         const ProgressCallback& progress = {});
 
