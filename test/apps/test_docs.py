@@ -117,8 +117,11 @@ def test_shell_commands_run(doc, tmp_path):
         cwd = tmp_path
         if command.startswith("sha256sum"):
             cwd = data_dir()  # "run inside the dataset folder"
-        elif command.startswith(("bash scripts/", "python3 bench/", "build/bench/")):
+        elif command.startswith(("bash scripts/", "python3 bench/", "build/")):
             cwd = ROOT
+        build = os.environ.get("BUILD_DIR", "build")
+        if command.startswith("build/") and build != "build":
+            command = build + command[len("build"):]
         if action == "help":
             command = command.split()[0:2] if command.startswith(("bash", "python3")) else \
                 command.split()[0:1]

@@ -409,7 +409,12 @@ TEST(CompareCommand, RunsEndToEndAndWritesJsonTableAndFigures) {
                           " --reps 2 --budget 0.2 --figures all --json -q --out " +
                           (dir / "out").string() + " > " + (dir / "stdout.json").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const nlohmann::json j = nlohmann::json::parse(readText(dir / "stdout.json"));
+  nlohmann::json j = nlohmann::json::parse(readText(dir / "stdout.json"));
+  // Every command's JSON says how it went; the rest is the comparison, as in the file.
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["status"], "ok");
+  j.erase("success");
+  j.erase("status");
   ASSERT_EQ(j["pairs"].size(), 2u);
   for (const char* name : {"sfgmp", "rrtstar", "prmstar"}) {
     EXPECT_TRUE(j["summary"].contains(name)) << name;
