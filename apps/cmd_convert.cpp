@@ -222,7 +222,8 @@ const Register reg("convert", [](CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", o->output,
                   "Training dataset to write (.hds or .csv), or the scans (.rawlog, .simplemap)")
-      ->required();
+      ->required()
+      ->check(outputFormat({".hds", ".csv", ".rawlog", ".simplemap"}));
   cmd->add_option("--holdout-every", o->holdoutEvery,
                   "Hold out every K-th block of scans (scan i is held out when "
                   "floor(i / B) mod K = K - 1); 0 keeps all")
@@ -230,7 +231,8 @@ const Register reg("convert", [](CLI::App& app) {
   cmd->add_option("--block-size", o->blockSize, "Scans per block B")
       ->default_val(10)->check(CLI::PositiveNumber);
   cmd->add_option("--test-out", o->testOutput,
-                  "Where the held-out points (.hds, .csv) or scans (.rawlog, .simplemap) go");
+                  "Where the held-out points (.hds, .csv) or scans (.rawlog, .simplemap) go")
+      ->check(outputFormat({".hds", ".csv", ".rawlog", ".simplemap"}));
   auto* rawlogFormat = cmd->add_option("--rawlog-format", o->rawlogFormat,
                   "Layout of a .rawlog output: observations (odometry + scan observations) or "
                   "actions (odometry actions from consecutive poses + sensory frames, what "
