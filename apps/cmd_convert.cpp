@@ -287,7 +287,8 @@ const Register reg("convert", [](CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", o->output,
                   "Training dataset to write (.hds or .csv), or the scans (.rawlog, .simplemap)")
-      ->required();
+      ->required()
+      ->check(outputFormat({".hds", ".csv", ".rawlog", ".simplemap"}));
   cmd->add_option("--holdout-every", o->holdoutEvery,
                   "Hold out every K-th block of scans for logs and scan graphs (scan i is held "
                   "out when floor(i / B) mod K = K - 1), every K-th point of a seeded random order "
@@ -297,7 +298,8 @@ const Register reg("convert", [](CLI::App& app) {
                                     "Scans per hold-out block B (logs, scan graphs)")
       ->default_val(10)->check(CLI::PositiveNumber);
   cmd->add_option("--test-out", o->testOutput,
-                  "Where the held-out points (.hds, .csv) or scans (.rawlog, .simplemap) go");
+                  "Where the held-out points (.hds, .csv) or scans (.rawlog, .simplemap) go")
+      ->check(outputFormat({".hds", ".csv", ".rawlog", ".simplemap"}));
   auto* rawlogFormat = cmd->add_option("--rawlog-format", o->rawlogFormat,
                   "Layout of a .rawlog output: observations (odometry + scan observations) or "
                   "actions (odometry actions from consecutive poses + sensory frames, what "

@@ -106,7 +106,9 @@ const Register reg("fit", [](CLI::App& app) {
       "Train a Hilbert map (logistic regression on RBF kernel features, SGD) on a dataset\n"
       "(.hds or CSV with header x,y[,z],label) and save it. Defaults suit the Intel-Lab map.");
   cmd->add_option("DATASET", o->dataset, "Training dataset (.hds or .csv)")->required();
-  cmd->add_option("-o,--output", o->output, "Map file to write (.hmap)")->required();
+  cmd->add_option("-o,--output", o->output, "Map file to write (.hmap)")
+      ->required()
+      ->check(outputFormat({".hmap"}));
   o->map.add<HilbertMapOptions>(*cmd, "Hilbert map options (HilbertMapOptions; sparse spacing defaults to max(0.1 m, the "
                                       "data's resolution) and gamma to 0.6 / spacing^2, fourier / nystrom gamma to 2 and "
                                       "components to 1000 / 300)");
