@@ -75,7 +75,7 @@ for p in "${pids[@]}"; do wait "$p"; done
 OOM_SUPP=scripts/sanitizers/fuzz_oom.supp
 known_oom() {
   local name="$1" input="$2" frame
-  frame=$("$BUILD_DIR/fuzz/fuzz_$name" -malloc_limit_mb=512 -rss_limit_mb=2048 "$input" 2>&1 |
+  frame=$("$BUILD_DIR/fuzz/fuzz_$name" -malloc_limit_mb=256 -rss_limit_mb=2048 "$input" 2>&1 |
     sed -n 's/^ *#[0-9]* 0x[0-9a-f]* in //p' |
     grep -v -E '^(__sanitizer|__asan|__lsan|__interceptor|fuzzer::|operator new|malloc|calloc|realloc|std::|void std::|__gnu_cxx::)' |
     head -1)

@@ -343,7 +343,13 @@ template <int D>
 double HilbertMap<D>::occupancy(const Point& x, Point& gradient) const {
   Point dz;
   const double p = sigmoid(features_->dot(queryWeights_, x, &dz));
-  gradient = (p * (1.0 - p)) * dz;  // Eq. (13)
+  // Eq. (13). A saturated p (p (1 - p) = 0 in double) is flat: its gradient is 0, also where
+  // weights or frequencies so large that dz overflowed would make 0 x inf a NaN (fuzz_map).
+  const double spread = p * (1.0 - p);
+  if (spread > 0)
+    gradient = spread * dz;
+  else
+    gradient.setZero();
   return p;
 }
 
