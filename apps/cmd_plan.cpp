@@ -25,7 +25,7 @@ namespace {
 
 struct PlanOptions {
   CommonOptions common;
-  std::string map, start, goal, planner = "sfgmp", init = "straight", output, png;
+  std::string map, start, goal, planner = "sfgmp", init = "auto", output, png;
   std::uint64_t seed = 0;
   int support = 50;
   double radius = 0;
@@ -119,6 +119,29 @@ void writeFigure(const OccupancyField<2>& map, const PointSet<2>& path, const Ve
   io::writePng(image.image, file);
 }
 
+/// The initialisation report as JSON: which initial path was used and what it cost.
+nlohmann::json initJson(const InitialisationReport& r) {
+  nlohmann::json starts = nlohmann::json::array();
+  for (const RefinedStart& s : r.starts)
+    starts.push_back({{"start_length", s.startLength},
+                      {"start_max_occupancy", s.startMaxOccupancy},
+                      {"length", s.length},
+                      {"max_occupancy", s.maxOccupancy},
+                      {"objective", s.objective},
+                      {"success", s.success},
+                      {"iterations", s.iterations}});
+  nlohmann::json j = {{"requested", toString(r.requested)},
+                      {"used", toString(r.used)},
+                      {"seconds", r.seconds},
+                      {"build_seconds", r.buildSeconds},
+                      {"start_length", r.startLength},
+                      {"start_max_occupancy", r.startMaxOccupancy},
+                      {"chosen", r.chosen},
+                      {"starts", starts}};
+  if (!r.message.empty()) j["message"] = r.message;
+  return j;
+}
+
 template <int D>
 void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   const Vec<D> start = point<D>(o.start, "--start");
@@ -128,6 +151,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
 
   PlannerResult<D> result;
   nlohmann::json extra;
+  std::optional<InitialisationReport> initReport;  // sfgmp
   try {
     if (o.planner == "sfgmp") {
       SfgmpOptions<D> so;
@@ -135,44 +159,36 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
       so.timeBudget = o.budget;
       if (o.maxIterations) so.maxIterations = *o.maxIterations;
       if (o.radius > 0) so.bodyPoints = discFootprint<D>(o.radius, 8, true);
+      if (o.radius > 0) so.globalStage.footprintRadius = o.radius;
+      const bool named = o.init == "auto" || o.init == "straight" || o.init == "global" ||
+                         o.init == "coarse";
+      if (named) so.init = initialisationFromString(o.init);
+#ifndef SFGMP_HAVE_OMPL
+      if (so.init == Initialisation::Coarse)
+        throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
+#endif
       SfgmpPlanner<D> planner(map, so);
-      SfgmpResult<D> r;
-      std::string coarseStatus;  // --init coarse: the coarse planner's outcome
-      double coarseSeconds = 0;
-      bool coarseComplete = false;
-      if (o.init == "straight") {
-        r = planner.solve(start, goal);
-      } else if (o.init == "coarse") {
 #ifdef SFGMP_HAVE_OMPL
-        // --init coarse (OMPL plugin): a short simplified RRT-Connect path as the prior mean
-        // (§III-C-2); its time is part of plan_seconds. Without a complete coarse path SFGMP
-        // starts from the straight line.
+      if (so.init == Initialisation::Coarse) {
+        // A short simplified RRT-Connect path as the prior mean (§III-C-2), timed in
+        // plan_seconds; without a complete one SFGMP starts from the straight line.
         ompl::CoarsePathOptions<D> co;
         co.seed = ompl::omplSeed(o.seed);
         co.bodyPoints = so.bodyPoints;
-        ompl::SfgmpFromCoarse<D> fc = ompl::solveFromCoarsePath<D>(planner, start, goal, co);
-        r = std::move(fc.result);
-        coarseComplete = fc.coarseUsed;
-        coarseSeconds = fc.coarse.planSeconds;
-        r.planSeconds += coarseSeconds;
-        coarseStatus = toString(fc.coarse.status);
-#else
-        throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
-#endif
-      } else {
-        r = planner.solve(start, goal, readPolyline<D>(resolveInput(o.init, o.common)));
+        planner.setCoarsePlanner(ompl::coarsePlanner<D>(map, co));
       }
+#endif
+      SfgmpResult<D> r = named ? planner.solve(start, goal)
+                               : planner.solve(start, goal, readPolyline<D>(resolveInput(o.init, o.common)));
       extra = {{"converged", r.converged},
                {"mean_query_seconds", r.meanQuerySeconds},
                {"mean_update_seconds", r.meanUpdateSeconds},
-               {"gp_terms", r.gp.numTerms()}};
-      if (!coarseStatus.empty())  // --init coarse
-        extra.update({{"coarse_seconds", coarseSeconds},
-                      {"coarse_status", coarseStatus},
-                      {"coarse_used", coarseComplete}});
+               {"gp_terms", r.gp.numTerms()},
+               {"init", initJson(r.init)}};
+      initReport = r.init;
       result = std::move(r);
     } else {
-      if (o.init != "straight")
+      if (o.init != "straight" && o.init != "auto")
         throw CLI::ValidationError("--init", "the rkhs planner starts from the straight line");
       RkhsOptions<D> ro;
       ro.supportPoints = o.support;
@@ -201,8 +217,8 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
         << std::setprecision(3) << map.occupancy(p) << " >= 0.5)";
     throw std::runtime_error(msg.str());
   }
-  if (!o.output.empty()) writePolyline<D>(result.path, o.output);
-  if (!o.png.empty()) {
+  if (!o.output.empty() && result.path.rows() > 0) writePolyline<D>(result.path, o.output);
+  if (!o.png.empty() && result.path.rows() > 0) {
     if constexpr (D == 2)
     {
       char title[160];
@@ -231,20 +247,27 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
     printJson(j);
   } else {
     std::cout << o.planner << " " << text(start) << " -> " << text(goal) << ": "
-              << toString(result.status) << ", max occupancy " << m.maxOccupancy << ", length "
-              << m.length << " m, " << result.iterations << " iterations, "
-              << result.planSeconds * 1e3 << " ms" << (m.success ? "" : " (NOT collision-free)")
-              << "\n";
+              << toString(result.status);
+    if (result.path.rows() > 0)
+      std::cout << ", max occupancy " << m.maxOccupancy << ", length " << m.length << " m, "
+                << result.iterations << " iterations, " << result.planSeconds * 1e3 << " ms"
+                << (m.success ? "" : " (NOT collision-free)");
+    if (initReport)
+      std::cout << "; initial path " << toString(initReport->used) << " ("
+                << initReport->seconds * 1e3 << " ms"
+                << (initReport->buildSeconds > 0
+                        ? ", lattice built in " + std::to_string(initReport->buildSeconds) + " s"
+                        : std::string())
+                << ")";
+    std::cout << "\n";
   }
   if (!m.success) {
-    if (!o.common.quiet && o.planner == "sfgmp" && o.init == "straight")
+    if (!o.common.quiet && result.status == PlannerStatus::NoSolution && initReport)
+      std::cerr << "plan: no path: " << initReport->message << "\n";
+    else if (!o.common.quiet && o.planner == "sfgmp" && o.init == "straight")
       std::cerr << "plan: the path is not collision-free; when the straight line crosses a wall "
                    "end or a block of rooms the optimiser cannot leave it (a local minimum); "
-#ifdef SFGMP_HAVE_OMPL
-                   "try --init coarse\n";
-#else
-                   "give an initial path with --init FILE\n";
-#endif
+                   "the default --init auto starts from the global stage's corridors instead\n";
     throw Exit{kPlanFailed};
   }
 }
@@ -262,18 +285,20 @@ const Register reg("plan", [](CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "plan",
       "Plan a path on a map with SFGMP (Algorithm 1; default) or the RKHS baseline.\n"
-      "Exit codes: 0 collision-free path; 3 path computed but not collision-free (the JSON is\n"
-      "still printed); 1 start/goal outside the map, inside an obstacle or not finite, or an\n"
-      "unreadable file.");
+      "Exit codes: 0 collision-free path; 3 path computed but not collision-free, or no path\n"
+      "exists at the map's resolution (status no_solution; the JSON is still printed); 1\n"
+      "start/goal outside the map, inside an obstacle or not finite, or an unreadable file.");
   cmd->add_option("MAP", o->map, "Map file (.hmap)")->required();
   cmd->add_option("--start", o->start, "Start x,y[,z] (m)")->required();
   cmd->add_option("--goal", o->goal, "Goal x,y[,z] (m)")->required();
   cmd->add_option("--planner", o->planner, "sfgmp or rkhs")
       ->default_val("sfgmp")->check(CLI::IsMember({"sfgmp", "rkhs"}));
   cmd->add_option("--init", o->init,
-                  "Initial path: 'straight' (default), 'coarse' (a simplified RRT-Connect path;\n"
-                  "OMPL plugin) or a CSV file of vertices x,y[,z]")
-      ->default_val("straight");
+                  "Initial path: 'auto' (default: the straight line when it is collision-free,\n"
+                  "else the global stage's corridors), 'straight', 'global' (the corridors of a\n"
+                  "lattice search on the map), 'coarse' (a simplified RRT-Connect path; OMPL\n"
+                  "plugin) or a CSV file of vertices x,y[,z]")
+      ->default_val("auto");
   cmd->add_option("--seed", o->seed, "Seed of SFGMP's sampler")->default_val(0);
   cmd->add_option("--radius", o->radius, "Disc robot of this radius (m; 0: a point robot)")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);

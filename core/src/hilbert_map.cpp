@@ -287,6 +287,7 @@ void HilbertMap<D>::train(const LabelledPoints<D>& data, int epochs,
   }
   flushRegularisation();
   refreshQueryWeights();
+  this->bumpRevision();
 }
 
 template <int D>
@@ -335,6 +336,7 @@ void HilbertMap<D>::setWeights(const Eigen::VectorXd& w) {
   std::fill(l1Received_.begin(), l1Received_.end(), 0.0);
   l1Total_ = 0;
   refreshQueryWeights();
+  this->bumpRevision();
 }
 
 template class HilbertMap<2>;

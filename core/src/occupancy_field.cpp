@@ -1,9 +1,16 @@
 /// \file occupancy_field.cpp
-/// \brief Default (parallel) batch queries of OccupancyField.
+/// \brief Default (parallel) batch queries of OccupancyField; its revision stamps.
 
 #include "sfgmp/occupancy_field.hpp"
 
+#include <atomic>
+
 namespace sfgmp {
+
+std::uint64_t detail::nextFieldRevision() noexcept {
+  static std::atomic<std::uint64_t> counter{0};
+  return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
 
 template <int D>
 void OccupancyField<D>::occupancyBatch(const Eigen::Ref<const PointSet<D>>& x,

@@ -84,7 +84,11 @@ def plan(field, start, goal, options=None, *, planner=None, initial=None, callba
         Also selects the planner when `planner` is None (default: SFGMP with default options).
     planner : {"sfgmp", "rkhs", "rrtstar", "prmstar", "rrtconnect"}, optional
     initial : array_like, shape (N, D), or GPPathND, optional
-        SFGMP only: the initial path (polyline or GP prior mean).
+        SFGMP only: the initial path (polyline or GP prior mean). Default: ``options.init``,
+        ``"auto"``: the straight line when it is collision-free, else the corridors of the
+        global stage (a lattice search on the map), each refined, the best kept; ``"coarse"``
+        (a simplified RRT-Connect path) needs the OMPL plugin. ``result.init`` says which was
+        used and what it cost.
     callback : callable, optional
         SFGMP / RKHS: called after every iteration with (IterationRecord, path).
 
@@ -106,8 +110,12 @@ def plan(field, start, goal, options=None, *, planner=None, initial=None, callba
             raise ValueError(f"options of type {type(options).__name__} select no planner")
     planner = str(planner).lower()
     if planner == "sfgmp":
-        return getattr(_core, "SfgmpPlanner" + suffix)(field, options).solve(
-            start, goal, initial=initial, callback=callback)
+        sfgmp_planner = getattr(_core, "SfgmpPlanner" + suffix)(field, options)
+        if initial is None and str(sfgmp_planner.options.init) == "coarse":
+            if not HAVE_OMPL:
+                raise ValueError("init='coarse' needs the OMPL plugin, which was not built")
+            sfgmp_planner.set_coarse_planner()
+        return sfgmp_planner.solve(start, goal, initial=initial, callback=callback)
     if initial is not None:
         raise ValueError(f"initial is an SFGMP option; planner {planner!r} takes none")
     if planner == "rkhs":

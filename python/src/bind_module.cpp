@@ -42,6 +42,7 @@ Stochastic functional gradient motion planning on continuous occupancy (Hilbert)
   bindGpPath(m);
   bindWorld(m);
   bindCostField(m);
+  bindGlobalPlanner(m);
   bindSfgmpPlanner(m);
   bindRkhsPlanner(m);
   bindSimulation(m);

@@ -40,6 +40,8 @@ void bindGpPath(pybind11::module_& m);
 void bindWorld(pybind11::module_& m);
 /// \brief DistanceCostField (cost_field.hpp).
 void bindCostField(pybind11::module_& m);
+/// \brief GlobalPlannerOptions, GlobalPlanner (global_planner.hpp).
+void bindGlobalPlanner(pybind11::module_& m);
 /// \brief SfgmpOptions, SfgmpPlanner (sfgmp_planner.hpp).
 void bindSfgmpPlanner(pybind11::module_& m);
 /// \brief RkhsOptions, RkhsPlanner (rkhs_planner.hpp).

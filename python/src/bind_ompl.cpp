@@ -186,6 +186,17 @@ Returns
 PlannerResultND
 )doc"
              : "The same for 3D fields.");
+
+  // SfgmpPlanner's coarse initialisation (SfgmpOptions.init = 'coarse'), added to the class
+  // bound in bind_sfgmp_planner.cpp.
+  py::object planner = py::type::of<SfgmpPlanner<D>>();
+  planner.attr("set_coarse_planner") = py::cpp_function(
+      [](SfgmpPlanner<D>& p, const std::optional<Coarse>& options) {
+        p.setCoarsePlanner(ompl::coarsePlanner<D>(p.field(), options.value_or(Coarse{})));
+      },
+      py::name("set_coarse_planner"), py::is_method(planner), py::arg("options") = py::none(),
+      "Installs coarse_path (RRT-Connect, simplified; CoarsePathOptionsND) as the coarse planner "
+      "of init = 'coarse'.");
 }
 
 }  // namespace

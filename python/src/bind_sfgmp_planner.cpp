@@ -72,6 +72,14 @@ Objective U(xi) = U_obs(xi) + lambda U_dyn(xi) (Eq. (4)), c(x) the field's occup
       .field("metrics", &Options::metrics, "the success check of the final path (PathMetricsOptions)")
       .field("output_samples", &Options::outputSamples,
              "rows of the output polyline; 0: spacing at most min(0.02 m, resolution / 2)")
+      .enumField("init", &Options::init, &initialisationFromString,
+                 "initial path of solve(start, goal): 'auto' (the straight line when it is "
+                 "collision-free, else the global stage's corridors), 'straight', 'global' or "
+                 "'coarse' (Initialisation)")
+      .field("global_stage", &Options::globalStage,
+             "the global stage (GlobalPlannerOptions): lattice, footprint, k corridors")
+      .field("threads", &Options::threads,
+             "threads refining corridors in parallel; 0: one per hardware thread")
       .finish();
 
   const std::string resultName = dimName("SfgmpResult", D);
@@ -84,7 +92,9 @@ Objective U(xi) = U_obs(xi) + lambda U_dyn(xi) (Eq. (4)), c(x) the field's occup
       .def_readwrite("mean_query_seconds", &Result::meanQuerySeconds,
                      "Mean per-iteration time in field queries (s).")
       .def_readwrite("mean_update_seconds", &Result::meanUpdateSeconds,
-                     "Mean per-iteration time in the GP update (s).");
+                     "Mean per-iteration time in the GP update (s).")
+      .def_readonly("init", &Result::init,
+                    "Where the initial path came from and what it cost (InitialisationReport).");
 
   const std::string name = dimName("SfgmpPlanner", D);
   py::class_<Planner> cls(m, name.c_str());
@@ -141,7 +151,8 @@ Parameters
 start, goal : array_like, shape (D,)
 initial : array_like, shape (N, D), or GPPathND, optional
     Initial path: a polyline (smoothed by GPPath.from_polyline, its ends then moved to start and
-    goal) or a GP path used as prior mean. Default: the straight line.
+    goal) or a GP path used as prior mean. Default: options.init ('auto': the straight line
+    when it is collision-free, else the global stage's corridors).
 callback : callable, optional
     Called after every iteration as callback(record: IterationRecord, gp: GPPathND).
 
@@ -155,6 +166,22 @@ Raises
 ValueError
     When start or goal is not finite, has the wrong shape, or lies outside field.bounds.
 )doc");
+  cls.def(
+      "replan",
+      [](Planner& planner, const Result& previous, ArrayLike start, ArrayLike goal,
+         const std::optional<Box<D>>& changed) {
+        const Vec<D> s = toPoint<D>(start, "start");
+        const Vec<D> g = toPoint<D>(goal, "goal");
+        py::gil_scoped_release release;
+        return planner.replan(previous, s, g, changed);
+      },
+      py::arg("previous"), py::arg("start"), py::arg("goal"), py::arg("changed") = py::none(),
+      R"doc(Warm start: plans again from a previous result, with a new start, on the field as it is now.
+
+The prior mean is the rest of previous's path (from its point nearest `start`); when that is
+blocked (e.g. by newly inserted scans) the global stage's corridors are refined beside it.
+`changed` (BoxND) bounds where the map changed, so the lattice is updated there only.
+)doc");
   cls.def_property_readonly("options", [](const Planner& p) { return Options(p.options()); },
                             "The options (validated at construction; a copy).");
   cls.def_property_readonly("field", &Planner::field, py::return_value_policy::reference_internal,
@@ -164,6 +191,41 @@ ValueError
 }  // namespace
 
 void bindSfgmpPlanner(py::module_& m) {
+  py::enum_<Initialisation> init(m, "Initialisation",
+                                 "Where SFGMP's initial path (the prior mean) comes from.");
+  init.value("auto", Initialisation::Auto, "the straight line when collision-free, else global")
+      .value("straight", Initialisation::Straight, "the straight line")
+      .value("global", Initialisation::Global, "the global stage's corridors, the best kept")
+      .value("coarse", Initialisation::Coarse, "a coarse sampling-based path (OMPL)")
+      .value("given", Initialisation::Given, "(reports) the caller's initial path")
+      .value("warm", Initialisation::Warm, "(reports) replan: the rest of the previous path");
+  enumFromString(init, [](const std::string& s) { return initialisationFromString(s); });
+  init.def("__str__", [](Initialisation i) { return toString(i); });
+  py::class_<RefinedStart>(m, "RefinedStart", "One starting path SFGMP refined.")
+      .def_readonly("start_length", &RefinedStart::startLength, "starting polyline length (m)")
+      .def_readonly("start_max_occupancy", &RefinedStart::startMaxOccupancy,
+                    "its max occupancy (before SFGMP)")
+      .def_readonly("length", &RefinedStart::length, "SFGMP's path length from it (m)")
+      .def_readonly("max_occupancy", &RefinedStart::maxOccupancy, "its max occupancy")
+      .def_readonly("objective", &RefinedStart::objective, "the paper's U, by which it is ranked")
+      .def_readonly("success", &RefinedStart::success, "it passed the success test")
+      .def_readonly("iterations", &RefinedStart::iterations, "SFGMP iterations");
+  py::class_<InitialisationReport>(m, "InitialisationReport",
+                                   "How the initial path was chosen and what it cost.")
+      .def_readonly("requested", &InitialisationReport::requested, "options.init")
+      .def_readonly("used", &InitialisationReport::used, "where the returned path started")
+      .def_readonly("seconds", &InitialisationReport::seconds,
+                    "time to obtain the starting path(s), lattice build excluded (s)")
+      .def_readonly("build_seconds", &InitialisationReport::buildSeconds,
+                    "lattice build this call waited for (s); not in plan_seconds")
+      .def_readonly("starts", &InitialisationReport::starts, "the starting paths refined")
+      .def_readonly("chosen", &InitialisationReport::chosen, "index of the one returned")
+      .def_readonly("start_length", &InitialisationReport::startLength,
+                    "length of the returned path's starting polyline (m)")
+      .def_readonly("start_max_occupancy", &InitialisationReport::startMaxOccupancy,
+                    "its max occupancy (before SFGMP)")
+      .def_readonly("message", &InitialisationReport::message,
+                    "why a stage found nothing (e.g. no path)");
   bindPlanner<2>(m);
   bindPlanner<3>(m);
 

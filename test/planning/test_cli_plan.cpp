@@ -76,12 +76,32 @@ TEST_F(PlanCli, SuccessPrintsJsonAndWritesThePath) {
 }
 
 TEST_F(PlanCli, PathInCollisionExitsThreeWithJson) {
-  // No iterations: the straight line, which crosses the disc.
-  const CliRun r = cli("plan " + map() + " --start 0.7,2 --goal 5.3,2 --max-iterations 0 --json");
+  // No iterations from the straight line, which crosses the disc.
+  const CliRun r = cli("plan " + map() +
+                       " --start 0.7,2 --goal 5.3,2 --init straight --max-iterations 0 --json");
   EXPECT_EQ(r.code, 3);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["success"].get<bool>());
   EXPECT_GE(j["max_occupancy"].get<double>(), 0.5);
+}
+
+TEST_F(PlanCli, TheDefaultCallGoesRoundAnObstacleCrossedThroughItsCentre) {
+  // The straight line crosses the disc through its centre: SFGMP from it stays stuck; the
+  // default (--init auto) starts from the global stage's corridor and succeeds.
+  const std::string blocked = (dir_ / "blocked.hmap").string();
+  io::saveMap(testing::centreBlockedMap(), blocked);
+  const CliRun r = cli("plan " + blocked + " --start 0.7,2 --goal 5.3,2 --json");
+  ASSERT_EQ(r.code, 0) << r.out << lastStderr();
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "exact_solution");
+  EXPECT_EQ(j["init"]["requested"], "auto");
+  EXPECT_EQ(j["init"]["used"], "global");
+  EXPECT_GE(j["init"]["build_seconds"].get<double>(), 0.0);
+  EXPECT_LT(j["init"]["start_max_occupancy"].get<double>(), 0.5);
+  EXPECT_LT(j["max_occupancy"].get<double>(), 0.5);
+  const CliRun line = cli("plan " + blocked + " --start 0.7,2 --goal 5.3,2 --init straight --json");
+  EXPECT_EQ(line.code, 3) << line.out;
+  EXPECT_EQ(nlohmann::json::parse(line.out)["init"]["used"], "straight");
 }
 
 TEST_F(PlanCli, RkhsPlannerRuns) {

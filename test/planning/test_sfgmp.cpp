@@ -24,6 +24,7 @@ TEST(Sfgmp, LowersTheObjectiveAndEndsCollisionFree) {
   ASSERT_FALSE(evaluatePath<2>(map, line, w.start, w.goal).success);
   for (std::uint64_t seed : {0u, 1u, 2u}) {
     SfgmpOptions<2> o;
+    o.init = Initialisation::Straight;  // Algorithm 1 without an initial path
     o.seed = seed;
     SfgmpPlanner<2> planner(map, o);
     const SfgmpResult<2> r = planner.solve(w.start, w.goal);
@@ -53,6 +54,7 @@ TEST(Sfgmp, LowersTheObjectiveAndEndsCollisionFree) {
 TEST(Sfgmp, BoundaryConditionsHoldAfterEveryIteration) {
   const World<2> w = fixtureWorld();
   SfgmpOptions<2> o;
+  o.init = Initialisation::Straight;  // one run of Algorithm 1 (auto may refine several)
   o.maxIterations = 150;
   o.tolerance = 0;  // run them all
   o.path.maxTerms = 80;  // compactions happen often
@@ -154,6 +156,7 @@ TEST(Sfgmp, NormalizedLambdaKeepsTheBalanceOfTheTwoTermsOnAnyScale) {
   };
   for (bool normalize : {true, false}) {
     SfgmpOptions<2> o;
+    o.init = Initialisation::Straight;  // Algorithm 1 from the line on both scales
     o.seed = 3;
     o.normalizeLambda = normalize;
     if (!normalize) o.lambda = 0.25 / (w.goal - w.start).squaredNorm();  // same at scale 1

@@ -4,7 +4,14 @@
 
 #include "sfgmp/types.hpp"
 
+#include <cstdint>
+
 namespace sfgmp {
+
+namespace detail {
+/// \brief A process-wide fresh revision stamp (never 0, never returned twice).
+std::uint64_t nextFieldRevision() noexcept;
+}  // namespace detail
 
 /// \brief A continuous occupancy field p : R^D -> [0, 1] with a spatial gradient.
 ///
@@ -12,12 +19,20 @@ namespace sfgmp {
 /// implement it; SfgmpPlanner, RkhsPlanner and the OMPL baselines only ever use this interface.
 /// Implementations must be safe to query concurrently from several threads (queries are const
 /// and use no shared mutable state) and should not allocate per query.
+///
+/// Revision: every field carries a stamp drawn from one process-wide counter, fresh for every
+/// new field (copies and moved-to objects included) and renewed by the implementation
+/// (bumpRevision()) whenever its values change. Equal stamps therefore mean the same field with
+/// the same values, so caches built from a field (the global stage's lattice) key on it.
 template <int D>
 class OccupancyField {
  public:
   using Point = Vec<D>;
 
   virtual ~OccupancyField() = default;
+
+  /// \brief The field's revision stamp (see the class comment); changes whenever its values do.
+  virtual std::uint64_t revision() const { return revision_.value(); }
 
   /// \brief Occupancy probability (or cost) at x.
   virtual double occupancy(const Point& x) const = 0;
@@ -41,6 +56,29 @@ class OccupancyField {
   ///
   /// Dense path checks (path metrics, OMPL motion validation) sample at most half of this apart.
   virtual double resolution() const = 0;
+
+ protected:
+  /// \brief Renews the stamp; implementations call it whenever their values change.
+  void bumpRevision() { revision_.renew(); }
+
+ private:
+  // A stamp that is fresh in every new object: copying or moving a field gives the new object
+  // its own stamp, and assigning to one renews the target's.
+  class Stamp {
+   public:
+    Stamp() = default;
+    Stamp(const Stamp&) noexcept {}
+    Stamp& operator=(const Stamp&) noexcept {
+      renew();
+      return *this;
+    }
+    void renew() noexcept { value_ = detail::nextFieldRevision(); }
+    std::uint64_t value() const { return value_; }
+
+   private:
+    std::uint64_t value_ = detail::nextFieldRevision();
+  };
+  Stamp revision_;
 };
 
 extern template class OccupancyField<2>;

@@ -3,17 +3,37 @@
 /// \brief SFGMP: stochastic functional gradient motion planning with a GP path on an occupancy
 /// field (Francis, Ott & Ramos, ICRA 2017, §III-C, Algorithm 1).
 
+#include "sfgmp/global_planner.hpp"
 #include "sfgmp/gp_path.hpp"
 #include "sfgmp/occupancy_field.hpp"
 #include "sfgmp/path_metrics.hpp"
 #include "sfgmp/planner_status.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace sfgmp {
+
+/// \brief Where SFGMP's initial path (the prior mean of Algorithm 1) comes from.
+enum class Initialisation : int {
+  Auto = 0,      ///< the straight line when it is collision-free, else Global
+  Straight = 1,  ///< the straight line (Algorithm 1 without an initial path)
+  Global = 2,    ///< the global stage's corridors (GlobalPlanner), each refined, the best kept
+  Coarse = 3,    ///< a coarse sampling-based path (§III-C-2; needs setCoarsePlanner, e.g. OMPL)
+  Given = 4,     ///< (reports only) the caller passed the initial path
+  Warm = 5,      ///< (reports only) replan(): the rest of the previous GP path
+};
+
+/// \brief "auto", "straight", "global", "coarse", "given", "warm".
+std::string toString(Initialisation init);
+/// \brief Parses "auto", "straight", "global" or "coarse"; throws InvalidArgument naming the
+/// value.
+Initialisation initialisationFromString(const std::string& name);
 
 /// \brief Everything that configures SfgmpPlanner (one struct; the CLI and the Python bindings
 /// expose the same fields under the same names).
@@ -31,11 +51,10 @@ namespace sfgmp {
 /// frames; the raw lambda (normalizeLambda false) that works on a 6 m path pulls a 20-30 m one
 /// through walls. P_safe close to 1 lets samples inside obstacles follow the gradient into their
 /// unobserved (p ~ 0.5) interiors; a constant step keeps the path jittering at sharp walls.
-/// Known limitation (shared with the RKHS baseline and any local optimiser): when the initial
-/// path crosses an obstacle nearly through its centre, or a block of rooms whose inside is
-/// above P_safe, the boundary gradients push along the path rather than sideways and the run
-/// can end in collision (ApproximateSolution); give it a coarse initial path (§III-C-2; the OMPL
-/// plugin's coarsePath, `sfgmp plan --init coarse`).
+/// SFGMP is a local optimiser: from a straight line that crosses an obstacle nearly through its
+/// centre, the boundary gradients push along the path rather than sideways. Initialisation::Auto
+/// (the default) therefore starts from the straight line only when it is collision-free, and
+/// otherwise from the corridors of the global stage (global_planner.hpp).
 template <int D>
 struct SfgmpOptions {
   int batchSize = 20;               ///< (t*, u*) samples per iteration (mini-batch)
@@ -85,19 +104,62 @@ struct SfgmpOptions {
   /// Rows of the output polyline; 0 picks enough for a spacing of at most
   /// min(0.02 m, resolution / 2) along the path.
   int outputSamples = 0;
+  /// Initial path of solve(start, goal): Auto, Straight, Global or Coarse.
+  Initialisation init = Initialisation::Auto;
+  /// The global stage (Auto, Global, replan): lattice, footprint, k corridors. Its body points
+  /// are bodyPoints; a negative occupancyWeight becomes 1 / lambda (see global_planner.hpp).
+  GlobalPlannerOptions globalStage;
+  /// Threads refining the corridors in parallel; 0: one per hardware thread (at most one per
+  /// corridor). Results do not depend on it.
+  int threads = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 };
 
+/// \brief One refined starting path (a corridor of the global stage, the straight line, ...).
+struct RefinedStart {
+  double startLength = 0;        ///< length of the starting polyline (m)
+  double startMaxOccupancy = 0;  ///< its max occupancy (evaluatePath)
+  double length = 0;             ///< length of SFGMP's path from it (m)
+  double maxOccupancy = 0;       ///< its max occupancy
+  double objective = 0;          ///< the paper's U (Eq. (4)) of that path, by which it is ranked
+  bool success = false;          ///< that path passed evaluatePath's success test
+  int iterations = 0;            ///< SFGMP iterations
+};
+
+/// \brief How the initial path was chosen and what it cost (SfgmpResult::init).
+struct InitialisationReport {
+  Initialisation requested = Initialisation::Straight;  ///< options.init (Given / Warm: caller)
+  Initialisation used = Initialisation::Straight;       ///< where the returned path started
+  double seconds = 0;       ///< time to obtain the starting path(s), lattice build excluded (s)
+  double buildSeconds = 0;  ///< lattice build this call waited for (s; 0: reused); not in planSeconds
+  /// Starting paths refined (the global stage's corridors, with replan() the previous path's
+  /// rest first), in the order tried; `chosen` indexes the one returned (-1: none).
+  std::vector<RefinedStart> starts;
+  int chosen = -1;
+  double startLength = 0;        ///< length of the returned path's starting polyline (m)
+  double startMaxOccupancy = 0;  ///< its max occupancy (before SFGMP)
+  std::string message;      ///< why a stage found nothing (e.g. the global stage's "no path")
+};
+
 /// \brief Result of SfgmpPlanner::solve: the common result plus the GP path itself.
+///
+/// planSeconds is the query's wall time without a lattice build it triggered
+/// (init.buildSeconds), so it measures what a query on a known map costs.
 template <int D>
 struct SfgmpResult : PlannerResult<D> {
   GPPath<D> gp;            ///< the optimised path, queryable at any t in [0, 1]
   bool converged = false;  ///< the tolerance test was met (not just max iterations / budget)
   double meanQuerySeconds = 0;   ///< mean per-iteration time in field queries (s)
   double meanUpdateSeconds = 0;  ///< mean per-iteration time in the GP update (s)
+  InitialisationReport init;     ///< where the initial path came from, and its cost
 };
+
+/// \brief A coarse planner for Initialisation::Coarse: a path from start to goal (a status and a
+/// polyline), e.g. the OMPL plugin's ompl::coarsePlanner.
+template <int D>
+using CoarsePlanner = std::function<PlannerResult<D>(const Vec<D>&, const Vec<D>&)>;
 
 /// \brief Called after every iteration with its record and the current path.
 template <int D>
@@ -122,7 +184,16 @@ using SfgmpCallback = std::function<void(const IterationRecord&, const GPPath<D>
 /// mini-batch and trace queries, updateSeconds the rest of the iteration (path evaluation, GP
 /// conditioning, compaction, convergence grid).
 ///
-/// Status: InvalidStart / InvalidGoal when p(start) / p(goal) >= 0.5 (no path); otherwise
+/// Initial path (SfgmpOptions::init) when solve() gets none: Auto (the default) takes the straight
+/// line when it is collision-free for the footprint, else Global: the global stage's corridors
+/// (up to global.corridors, in distinct homotopy classes) are each refined, in parallel threads,
+/// and the best is returned: a collision-free one first, then the lowest U = U_obs + lambda
+/// U_dyn (Eq. (4), c averaged over the body points, lambda normalised by the start-goal
+/// distance squared so that paths of different lengths compare). Each refinement uses the same
+/// seed, so the result does not depend on the number of threads.
+///
+/// Status: InvalidStart / InvalidGoal when p(start) / p(goal) >= 0.5 (no path); NoSolution when
+/// the global stage finds no corridor (init.message says why, the path is empty); otherwise
 /// ExactSolution when the final path passes evaluatePath's success test, Timeout when the time
 /// budget ended the run and it does not, ApproximateSolution otherwise.
 template <int D>
@@ -131,8 +202,9 @@ class SfgmpPlanner {
   /// \brief A planner on `field` (kept by reference: it must outlive the planner).
   explicit SfgmpPlanner(const OccupancyField<D>& field, const SfgmpOptions<D>& options = {});
 
-  /// \brief Plans from start to goal; the prior mean is the straight line.
-  /// Throws InvalidArgument when start or goal is not finite or outside field.bounds().
+  /// \brief Plans from start to goal from the initial path options().init selects.
+  /// Throws InvalidArgument when start or goal is not finite or outside field.bounds(), or when
+  /// init is Coarse and no coarse planner is installed.
   SfgmpResult<D> solve(const Vec<D>& start, const Vec<D>& goal);
   /// \brief Plans with an initial polyline (N x D; smoothed by GPPath::fromPolyline, then its
   /// ends are moved to start and goal by the boundary conditions).
@@ -140,19 +212,55 @@ class SfgmpPlanner {
   /// \brief Plans with an initial GP path as prior mean.
   SfgmpResult<D> solve(const Vec<D>& start, const Vec<D>& goal, const GPPath<D>& initial);
 
-  /// \brief Installs a per-iteration callback (empty: none).
+  /// \brief Warm start (replanning): plans from `start` to `goal` on the field as it is now (e.g.
+  /// after new scans were inserted), with the rest of `previous`'s GP path as prior mean: from
+  /// its point nearest `start` to its end, re-timed to [0, 1], its ends moved to start and goal.
+  /// When that prior is collision-free for the footprint it is refined alone; otherwise, with
+  /// init Auto or Global, the global stage's corridors are refined beside it and the best is
+  /// kept (as in solve()). `changed`, when given, bounds where the field changed since the
+  /// lattice was built: the lattice is then updated there only (GlobalPlanner::refresh) instead
+  /// of rebuilt. Throws as solve(), and when `previous` has no path.
+  SfgmpResult<D> replan(const SfgmpResult<D>& previous, const Vec<D>& start, const Vec<D>& goal,
+                        const std::optional<Box<D>>& changed = std::nullopt);
+
+  /// \brief Installs a per-iteration callback (empty: none). With a callback, corridors are
+  /// refined one after the other (the callback sees each refinement's iterations in turn).
   void setCallback(SfgmpCallback<D> callback) { callback_ = std::move(callback); }
+  /// \brief Installs the coarse planner of Initialisation::Coarse (empty: none).
+  void setCoarsePlanner(CoarsePlanner<D> coarse) { coarse_ = std::move(coarse); }
+  /// \brief The global stage (created on first use from options().globalStage and bodyPoints; its
+  /// lattice is shared through the process-wide cache).
+  std::shared_ptr<GlobalPlanner<D>> globalPlanner() const;
+  /// \brief Shares a global stage between planners (its options must suit this planner's).
+  void setGlobalPlanner(std::shared_ptr<GlobalPlanner<D>> global) { global_ = std::move(global); }
   /// \brief The options (validated at construction).
   const SfgmpOptions<D>& options() const { return options_; }
   /// \brief The field planned on.
   const OccupancyField<D>& field() const { return field_; }
 
  private:
-  SfgmpResult<D> run(const Vec<D>& start, const Vec<D>& goal, GPPath<D> path);
+  struct Start {
+    GPPath<D> prior;       // the prior mean SFGMP starts from
+    PointSet<D> polyline;  // the starting polyline it was made from (measured in the report)
+  };
+  SfgmpResult<D> run(const Vec<D>& start, const Vec<D>& goal, GPPath<D> path,
+                     std::chrono::steady_clock::time_point t0) const;
+  SfgmpResult<D> refineBest(const Vec<D>& start, const Vec<D>& goal, std::vector<Start> starts,
+                            InitialisationReport report,
+                            std::chrono::steady_clock::time_point t0) const;
+  SfgmpResult<D> fromGlobalStage(const Vec<D>& start, const Vec<D>& goal,
+                                 std::vector<Start> extra, InitialisationReport report,
+                                 std::chrono::steady_clock::time_point t0) const;
+  SfgmpResult<D> fromGiven(const Vec<D>& start, const Vec<D>& goal,
+                           const std::function<Start()>& make) const;
+  bool collisionFree(const PointSet<D>& polyline) const;
+  double objective(const GPPath<D>& path, const Vec<D>& start, const Vec<D>& goal) const;
 
   const OccupancyField<D>& field_;
   SfgmpOptions<D> options_;
   SfgmpCallback<D> callback_;
+  CoarsePlanner<D> coarse_;
+  mutable std::shared_ptr<GlobalPlanner<D>> global_;
 };
 
 /// \brief n body points evenly on a circle (D = 2) or a sphere (D = 3, Fibonacci lattice) of

@@ -395,6 +395,14 @@ PlannerResult<D> coarsePath(const OccupancyField<D>& field, const Vec<D>& start,
 }
 
 template <int D>
+CoarsePlanner<D> coarsePlanner(const OccupancyField<D>& field, const CoarsePathOptions<D>& options) {
+  options.validate();
+  return [&field, options](const Vec<D>& start, const Vec<D>& goal) {
+    return coarsePath<D>(field, start, goal, options);
+  };
+}
+
+template <int D>
 SfgmpFromCoarse<D> solveFromCoarsePath(SfgmpPlanner<D>& planner, const Vec<D>& start,
                                        const Vec<D>& goal, const CoarsePathOptions<D>& coarse,
                                        double endpointTolerance) {
@@ -419,6 +427,8 @@ template PlannerResult<2> coarsePath<2>(const OccupancyField<2>&, const Vec<2>&,
 template PlannerResult<3> coarsePath<3>(const OccupancyField<3>&, const Vec<3>&, const Vec<3>&,
                                         const CoarsePathOptions<3>&);
 
+template CoarsePlanner<2> coarsePlanner<2>(const OccupancyField<2>&, const CoarsePathOptions<2>&);
+template CoarsePlanner<3> coarsePlanner<3>(const OccupancyField<3>&, const CoarsePathOptions<3>&);
 template SfgmpFromCoarse<2> solveFromCoarsePath<2>(SfgmpPlanner<2>&, const Vec<2>&,
                                                    const Vec<2>&, const CoarsePathOptions<2>&,
                                                    double);

@@ -169,19 +169,26 @@ template <int D>
 PlannerResult<D> coarsePath(const OccupancyField<D>& field, const Vec<D>& start,
                             const Vec<D>& goal, const CoarsePathOptions<D>& options = {});
 
-/// \brief SFGMP started from coarsePath() (§III-C-2; `sfgmp plan --init coarse`).
+/// \brief coarsePath() on `field` with `options` as SfgmpPlanner's coarse planner
+/// (SfgmpOptions::init = Initialisation::Coarse; `sfgmp plan --init coarse`). The field must
+/// outlive the returned function.
+template <int D>
+CoarsePlanner<D> coarsePlanner(const OccupancyField<D>& field,
+                               const CoarsePathOptions<D>& options = {});
+
+/// \brief SFGMP started from coarsePath() (§III-C-2).
 template <int D>
 struct SfgmpFromCoarse {
   PlannerResult<D> coarse;  ///< the coarse planner's outcome
   /// The coarse path was complete (both ends within the tolerance of start and goal) and is the
-  /// prior mean; false: SFGMP started from the straight line.
+  /// prior mean; false: SFGMP started from planner.options().init's initial path.
   bool coarseUsed = false;
   SfgmpResult<D> result;    ///< SFGMP's result; its planSeconds exclude the coarse path's
 };
 
 /// \brief Runs coarsePath(planner.field(), start, goal, coarse), then `planner` from that path
-/// when it is complete (ends within `endpointTolerance` m of start and goal), else from the
-/// straight line.
+/// when it is complete (ends within `endpointTolerance` m of start and goal), else
+/// planner.solve(start, goal) (the initial path planner.options().init selects).
 template <int D>
 SfgmpFromCoarse<D> solveFromCoarsePath(SfgmpPlanner<D>& planner, const Vec<D>& start,
                                        const Vec<D>& goal, const CoarsePathOptions<D>& coarse,
@@ -197,6 +204,10 @@ extern template PlannerResult<2> coarsePath<2>(const OccupancyField<2>&, const V
                                                const Vec<2>&, const CoarsePathOptions<2>&);
 extern template PlannerResult<3> coarsePath<3>(const OccupancyField<3>&, const Vec<3>&,
                                                const Vec<3>&, const CoarsePathOptions<3>&);
+extern template CoarsePlanner<2> coarsePlanner<2>(const OccupancyField<2>&,
+                                                  const CoarsePathOptions<2>&);
+extern template CoarsePlanner<3> coarsePlanner<3>(const OccupancyField<3>&,
+                                                  const CoarsePathOptions<3>&);
 extern template SfgmpFromCoarse<2> solveFromCoarsePath<2>(SfgmpPlanner<2>&, const Vec<2>&,
                                                           const Vec<2>&,
                                                           const CoarsePathOptions<2>&, double);

@@ -1,0 +1,340 @@
+/// \file sfgmp_initialisation.cpp
+/// \brief Where SFGMP's prior mean comes from: the straight line, the global stage's corridors
+/// (refined in parallel, the best kept by the paper's objective), a coarse planner, a given
+/// path, or the rest of a previous path (warm-start replanning).
+
+#include "sfgmp/sfgmp_planner.hpp"
+
+#include "planner_common.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+#include <utility>
+
+namespace sfgmp {
+
+std::string toString(Initialisation init) {
+  switch (init) {
+    case Initialisation::Auto: return "auto";
+    case Initialisation::Straight: return "straight";
+    case Initialisation::Global: return "global";
+    case Initialisation::Coarse: return "coarse";
+    case Initialisation::Given: return "given";
+    case Initialisation::Warm: return "warm";
+  }
+  return "unknown";
+}
+
+Initialisation initialisationFromString(const std::string& name) {
+  if (name == "auto") return Initialisation::Auto;
+  if (name == "straight") return Initialisation::Straight;
+  if (name == "global") return Initialisation::Global;
+  if (name == "coarse") return Initialisation::Coarse;
+  throw InvalidArgument("unknown initialisation '" + name +
+                        "' (expected auto, straight, global or coarse)");
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+template <int D>
+PointSet<D> segment(const Vec<D>& a, const Vec<D>& b) {
+  PointSet<D> p(2, D);
+  p.row(0) = a.transpose();
+  p.row(1) = b.transpose();
+  return p;
+}
+
+}  // namespace
+
+template <int D>
+std::shared_ptr<GlobalPlanner<D>> SfgmpPlanner<D>::globalPlanner() const {
+  if (!global_) global_ = std::make_shared<GlobalPlanner<D>>(options_.globalStage, options_.bodyPoints);
+  return global_;
+}
+
+template <int D>
+bool SfgmpPlanner<D>::collisionFree(const PointSet<D>& polyline) const {
+  // Every body point below the success threshold along the densely sampled polyline.
+  const double res = field_.resolution();
+  const double spacing = options_.metrics.spacing > 0 ? options_.metrics.spacing
+                         : (std::isfinite(res) && res > 0) ? std::min(0.02, 0.5 * res)
+                                                           : 0.02;
+  const PointSet<D> dense = densify<D>(polyline, spacing);
+  PointSet<D> moved(dense.rows(), D);
+  Eigen::VectorXd p(dense.rows());
+  for (const Vec<D>& u : options_.bodyPoints) {
+    moved = dense.rowwise() + u.transpose();
+    field_.occupancyBatch(moved, p);
+    if (!(p.maxCoeff() < options_.metrics.successThreshold)) return false;
+  }
+  return true;
+}
+
+template <int D>
+double SfgmpPlanner<D>::objective(const GPPath<D>& path, const Vec<D>& start,
+                                  const Vec<D>& goal) const {
+  // U = int c dt + lambda / 2 int ||xi'||^2 dt (Eqs. (4)-(6)) by the trapezoid rule, c the
+  // mean occupancy over the body points (Eq. (5)); the normalised lambda uses one length for
+  // every candidate, the start-goal distance, so that candidates of different lengths compare.
+  const int q = std::max(201, options_.convergenceSamples);
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(q, 0.0, 1.0);
+  PointSet<D> x(q, D), d1(q, D), d2(q, D), moved(q, D);
+  path.evaluateBatch(t, x, d1, d2);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(q), p(q);
+  for (const Vec<D>& u : options_.bodyPoints) {
+    moved = x.rowwise() + u.transpose();
+    field_.occupancyBatch(moved, p);
+    c += p;
+  }
+  c /= static_cast<double>(options_.bodyPoints.size());
+  double lambda = options_.lambda;
+  const double d = (goal - start).norm();
+  if (options_.normalizeLambda && d > 0) lambda /= d * d;
+  double uobs = 0, udyn = 0;
+  for (int i = 0; i < q; ++i) {
+    const double w = (i == 0 || i == q - 1) ? 0.5 : 1.0;
+    uobs += w * c[i];
+    udyn += w * d1.row(i).squaredNorm();
+  }
+  const double h = 1.0 / (q - 1);
+  return uobs * h + lambda * 0.5 * udyn * h;
+}
+
+template <int D>
+SfgmpResult<D> SfgmpPlanner<D>::refineBest(const Vec<D>& start, const Vec<D>& goal,
+                                           std::vector<Start> starts, InitialisationReport report,
+                                           Clock::time_point t0) const {
+  const std::size_t k = starts.size();
+  std::vector<SfgmpResult<D>> results(k);
+  std::vector<RefinedStart> refined(k);
+  const auto refine = [&](std::size_t i) {
+    results[i] = run(start, goal, std::move(starts[i].prior), t0);
+    RefinedStart& r = refined[i];
+    const PathMetrics m0 =
+        evaluatePath<D>(field_, starts[i].polyline, start, goal, options_.metrics);
+    r.startLength = m0.length;
+    r.startMaxOccupancy = m0.maxOccupancy;
+    r.length = results[i].metrics.length;
+    r.maxOccupancy = results[i].metrics.maxOccupancy;
+    r.success = results[i].metrics.success;
+    r.iterations = results[i].iterations;
+    r.objective = k > 1 ? objective(results[i].gp, start, goal) : 0.0;
+  };
+  unsigned threads = options_.threads > 0 ? static_cast<unsigned>(options_.threads)
+                                          : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(k));
+  if (callback_ || threads <= 1) {
+    for (std::size_t i = 0; i < k; ++i) refine(i);
+  } else {
+    // Refinements are independent (own path, own seeded sampler), so which thread runs which
+    // does not change any result.
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < threads; ++w)
+      pool.emplace_back([&] {
+        for (std::size_t i; (i = next.fetch_add(1)) < k;) refine(i);
+      });
+    for (auto& th : pool) th.join();
+  }
+  // The best: a collision-free one first, then the lowest objective; among failures the lowest
+  // max occupancy.
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < k; ++i) {
+    const RefinedStart& a = refined[i];
+    const RefinedStart& b = refined[best];
+    const bool better = a.success != b.success ? a.success
+                        : a.success            ? a.objective < b.objective
+                                               : a.maxOccupancy < b.maxOccupancy;
+    if (better) best = i;
+  }
+  SfgmpResult<D> out = std::move(results[best]);
+  report.chosen = static_cast<int>(best);
+  report.startLength = refined[best].startLength;
+  report.startMaxOccupancy = refined[best].startMaxOccupancy;
+  report.starts = std::move(refined);
+  out.init = std::move(report);
+  out.planSeconds = since(t0) - out.init.buildSeconds;
+  return out;
+}
+
+template <int D>
+SfgmpResult<D> SfgmpPlanner<D>::fromGlobalStage(const Vec<D>& start, const Vec<D>& goal,
+                                                std::vector<Start> extra,
+                                                InitialisationReport report,
+                                                Clock::time_point t0) const {
+  double w = options_.globalStage.occupancyWeight;
+  if (w < 0) {
+    // 1 / lambda: SFGMP's own trade-off between occupancy and length (global_planner.hpp),
+    // the raw lambda scaled by the start-goal distance squared as a proxy for L0^2.
+    double lambda = options_.lambda;
+    const double d = (goal - start).norm();
+    if (!options_.normalizeLambda) lambda *= d * d;
+    w = lambda > 0 ? std::min(1.0 / lambda, 1e3) : 1e3;
+  }
+  const auto q0 = Clock::now();
+  const GlobalPlan<D> plan = globalPlanner()->plan(field_, start, goal, w);
+  report.buildSeconds += plan.buildSeconds;
+  report.seconds += since(q0) - plan.buildSeconds;
+  std::vector<Start> starts = std::move(extra);
+  for (const Corridor<D>& c : plan.corridors)
+    starts.push_back({GPPath<D>::fromPolyline(c.path, options_.path), c.path});
+  if (starts.empty()) {
+    SfgmpResult<D> out;
+    out.status = plan.status == PlannerStatus::ExactSolution ? PlannerStatus::NoSolution
+                                                               : plan.status;
+    out.gp = GPPath<D>(start, goal, options_.path);
+    report.used = Initialisation::Global;
+    report.message = plan.message;
+    out.init = std::move(report);
+    out.planSeconds = since(t0) - out.init.buildSeconds;
+    return out;
+  }
+  if (plan.corridors.empty()) report.message = plan.message;
+  const bool warmFirst = report.used == Initialisation::Warm;
+  SfgmpResult<D> out = refineBest(start, goal, std::move(starts), std::move(report), t0);
+  if (!(warmFirst && out.init.chosen == 0)) out.init.used = Initialisation::Global;
+  return out;
+}
+
+template <int D>
+SfgmpResult<D> SfgmpPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal) {
+  const auto t0 = Clock::now();
+  detail::checkEndpoint<D>(field_, start, "start");
+  detail::checkEndpoint<D>(field_, goal, "goal");
+  InitialisationReport report;
+  report.requested = options_.init;
+  const auto straight = [&]() {
+    report.used = Initialisation::Straight;
+    std::vector<Start> one;
+    one.push_back({GPPath<D>(start, goal, options_.path), segment<D>(start, goal)});
+    return refineBest(start, goal, std::move(one), report, t0);
+  };
+  // An occupied end: no path, whatever the initialisation (run() reports it).
+  const double thr = options_.metrics.successThreshold;
+  if (field_.occupancy(start) >= thr || field_.occupancy(goal) >= thr) return straight();
+  switch (options_.init) {
+    case Initialisation::Straight: return straight();
+    case Initialisation::Auto:
+      if (collisionFree(segment<D>(start, goal))) return straight();
+      return fromGlobalStage(start, goal, {}, report, t0);
+    case Initialisation::Global: return fromGlobalStage(start, goal, {}, report, t0);
+    case Initialisation::Coarse: {
+      if (!coarse_)
+        throw InvalidArgument(
+            "SfgmpOptions::init = coarse needs a coarse planner (SfgmpPlanner::setCoarsePlanner; "
+            "the OMPL plugin's ompl::coarsePlanner)");
+      const auto c0 = Clock::now();
+      const PlannerResult<D> coarse = coarse_(start, goal);
+      report.seconds = since(c0);
+      const double tol = options_.metrics.endpointTolerance;
+      const bool complete = coarse.path.rows() >= 2 &&
+                            (coarse.path.row(0).transpose() - start).norm() <= tol &&
+                            (coarse.path.row(coarse.path.rows() - 1).transpose() - goal).norm() <=
+                                tol;
+      if (!complete) {
+        // Without a complete coarse path SFGMP starts from the straight line.
+        report.message = "the coarse planner ended with " + toString(coarse.status) +
+                         " and no complete path; started from the straight line";
+        return straight();
+      }
+      report.used = Initialisation::Coarse;
+      std::vector<Start> one;
+      one.push_back({GPPath<D>::fromPolyline(coarse.path, options_.path), coarse.path});
+      return refineBest(start, goal, std::move(one), report, t0);
+    }
+    default: break;
+  }
+  throw InvalidArgument("SfgmpOptions::init = " + toString(options_.init) +
+                        " cannot start a query");
+}
+
+template <int D>
+SfgmpResult<D> SfgmpPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal,
+                                      const PointSet<D>& initial) {
+  return fromGiven(start, goal, [&] {
+    return Start{GPPath<D>::fromPolyline(initial, options_.path), initial};
+  });
+}
+
+template <int D>
+SfgmpResult<D> SfgmpPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal,
+                                      const GPPath<D>& initial) {
+  return fromGiven(start, goal, [&] {
+    return Start{GPPath<D>::withPriorMean(initial, options_.path),
+                 initial.polyline(std::max(2, options_.convergenceSamples))};
+  });
+}
+
+template <int D>
+SfgmpResult<D> SfgmpPlanner<D>::fromGiven(const Vec<D>& start, const Vec<D>& goal,
+                                          const std::function<Start()>& make) const {
+  const auto t0 = Clock::now();
+  detail::checkEndpoint<D>(field_, start, "start");
+  detail::checkEndpoint<D>(field_, goal, "goal");
+  InitialisationReport report;
+  report.requested = report.used = Initialisation::Given;
+  std::vector<Start> one;
+  one.push_back(make());
+  return refineBest(start, goal, std::move(one), report, t0);
+}
+
+template <int D>
+SfgmpResult<D> SfgmpPlanner<D>::replan(const SfgmpResult<D>& previous, const Vec<D>& start,
+                                       const Vec<D>& goal, const std::optional<Box<D>>& changed) {
+  const auto t0 = Clock::now();
+  detail::checkEndpoint<D>(field_, start, "start");
+  detail::checkEndpoint<D>(field_, goal, "goal");
+  if (previous.path.rows() < 2)
+    throw InvalidArgument("SfgmpPlanner::replan: the previous result has no path (status " +
+                          toString(previous.status) + ")");
+  InitialisationReport report;
+  report.requested = Initialisation::Warm;
+  report.used = Initialisation::Warm;
+  // The rest of the previous path: from its point nearest the new start to its end.
+  const PointSet<D>& old = previous.path;
+  Eigen::Index nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < old.rows(); ++i) {
+    const double d = (old.row(i).transpose() - start).squaredNorm();
+    if (d <= best) {  // ties: the later point, so a robot on a loop keeps going forward
+      best = d;
+      nearest = i;
+    }
+  }
+  // Its vertices after the nearest one, between the new start and the (new) goal.
+  const Eigen::Index interior = std::max<Eigen::Index>(0, old.rows() - nearest - 2);
+  PointSet<D> rest(interior + 2, D);
+  rest.row(0) = start.transpose();
+  if (interior > 0) rest.block(1, 0, interior, D) = old.block(nearest + 1, 0, interior, D);
+  rest.row(rest.rows() - 1) = goal.transpose();
+  std::vector<Start> starts;
+  if (pathLength<D>(rest) > 0)
+    starts.push_back({GPPath<D>::fromPolyline(rest, options_.path), rest});
+  else
+    starts.push_back({GPPath<D>(start, goal, options_.path), segment<D>(start, goal)});
+  const double thr = options_.metrics.successThreshold;
+  const bool endsFree = field_.occupancy(start) < thr && field_.occupancy(goal) < thr;
+  const bool global = options_.init == Initialisation::Auto || options_.init == Initialisation::Global;
+  if (!endsFree || !global || collisionFree(starts.front().polyline))
+    return refineBest(start, goal, std::move(starts), report, t0);
+  if (changed) {
+    const auto r0 = Clock::now();
+    globalPlanner()->refresh(field_, *changed);
+    report.buildSeconds += since(r0);
+  }
+  return fromGlobalStage(start, goal, std::move(starts), report, t0);
+}
+
+template class SfgmpPlanner<2>;
+template class SfgmpPlanner<3>;
+
+}  // namespace sfgmp
