@@ -2,13 +2,16 @@
 /// \brief Issue 3's figures in one run, each beside its baseline:
 ///  1. the simulation study (§IV-A): SFGMP success over 10 seeds, RKHS on the Hilbert map for
 ///     N = 5, 50, 100, 200 and RKHS on the precomputed cost field; plus the same comparison over
-///     10 random worlds (robustness beyond the study's world);
+///     10 random worlds (robustness beyond the study's world), where SFGMP's default call
+///     (init auto: the straight line when free, else the global stage's corridors) is measured
+///     beside SFGMP from the straight line and, with the OMPL plugin, from a coarse RRT-Connect
+///     path, on the same maps and seeds, with the global stage's lattice build time and memory;
 ///  2. the Intel-Lab map: start-goal pairs 15-25 m apart along corridors, SFGMP success, median
 ///     plan time (target <= 50 ms), time per iteration and its breakdown (map queries vs GP
 ///     update); baselines: the straight line and RKHS (N = 50) on the same pairs. SFGMP starts
-///     from the straight line (Algorithm 1 without an initial path); when the OMPL plugin is
-///     built it also runs from a coarse RRT-Connect path (§III-C-2, `sfgmp plan --init coarse`),
-///     timed with the coarse path included.
+///     from the straight line (Algorithm 1 without an initial path, init straight); when the OMPL
+///     plugin is built it also runs from a coarse RRT-Connect path (§III-C-2, `sfgmp plan --init
+///     coarse`), timed with the coarse path included.
 ///
 ///   bench_planning [--data-dir DIR] [--map intel.hmap] [--reps N] [--worlds N] [--json FILE]
 ///
@@ -22,6 +25,7 @@
 /// default sampling and the 10 x 10 block hold-out, fit with the sparse defaults).
 
 #include "sfgmp/dataset.hpp"
+#include "sfgmp/global_planner.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/io/map_file.hpp"
@@ -208,22 +212,69 @@ int main(int argc, char** argv) try {
   // Robustness: the same comparison on `worlds` random worlds (5 SFGMP seeds each).
   std::fprintf(stderr, "%d random worlds...\n", worlds);
   int sfgmpRuns = 0, sfgmpOk = 0, worldsAllOk = 0, rkhsMapWorldOk = 0, rkhsCostWorldOk = 0,
-      rkhsCostOnMapOk = 0;
+      rkhsCostOnMapOk = 0, straightOk = 0, coarseWorldOk = 0, coarseWorldRuns = 0, autoGlobal = 0;
+  std::vector<double> buildMs, latticeMb, autoMs, straightMs;
   for (int w = 0; w < worlds; ++w) {
     SimulationOptions o;
     o.world.seed = static_cast<std::uint64_t>(100 + w);
     o.sampling.seed = static_cast<std::uint64_t>(100 + w);
     o.seeds = 5;
     o.rkhsSupport = {50};
-    const SimulationReport r = runSimulationStudy(o);
+    const SimulationReport r = runSimulationStudy(o);  // SFGMP with the default options: auto
     sfgmpRuns += o.seeds;
     sfgmpOk += r.sfgmpSuccesses;
+    // The same maps and seeds from the straight line and from a coarse path.
+    const SignedDistance<2> truth = r.world.signedDistanceFunction();
+    int worldStraight = 0, worldCoarse = 0;
+    for (const SimulationRun& run : r.sfgmp) {
+      autoMs.push_back(run.result.planSeconds * 1e3);
+      SfgmpOptions<2> so = o.sfgmp;
+      so.seed = run.seed;
+      so.init = Initialisation::Straight;
+      const SfgmpResult<2> line = SfgmpPlanner<2>(*r.map, so).solve(r.world.start, r.world.goal);
+      straightMs.push_back(line.planSeconds * 1e3);
+      worldStraight += evaluatePath<2>(*r.map, line.path, r.world.start, r.world.goal,
+                                       so.metrics, truth)
+                           .success;
+#if SFGMP_BENCH_WITH_OMPL
+      so.init = Initialisation::Coarse;
+      SfgmpPlanner<2> coarse(*r.map, so);
+      ompl::CoarsePathOptions<2> co;
+      co.seed = ompl::omplSeed(run.seed + 1);
+      coarse.setCoarsePlanner(ompl::coarsePlanner<2>(*r.map, co));
+      const SfgmpResult<2> fromCoarse = coarse.solve(r.world.start, r.world.goal);
+      ++coarseWorldRuns;
+      worldCoarse += hasPath(fromCoarse.status) &&
+                     evaluatePath<2>(*r.map, fromCoarse.path, r.world.start, r.world.goal,
+                                     so.metrics, truth)
+                         .success;
+#endif
+    }
+    straightOk += worldStraight;
+    coarseWorldOk += worldCoarse;
+    {
+      // auto's own test (a point robot): the straight line is collision-free on the map.
+      PointSet<2> line(2, 2);
+      line.row(0) = r.world.start.transpose();
+      line.row(1) = r.world.goal.transpose();
+      if (!evaluatePath<2>(*r.map, line, r.world.start, r.world.goal, o.sfgmp.metrics).success)
+        autoGlobal += o.seeds;
+    }
+    {
+      // The global stage on this map: its lattice (built once, shared by the five runs).
+      GlobalPlanner<2> gp(o.sfgmp.globalStage, o.sfgmp.bodyPoints);
+      const LatticeInfo li = gp.build(*r.map);
+      buildMs.push_back(li.buildSeconds * 1e3);
+      latticeMb.push_back(li.bytes / 1e6);
+    }
     worldsAllOk += r.sfgmpSuccesses == o.seeds ? 1 : 0;
     rkhsMapWorldOk += r.rkhsMap[0].success() ? 1 : 0;
     rkhsCostWorldOk += r.rkhsCost.result.metrics.success ? 1 : 0;
     rkhsCostOnMapOk += r.rkhsCost.success() ? 1 : 0;
     j["worlds"]["per_world"].push_back({{"world_seed", o.world.seed},
                                         {"sfgmp_successes", r.sfgmpSuccesses},
+                                        {"sfgmp_straight_successes", worldStraight},
+                                        {"sfgmp_coarse_successes", worldCoarse},
                                         {"rkhs_map_success", r.rkhsMap[0].success()},
                                         {"rkhs_cost_collision_free",
                                          r.rkhsCost.result.metrics.success}});
@@ -232,6 +283,14 @@ int main(int argc, char** argv) try {
   j["worlds"]["sfgmp_successes"] = sfgmpOk;
   j["worlds"]["sfgmp_runs"] = sfgmpRuns;
   j["worlds"]["sfgmp_worlds_all_seeds"] = worldsAllOk;
+  j["worlds"]["sfgmp_straight_successes"] = straightOk;
+  j["worlds"]["sfgmp_auto_runs_from_the_global_stage"] = autoGlobal;
+  j["worlds"]["sfgmp_coarse_successes"] = coarseWorldOk;
+  j["worlds"]["sfgmp_coarse_runs"] = coarseWorldRuns;
+  j["worlds"]["sfgmp_median_ms"] = median(autoMs);
+  j["worlds"]["sfgmp_straight_median_ms"] = median(straightMs);
+  j["worlds"]["lattice_build_ms_median"] = median(buildMs);
+  j["worlds"]["lattice_megabytes_median"] = median(latticeMb);
   j["worlds"]["rkhs50_hilbert_map_successes"] = rkhsMapWorldOk;
   j["worlds"]["rkhs50_cost_field_collision_free"] = rkhsCostWorldOk;
   j["worlds"]["rkhs50_cost_field_success_on_map"] = rkhsCostOnMapOk;
@@ -276,6 +335,7 @@ int main(int argc, char** argv) try {
     for (int s = 0; s < reps; ++s) {
       SfgmpOptions<2> o;
       o.seed = static_cast<std::uint64_t>(s);
+      o.init = Initialisation::Straight;  // Algorithm 1 without an initial path
       SfgmpPlanner<2> planner(*map, o);
       const SfgmpResult<2> r = planner.solve(pr.start, pr.goal);
       ++runs;
@@ -294,7 +354,7 @@ int main(int argc, char** argv) try {
       {
         ompl::CoarsePathOptions<2> co;
         co.seed = ompl::omplSeed(1000 * p + static_cast<std::uint64_t>(s));
-        SfgmpPlanner<2> fromCoarse(*map, o);
+        SfgmpPlanner<2> fromCoarse(*map, o);  // falls back to the straight line
         const ompl::SfgmpFromCoarse<2> fc =
             ompl::solveFromCoarsePath<2>(fromCoarse, pr.start, pr.goal, co);
         const bool success = fc.result.metrics.success;
@@ -369,12 +429,22 @@ int main(int argc, char** argv) try {
   std::printf("| mean path max occupancy | %.3f | — |\n",
               study.sfgmpMeanPathMetrics.maxOccupancy);
   std::printf("\n## %d random worlds (seeds 100..%d), 5 SFGMP seeds each\n\n", worlds, 99 + worlds);
-  std::printf("| figure | SFGMP | RKHS N=50 on the map | RKHS N=50 on the cost field |\n"
-              "|---|---|---|---|\n");
-  std::printf("| success | %d/%d runs; %d/%d worlds on every seed | %d/%d | %d/%d collision-free "
-              "(%d/%d succeed on the map) |\n",
-              sfgmpOk, sfgmpRuns, worldsAllOk, worlds, rkhsMapWorldOk, worlds, rkhsCostWorldOk,
-              worlds, rkhsCostOnMapOk, worlds);
+  std::printf("| figure | SFGMP (default call: init auto) | SFGMP from the straight line | "
+              "SFGMP from a coarse RRT-Connect path | RKHS N=50 on the map | RKHS N=50 on the cost "
+              "field |\n|---|---|---|---|---|---|\n");
+  std::printf("| success | %d/%d runs; %d/%d worlds on every seed | %d/%d | %s | %d/%d | %d/%d "
+              "collision-free (%d/%d succeed on the map) |\n",
+              sfgmpOk, sfgmpRuns, worldsAllOk, worlds, straightOk, sfgmpRuns,
+              coarseWorldRuns > 0
+                  ? (std::to_string(coarseWorldOk) + "/" + std::to_string(coarseWorldRuns)).c_str()
+                  : "—",
+              rkhsMapWorldOk, worlds, rkhsCostWorldOk, worlds, rkhsCostOnMapOk, worlds);
+  std::printf("| median plan time (ms; lattice build excluded) | %.1f (%d/%d runs from the "
+              "global stage) | %.1f | — | — | — |\n",
+              median(autoMs), autoGlobal, sfgmpRuns, median(straightMs));
+  std::printf("| global stage per map: lattice build (median ms), memory (median MB) | %.1f, "
+              "%.2f | — | — | — | — |\n",
+              median(buildMs), median(latticeMb));
   std::printf("\n## Intel-Lab, %zu start-goal pairs along corridors x %d seeds\n\n", pairs.size(),
               reps);
   std::printf("| pair | start -> goal | dist (m) | straight line max p | RKHS N=50 | SFGMP ok | "

@@ -3,9 +3,11 @@
 
 #include "sfgmp/footprint_field.hpp"
 
+#include "sfgmp/random.hpp"         // mixSeed
 #include "sfgmp/sfgmp_planner.hpp"  // discFootprint
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace sfgmp {
@@ -37,6 +39,27 @@ double FootprintField<D>::occupancy(const Point& x, Point& gradient) const {
     }
   }
   return q;
+}
+
+template <int D>
+std::uint64_t FootprintField<D>::revision() const {
+  // A hash of (the wrapped field's revision, the body): a stamp of its own, never a counter
+  // value in practice (stamps count up from 1; this is spread over 2^64).
+  std::uint64_t h = mixSeed(field_.revision() ^ 0x466f6f747072696eULL);
+  for (const auto& u : body_)
+    for (int k = 0; k < D; ++k) {
+      std::uint64_t bits = 0;
+      const double v = u[k];
+      std::memcpy(&bits, &v, sizeof bits);
+      h = mixSeed(h ^ bits);
+    }
+  return h;
+}
+
+template <int D>
+const OccupancyField<D>* FootprintField<D>::footprintBase(std::vector<Point>* body) const {
+  if (body) *body = body_;
+  return &field_;
 }
 
 template <int D>

@@ -59,10 +59,12 @@ struct LatticeKey {
   double cellSize = 0, threshold = 0, fillRadius = 0, minObstacleSize = 0;
   std::int64_t maxNodes = 0;
   std::vector<std::array<int, D>> bodyOffsets;  // with multiplicity, in body-point order
+  // The sampled field is the base of a FootprintField: its body, as unique offsets (max first).
+  std::vector<std::array<int, D>> footprintOffsets;
   bool sameShape(const LatticeKey& o) const {
     return cellSize == o.cellSize && threshold == o.threshold && fillRadius == o.fillRadius &&
            minObstacleSize == o.minObstacleSize && maxNodes == o.maxNodes &&
-           bodyOffsets == o.bodyOffsets;
+           bodyOffsets == o.bodyOffsets && footprintOffsets == o.footprintOffsets;
   }
   bool operator==(const LatticeKey& o) const { return revision == o.revision && sameShape(o); }
 };
@@ -80,7 +82,8 @@ class Lattice {
   std::array<int, D> n{};
   std::array<Index, D> stride{};
   Index size = 0;
-  std::vector<float> occupancy;   // p at the node (reference point)
+  std::vector<float> sampled;     // p of the sampled base field (only with a footprint base)
+  std::vector<float> occupancy;   // the planned-on field at the node (reference point)
   std::vector<float> cost;        // c: mean over the body points of p
   std::vector<float> worst;       // max over the footprint of p (1 where the disc is not free)
   std::vector<std::int32_t> component;  // valid nodes: component id; invalid: -1
@@ -145,7 +148,8 @@ class Lattice {
   bool freeAt(const Vec<D>& x) const { return interpolate(worst, x) < key.threshold; }
 
   std::size_t bytes() const {
-    std::size_t b = occupancy.capacity() * sizeof(float) + cost.capacity() * sizeof(float) +
+    std::size_t b = sampled.capacity() * sizeof(float) +
+                    occupancy.capacity() * sizeof(float) + cost.capacity() * sizeof(float) +
                     worst.capacity() * sizeof(float) +
                     component.capacity() * sizeof(std::int32_t);
     for (const auto& r : rays) b += r.capacity() * sizeof(std::pair<int, int>) + sizeof(r);
@@ -219,6 +223,27 @@ const Moves<D>& moves() {
   return m;
 }
 
+/// The nodes of the box [lo, hi) of lattice coordinates, numbered with the first axis fastest.
+template <int D>
+struct SubBox {
+  std::array<int, D> lo{}, ext{};
+  Index count = 1;
+  SubBox(const std::array<int, D>& low, const std::array<int, D>& high) : lo(low) {
+    for (int k = 0; k < D; ++k) {
+      ext[k] = std::max(0, high[k] - low[k]);
+      count *= ext[k];
+    }
+  }
+  std::array<int, D> at(Index j) const {
+    std::array<int, D> c{};
+    for (int k = 0; k < D; ++k) {
+      c[k] = lo[k] + static_cast<int>(j % ext[k]);
+      j /= ext[k];
+    }
+    return c;
+  }
+};
+
 /// Exact squared Euclidean distance transform (in cells) along one axis of a sub-box: the lower
 /// envelope of parabolas (Felzenszwalb & Huttenlocher, "Distance transforms of sampled
 /// functions", 2012), applied axis by axis.
@@ -262,68 +287,54 @@ template <int D>
 void applyDiscFootprint(Lattice<D>& L, const std::array<int, D>& lo, const std::array<int, D>& hi,
                         double radiusCells) {
   const int grow = static_cast<int>(std::ceil(radiusCells)) + 1;
-  std::array<int, D> elo{}, ext{};
-  Index count = 1;
+  std::array<int, D> elo{}, ehi{};
   for (int k = 0; k < D; ++k) {
     elo[k] = lo[k] - grow;
-    ext[k] = hi[k] - lo[k] + 2 * grow;
-    count *= ext[k];
+    ehi[k] = hi[k] + grow;
   }
-  std::vector<double> f(static_cast<std::size_t>(count));
+  const SubBox<D> box(elo, ehi);
+  const auto at = [](Index i) { return static_cast<std::size_t>(i); };
+  std::vector<double> f(at(box.count));
   const double inf = std::numeric_limits<double>::infinity();
-  for (Index i = 0; i < count; ++i) {
-    std::array<int, D> c{};
-    Index t = i;
-    for (int k = 0; k < D; ++k) {
-      c[k] = elo[k] + static_cast<int>(t % ext[k]);
-      t /= ext[k];
-    }
-    const bool occupied =
-        !L.inside(c) || L.occupancy[static_cast<std::size_t>(L.index(c))] >= L.threshold();
-    f[static_cast<std::size_t>(i)] = occupied ? 0.0 : inf;
+  for (Index i = 0; i < box.count; ++i) {
+    const std::array<int, D> c = box.at(i);
+    const bool occupied = !L.inside(c) || L.occupancy[at(L.index(c))] >= L.threshold();
+    f[at(i)] = occupied ? 0.0 : inf;
   }
   std::vector<double> line, out;
   std::vector<int> v;
   std::vector<double> z;
   Index stride = 1;
   for (int axis = 0; axis < D; ++axis) {
-    const int len = ext[axis];
+    const int len = box.ext[axis];
     line.resize(static_cast<std::size_t>(len));
     out.resize(static_cast<std::size_t>(len));
-    for (Index base = 0; base < count; ++base) {
+    for (Index base = 0; base < box.count; ++base) {
       // base runs over the first element of every line along `axis`.
       if ((base / stride) % len != 0) continue;
-      for (int q = 0; q < len; ++q) line[static_cast<std::size_t>(q)] = f[static_cast<std::size_t>(base + q * stride)];
+      for (int q = 0; q < len; ++q) line[at(q)] = f[at(base + q * stride)];
       distanceTransform1D(line.data(), out.data(), len, v, z);
-      for (int q = 0; q < len; ++q) f[static_cast<std::size_t>(base + q * stride)] = out[static_cast<std::size_t>(q)];
+      for (int q = 0; q < len; ++q) f[at(base + q * stride)] = out[at(q)];
     }
     stride *= len;
   }
   const double r2 = radiusCells * radiusCells;
-  for (Index i = 0; i < count; ++i) {
-    std::array<int, D> c{};
-    Index t = i;
+  for (Index i = 0; i < box.count; ++i) {
+    const std::array<int, D> c = box.at(i);
     bool in = true;
-    for (int k = 0; k < D; ++k) {
-      c[k] = elo[k] + static_cast<int>(t % ext[k]);
-      t /= ext[k];
-      in = in && c[k] >= lo[k] && c[k] < hi[k];
-    }
-    if (in && f[static_cast<std::size_t>(i)] <= r2) L.worst[static_cast<std::size_t>(L.index(c))] = 1.0f;
+    for (int k = 0; k < D; ++k) in = in && c[k] >= lo[k] && c[k] < hi[k];
+    if (in && f[at(i)] <= r2) L.worst[at(L.index(c))] = 1.0f;
   }
 }
 
-/// Queries p at the nodes of [lo, hi) and recomputes cost and worst there (the footprint reads p
-/// at nodes up to the footprint's extent away: the caller passes a box whose p is current).
+/// Queries the sampled field at the nodes of [lo, hi): into `sampled` when it is a footprint's
+/// base (footprintMax then makes `occupancy`), else into `occupancy`.
 template <int D>
 void queryOccupancy(Lattice<D>& L, const OccupancyField<D>& field, const std::array<int, D>& lo,
                     const std::array<int, D>& hi) {
-  std::array<int, D> ext{};
-  Index count = 1;
-  for (int k = 0; k < D; ++k) {
-    ext[k] = std::max(0, hi[k] - lo[k]);
-    count *= ext[k];
-  }
+  std::vector<float>& target = L.key.footprintOffsets.empty() ? L.occupancy : L.sampled;
+  const SubBox<D> box(lo, hi);
+  const Index count = box.count;
   const Index chunk = 1 << 16;
   PointSet<D> x(std::min(chunk, std::max<Index>(count, 1)), D);
   Eigen::VectorXd p(x.rows());
@@ -331,21 +342,36 @@ void queryOccupancy(Lattice<D>& L, const OccupancyField<D>& field, const std::ar
   for (Index first = 0; first < count; first += chunk) {
     const Index m = std::min(chunk, count - first);
     for (Index j = 0; j < m; ++j) {
-      std::array<int, D> c{};
-      Index t = first + j;
-      for (int k = 0; k < D; ++k) {
-        c[k] = lo[k] + static_cast<int>(t % ext[k]);
-        t /= ext[k];
-      }
+      const std::array<int, D> c = box.at(first + j);
       x.row(j) = L.point(c).transpose();
       ids[static_cast<std::size_t>(j)] = L.index(c);
     }
     field.occupancyBatch(x.topRows(m), p.head(m));
     for (Index j = 0; j < m; ++j) {
       const double v = p[j];
-      L.occupancy[static_cast<std::size_t>(ids[static_cast<std::size_t>(j)])] =
+      target[static_cast<std::size_t>(ids[static_cast<std::size_t>(j)])] =
           std::isfinite(v) ? static_cast<float>(v) : 1.0f;
     }
+  }
+}
+
+/// occupancy = max over the footprint offsets of the sampled base, on [lo, hi) (a
+/// FootprintField at the nodes, its body rounded to the lattice).
+template <int D>
+void footprintMax(Lattice<D>& L, const std::array<int, D>& lo, const std::array<int, D>& hi) {
+  if (L.key.footprintOffsets.empty()) return;
+  const SubBox<D> box(lo, hi);
+  const Index count = box.count;
+#pragma omp parallel for schedule(static) if (count > 4096)
+  for (Index j = 0; j < count; ++j) {
+    const std::array<int, D> c = box.at(j);
+    float q = 0;
+    for (const auto& o : L.key.footprintOffsets) {
+      std::array<int, D> r{};
+      for (int k = 0; k < D; ++k) r[k] = c[k] + o[k];
+      q = std::max(q, L.inside(r) ? L.sampled[static_cast<std::size_t>(L.index(r))] : 1.0f);
+    }
+    L.occupancy[static_cast<std::size_t>(L.index(c))] = q;
   }
 }
 
@@ -355,21 +381,12 @@ void footprintValues(Lattice<D>& L, const std::array<int, D>& lo, const std::arr
   std::vector<std::array<int, D>> unique = body;
   std::sort(unique.begin(), unique.end());
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
-  std::array<int, D> ext{};
-  Index count = 1;
-  for (int k = 0; k < D; ++k) {
-    ext[k] = std::max(0, hi[k] - lo[k]);
-    count *= ext[k];
-  }
+  const SubBox<D> box(lo, hi);
+  const Index count = box.count;
   const double inv = 1.0 / static_cast<double>(body.size());
 #pragma omp parallel for schedule(static) if (count > 4096)
   for (Index j = 0; j < count; ++j) {
-    std::array<int, D> c{};
-    Index t = j;
-    for (int k = 0; k < D; ++k) {
-      c[k] = lo[k] + static_cast<int>(t % ext[k]);
-      t /= ext[k];
-    }
+    const std::array<int, D> c = box.at(j);
     auto at = [&](const std::array<int, D>& o) {
       std::array<int, D> q{};
       for (int k = 0; k < D; ++k) q[k] = c[k] + o[k];
@@ -487,7 +504,8 @@ std::shared_ptr<Lattice<D>> buildLattice(const OccupancyField<D>& field, const L
     L->n[k] = std::max(2, static_cast<int>(std::floor(b.size()[k] / L->h + 1e-9)) + 1);
     size *= L->n[k];
   }
-  checkMemory(static_cast<double>(size), 16.0 + (key.fillRadius > 0 ? 8.0 : 0.0),
+  checkMemory(static_cast<double>(size),
+              16.0 + (key.fillRadius > 0 ? 8.0 : 0.0) + (key.footprintOffsets.empty() ? 0.0 : 4.0),
               "global stage lattice (" + std::to_string(size) + " nodes at " +
                   std::to_string(L->h) + " m)");
   L->size = size;
@@ -496,11 +514,13 @@ std::shared_ptr<Lattice<D>> buildLattice(const OccupancyField<D>& field, const L
     L->stride[k] = s;
     s *= L->n[k];
   }
+  if (!key.footprintOffsets.empty()) L->sampled.assign(static_cast<std::size_t>(size), 1.0f);
   L->occupancy.assign(static_cast<std::size_t>(size), 1.0f);
   L->cost.assign(static_cast<std::size_t>(size), 1.0f);
   L->worst.assign(static_cast<std::size_t>(size), 1.0f);
   std::array<int, D> lo{}, hi = L->n;
   queryOccupancy<D>(*L, field, lo, hi);
+  footprintMax<D>(*L, lo, hi);
   footprintValues<D>(*L, lo, hi);
   if (key.fillRadius > 0) applyDiscFootprint<D>(*L, lo, hi, key.fillRadius / L->h);
   labelComponents<D>(*L, key.minObstacleSize);
@@ -1046,11 +1066,34 @@ GlobalPlanner<D>::GlobalPlanner(const GlobalPlannerOptions& options, std::vector
 
 namespace {
 
+/// The field the lattice samples: `field`, or the innermost base of nested FootprintFields,
+/// with their bodies summed (Minkowski) into `footprint`.
+template <int D>
+const OccupancyField<D>& sampledField(const OccupancyField<D>& field,
+                                      std::vector<Vec<D>>& footprint) {
+  footprint.clear();
+  const OccupancyField<D>* f = &field;
+  std::vector<Vec<D>> body;
+  while (const OccupancyField<D>* base = f->footprintBase(&body)) {
+    if (footprint.empty()) {
+      footprint = body;
+    } else {
+      std::vector<Vec<D>> sum;
+      for (const auto& a : footprint)
+        for (const auto& b : body) sum.push_back(a + b);
+      footprint = std::move(sum);
+    }
+    f = base;
+  }
+  return *f;
+}
+
 template <int D>
 detail::LatticeKey<D> keyFor(const OccupancyField<D>& field, const GlobalPlannerOptions& o,
                              const std::vector<Vec<D>>& body) {
   detail::LatticeKey<D> key;
-  key.revision = field.revision();
+  std::vector<Vec<D>> footprint;
+  key.revision = sampledField<D>(field, footprint).revision();
   const Box<D> b = field.bounds();
   if (!b.lo.allFinite() || !b.hi.allFinite() || !((b.hi.array() > b.lo.array()).all()))
     throw InvalidArgument("GlobalPlanner: the field's bounds are empty or not finite");
@@ -1071,11 +1114,16 @@ detail::LatticeKey<D> keyFor(const OccupancyField<D>& field, const GlobalPlanner
   key.fillRadius = o.footprintRadius;
   key.minObstacleSize = o.minObstacleSize;
   key.maxNodes = o.maxNodes;
-  for (const auto& u : body) {
+  const auto offset = [h](const Vec<D>& u) {
     std::array<int, D> off{};
     for (int k = 0; k < D; ++k) off[k] = static_cast<int>(std::lround(u[k] / h));
-    key.bodyOffsets.push_back(off);
-  }
+    return off;
+  };
+  for (const auto& u : body) key.bodyOffsets.push_back(offset(u));
+  for (const auto& u : footprint) key.footprintOffsets.push_back(offset(u));
+  std::sort(key.footprintOffsets.begin(), key.footprintOffsets.end());
+  key.footprintOffsets.erase(std::unique(key.footprintOffsets.begin(), key.footprintOffsets.end()),
+                             key.footprintOffsets.end());
   return key;
 }
 
@@ -1093,7 +1141,9 @@ std::shared_ptr<const detail::Lattice<D>> GlobalPlanner<D>::latticeFor(
     return lattice_;
   }
   const auto t0 = detail::Clock::now();
-  std::shared_ptr<const detail::Lattice<D>> built = detail::buildLattice<D>(field, key);
+  std::vector<Vec<D>> footprint;
+  std::shared_ptr<const detail::Lattice<D>> built =
+      detail::buildLattice<D>(sampledField<D>(field, footprint), key);
   if (waitedSeconds) *waitedSeconds = detail::since(t0);
   cache.insert(built);
   lattice_ = built;
@@ -1120,18 +1170,24 @@ LatticeInfo GlobalPlanner<D>::refresh(const OccupancyField<D>& field, const Box<
   auto L = std::make_shared<detail::Lattice<D>>(*old);
   L->key = key;
   // Nodes whose p may have changed, then those whose footprint reads them.
-  int reach = 0;
+  int reach = 0, wrapped = 0;
   for (const auto& o : key.bodyOffsets)
     for (int k = 0; k < D; ++k) reach = std::max(reach, std::abs(o[k]));
+  for (const auto& o : key.footprintOffsets)
+    for (int k = 0; k < D; ++k) wrapped = std::max(wrapped, std::abs(o[k]));
   const int fill = static_cast<int>(std::ceil(key.fillRadius / L->h)) + 1;
-  std::array<int, D> plo{}, phi{}, flo{}, fhi{};
+  std::array<int, D> plo{}, phi{}, wlo{}, whi{}, flo{}, fhi{};
   for (int k = 0; k < D; ++k) {
     plo[k] = std::clamp(static_cast<int>(std::floor((changed.lo[k] - L->origin[k]) / L->h)) - 1, 0, L->n[k]);
     phi[k] = std::clamp(static_cast<int>(std::ceil((changed.hi[k] - L->origin[k]) / L->h)) + 2, 0, L->n[k]);
-    flo[k] = std::max(0, plo[k] - reach - fill);
-    fhi[k] = std::min(L->n[k], phi[k] + reach + fill);
+    wlo[k] = std::max(0, plo[k] - wrapped);
+    whi[k] = std::min(L->n[k], phi[k] + wrapped);
+    flo[k] = std::max(0, wlo[k] - reach - fill);
+    fhi[k] = std::min(L->n[k], whi[k] + reach + fill);
   }
-  detail::queryOccupancy<D>(*L, field, plo, phi);
+  std::vector<Vec<D>> footprint;
+  detail::queryOccupancy<D>(*L, sampledField<D>(field, footprint), plo, phi);
+  detail::footprintMax<D>(*L, wlo, whi);
   detail::footprintValues<D>(*L, flo, fhi);
   if (key.fillRadius > 0) detail::applyDiscFootprint<D>(*L, flo, fhi, key.fillRadius / L->h);
   detail::labelComponents<D>(*L, key.minObstacleSize);

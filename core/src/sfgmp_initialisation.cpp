@@ -109,6 +109,17 @@ double SfgmpPlanner<D>::objective(const GPPath<D>& path, const Vec<D>& start,
   return uobs * h + lambda * 0.5 * udyn * h;
 }
 
+namespace {
+
+/// The ranking of refined starts: a collision-free one first, then the lowest objective; among
+/// failures the lowest max occupancy.
+bool better(const RefinedStart& a, const RefinedStart& b) {
+  if (a.success != b.success) return a.success;
+  return a.success ? a.objective < b.objective : a.maxOccupancy < b.maxOccupancy;
+}
+
+}  // namespace
+
 template <int D>
 SfgmpResult<D> SfgmpPlanner<D>::refineBest(const Vec<D>& start, const Vec<D>& goal,
                                            std::vector<Start> starts, InitialisationReport report,
@@ -145,17 +156,9 @@ SfgmpResult<D> SfgmpPlanner<D>::refineBest(const Vec<D>& start, const Vec<D>& go
       });
     for (auto& th : pool) th.join();
   }
-  // The best: a collision-free one first, then the lowest objective; among failures the lowest
-  // max occupancy.
   std::size_t best = 0;
-  for (std::size_t i = 1; i < k; ++i) {
-    const RefinedStart& a = refined[i];
-    const RefinedStart& b = refined[best];
-    const bool better = a.success != b.success ? a.success
-                        : a.success            ? a.objective < b.objective
-                                               : a.maxOccupancy < b.maxOccupancy;
-    if (better) best = i;
-  }
+  for (std::size_t i = 1; i < k; ++i)
+    if (better(refined[i], refined[best])) best = i;
   SfgmpResult<D> out = std::move(results[best]);
   report.chosen = static_cast<int>(best);
   report.startLength = refined[best].startLength;
@@ -323,17 +326,52 @@ SfgmpResult<D> SfgmpPlanner<D>::replan(const SfgmpResult<D>& previous, const Vec
     starts.push_back({GPPath<D>(start, goal, options_.path), segment<D>(start, goal)});
   const double thr = options_.metrics.successThreshold;
   const bool endsFree = field_.occupancy(start) < thr && field_.occupancy(goal) < thr;
-  const bool global = options_.init == Initialisation::Auto || options_.init == Initialisation::Global;
-  if (!endsFree || !global || collisionFree(starts.front().polyline))
-    return refineBest(start, goal, std::move(starts), report, t0);
+  const bool global =
+      options_.init == Initialisation::Auto || options_.init == Initialisation::Global;
+  if (!endsFree || !global) return refineBest(start, goal, std::move(starts), report, t0);
   if (changed) {
     const auto r0 = Clock::now();
     globalPlanner()->refresh(field_, *changed);
     report.buildSeconds += since(r0);
   }
-  return fromGlobalStage(start, goal, std::move(starts), report, t0);
+  if (!collisionFree(starts.front().polyline))  // blocked: the corridors beside it
+    return fromGlobalStage(start, goal, std::move(starts), report, t0);
+  SfgmpResult<D> warm = refineBest(start, goal, std::move(starts), report, t0);
+  if (warm.metrics.success) return warm;
+  // The warm start ended in collision: the global stage's corridors, and the better of both.
+  InitialisationReport again = warm.init;
+  again.used = Initialisation::Global;
+  again.starts.clear();
+  again.chosen = -1;
+  SfgmpResult<D> fresh = fromGlobalStage(start, goal, {}, again, t0);
+  if (fresh.init.starts.empty() || fresh.path.rows() == 0) return warm;
+  const RefinedStart& w = warm.init.starts.front();
+  const RefinedStart& f = fresh.init.starts[static_cast<std::size_t>(fresh.init.chosen)];
+  RefinedStart wr = w, fr = f;
+  if (!(wr.success || fr.success)) {
+    wr.objective = fr.objective = 0;
+  } else {
+    wr.objective = objective(warm.gp, start, goal);
+    fr.objective = objective(fresh.gp, start, goal);
+  }
+  if (better(wr, fr)) return warm;
+  // Report every start tried: the warm one first.
+  std::vector<RefinedStart> all = {w};
+  all.insert(all.end(), fresh.init.starts.begin(), fresh.init.starts.end());
+  fresh.init.chosen += 1;
+  fresh.init.starts = std::move(all);
+  fresh.init.requested = Initialisation::Warm;
+  fresh.planSeconds = since(t0) - fresh.init.buildSeconds;
+  return fresh;
 }
 
+// Out of line: GCC 12 reports a spurious -Wmaybe-uninitialized where an inlined
+// value-initialised temporary is move-assigned (`*result = SfgmpResult<2>{}`).
+template <int D>
+SfgmpResult<D>::SfgmpResult() = default;
+
+template struct SfgmpResult<2>;
+template struct SfgmpResult<3>;
 template class SfgmpPlanner<2>;
 template class SfgmpPlanner<3>;
 

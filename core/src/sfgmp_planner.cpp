@@ -249,10 +249,11 @@ class Optimisation {
     }
     path_.condition(obs_, priors_);
     previous_ = gridValue_;
+    // xi'' on the grid is never read (the objective needs xi and xi' only): not accumulated.
     if (path_.compactions() != compactionsBefore) {
       path_.evaluateBatch(grid_, gridValue_, gridD1_, gridD2_);
     } else {
-      path_.accumulateTerms(grid_, termsBefore, gridValue_, &gridD1_, &gridD2_);
+      path_.accumulateTerms(grid_, termsBefore, gridValue_, &gridD1_, nullptr);
     }
     return (gridValue_ - previous_).rowwise().norm().maxCoeff();
   }

@@ -475,9 +475,9 @@ TEST(CompareCommand, RunsEndToEndAndWritesJsonTableAndFigures) {
     const int rc = WEXITSTATUS(std::system(plan.c_str()));
     EXPECT_TRUE(rc == 0 || rc == 3) << rc;  // 3: computed but not collision-free
     const nlohmann::json p = nlohmann::json::parse(readText(dir / "plan.json"));
-    EXPECT_TRUE(p["coarse_used"].get<bool>());
-    EXPECT_EQ(p["coarse_status"], "exact_solution");
-    EXPECT_GE(p["plan_seconds"].get<double>(), p["coarse_seconds"].get<double>());
+    EXPECT_EQ(p["init"]["requested"], "coarse");
+    EXPECT_EQ(p["init"]["used"], "coarse");  // the coarse path was complete
+    EXPECT_GE(p["plan_seconds"].get<double>(), p["init"]["seconds"].get<double>());
     const std::string figures = p["length"].dump() + " " + p["max_occupancy"].dump();
     if (k == 0) first = figures;
     else EXPECT_EQ(figures, first);

@@ -4,7 +4,9 @@
 /// classes, footprints, 3D alternatives, and the lattice's reuse and invalidation.
 
 #include "fixtures.hpp"
+#include "sfgmp/footprint_field.hpp"
 #include "sfgmp/global_planner.hpp"
+#include "sfgmp/sfgmp_planner.hpp"  // discFootprint
 
 #include <gtest/gtest.h>
 
@@ -314,6 +316,40 @@ TEST(GlobalPlanner, TheLatticeIsBuiltOncePerRevisionAndShared) {
   ASSERT_EQ(viaRefresh.corridors.size(), after.corridors.size());
   EXPECT_NEAR(viaRefresh.corridors.front().length, after.corridors.front().length, 1e-6);
   EXPECT_EQ(li.validNodes, GlobalPlanner<2>().build(again).validNodes);
+}
+
+TEST(GlobalPlanner, AFootprintFieldIsSampledThroughItsBase) {
+  // A FootprintField made per query (as the MRPT planner does) reuses one lattice of its base
+  // map, and agrees with planning on the base with the same body points.
+  GlobalPlanner<2>::clearCache();
+  const World<2> w = testing::twoCorridorWorld();
+  const GeometryField<2> base(w);
+  const std::vector<Vec<2>> body = discFootprint<2>(0.3, 12, true);
+  GlobalPlannerOptions o;
+  o.corridors = 2;
+  o.corridorSlack = 0.5;
+  GlobalPlanner<2> gp(o);
+  const FootprintField<2> first(base, body);
+  const GlobalPlan<2> a = gp.plan(first, w.start, w.goal);
+  ASSERT_EQ(a.status, PlannerStatus::ExactSolution) << a.message;
+  EXPECT_GT(a.buildSeconds, 0.0);
+  const FootprintField<2> second(base, body);
+  EXPECT_EQ(first.revision(), second.revision());
+  EXPECT_NE(first.revision(), base.revision());
+  const GlobalPlan<2> b = GlobalPlanner<2>(o).plan(second, w.start, w.goal);
+  EXPECT_EQ(b.buildSeconds, 0.0);
+  ASSERT_EQ(b.corridors.size(), a.corridors.size());
+  EXPECT_EQ(b.corridors[0].path, a.corridors[0].path);
+  // The same robot as body points on the base: the same corridors (validity by the max over
+  // the body; the cost is the mean there, the max through the footprint field, so compare
+  // the classes and keep the lengths close).
+  const GlobalPlan<2> viaBody = GlobalPlanner<2>(o, body).plan(base, w.start, w.goal);
+  ASSERT_EQ(viaBody.corridors.size(), a.corridors.size());
+  for (std::size_t i = 0; i < a.corridors.size(); ++i) {
+    EXPECT_EQ(viaBody.corridors[i].word, a.corridors[i].word);
+    EXPECT_NEAR(viaBody.corridors[i].length, a.corridors[i].length, 0.5);
+    EXPECT_TRUE(clearOf<2>(w, a.corridors[i].path, 0.25));
+  }
 }
 
 TEST(GlobalPlanner, BadOptionsAreNamed) {

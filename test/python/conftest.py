@@ -101,3 +101,20 @@ def two_disc_map(two_disc_world):
         two_disc_world, sfgmp.WorldSamplingOptions(seed=2, free_density=6.0))
     options = sfgmp.HilbertMapOptions(gamma=10.0, spacing=0.25, epochs=5, seed=1)
     return sfgmp.HilbertMap2D.fit(data, options=options)
+
+
+@pytest.fixture(scope="session")
+def centre_blocked_world():
+    """A disc centred on the start-goal line: the straight line crosses it through its centre
+    (test/planning/fixtures.hpp's centreBlockedWorld)."""
+    return sfgmp.World2D(
+        bounds=((0.0, 0.0), (6.0, 4.0)),
+        discs=[sfgmp.Disc2D(centre=[3.0, 2.0], radius=0.7)],
+        start=[0.7, 2.0], goal=[5.3, 2.0])
+
+
+@pytest.fixture(scope="session")
+def centre_blocked_map(centre_blocked_world):
+    """Its Hilbert map, fitted with the default options from the documented training data."""
+    data = sfgmp.sample_training_data(centre_blocked_world, sfgmp.WorldSamplingOptions(seed=5))
+    return sfgmp.fit_map(data)

@@ -226,3 +226,49 @@ def test_simulation_study_smoke():
                                   report.world.goal, signed_distance=report.world)
     assert metrics.max_occupancy == pytest.approx(run.on_map.max_occupancy, abs=1e-12)
     assert metrics.min_clearance == pytest.approx(run.on_map.min_clearance, abs=1e-12)
+
+
+def test_default_plan_goes_round_an_obstacle_crossed_through_its_centre(
+        centre_blocked_map, centre_blocked_world):
+    w = centre_blocked_world
+    # SFGMP from the straight line stays stuck on the disc ...
+    line = sfgmp.plan(centre_blocked_map, w.start, w.goal, sfgmp.SfgmpOptions2D(init="straight"))
+    assert not line.success
+    assert str(line.init.used) == "straight"
+    # ... the default call starts from the global stage's corridor and succeeds.
+    result = sfgmp.plan(centre_blocked_map, w.start, w.goal)
+    assert result.status == sfgmp.PlannerStatus.exact_solution
+    assert str(result.init.requested) == "auto"
+    assert str(result.init.used) == "global"
+    assert result.init.start_max_occupancy < 0.5
+    assert result.metrics.max_occupancy < 0.5
+    clearance = w.signed_distance(result.path)
+    assert np.all(clearance > 0)
+    # A query on the same map reuses its lattice.
+    again = sfgmp.plan(centre_blocked_map, w.start, w.goal, sfgmp.SfgmpOptions2D(seed=1))
+    assert again.init.build_seconds == 0.0
+
+
+def test_global_planner_and_replan(centre_blocked_map, centre_blocked_world):
+    w = centre_blocked_world
+    options = sfgmp.GlobalPlannerOptions(corridors=2, corridor_slack=0.5)
+    planner = sfgmp.GlobalPlanner2D(options)
+    plan = planner.plan(centre_blocked_map, w.start, w.goal)
+    assert plan.status == sfgmp.PlannerStatus.exact_solution
+    assert len(plan.corridors) == 2  # above and below the disc
+    words = {tuple(c.word) for c in plan.corridors}
+    assert len(words) == 2
+    for c in plan.corridors:
+        assert c.path.shape[1] == 2
+        assert planner.homotopy_word(c.path) == c.word
+    assert planner.info.nodes > 0 and planner.info.bytes > 0
+    with pytest.raises(ValueError, match="validThreshold"):
+        sfgmp.GlobalPlanner2D(sfgmp.GlobalPlannerOptions(valid_threshold=2.0))
+    # Warm start: continue from a third of the way.
+    sp = sfgmp.SfgmpPlanner2D(centre_blocked_map)
+    first = sp.solve(w.start, w.goal)
+    here = first.path[len(first.path) // 3]
+    again = sp.replan(first, here, w.goal)
+    assert again.success
+    assert str(again.init.used) == "warm"
+    np.testing.assert_allclose(again.path[0], here, atol=1e-6)

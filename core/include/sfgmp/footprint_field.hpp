@@ -31,6 +31,11 @@ class FootprintField final : public OccupancyField<D> {
   using OccupancyField<D>::occupancyBatch;
   Box<D> bounds() const override { return field_.bounds(); }
   double resolution() const override { return field_.resolution(); }
+  /// \brief Follows the wrapped field's revision; equal for equal bodies over the same field
+  /// (so caches keyed on it survive a new FootprintField per query).
+  std::uint64_t revision() const override;
+  /// \brief The wrapped field and the body (see OccupancyField::footprintBase).
+  const OccupancyField<D>* footprintBase(std::vector<Point>* body) const override;
 
   /// \brief The body points.
   const std::vector<Point>& body() const { return body_; }

@@ -5,6 +5,7 @@
 #include "sfgmp/types.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace sfgmp {
 
@@ -33,6 +34,15 @@ class OccupancyField {
 
   /// \brief The field's revision stamp (see the class comment); changes whenever its values do.
   virtual std::uint64_t revision() const { return revision_.value(); }
+
+  /// \brief When this field is the largest occupancy of another one under body points,
+  /// q(x) = max_u base(x + u) (FootprintField), returns the base and writes the body points
+  /// into `body`, so that a consumer sampling a grid (the global stage) samples the base once
+  /// and applies the body by offsets; nullptr (the default) otherwise.
+  virtual const OccupancyField<D>* footprintBase(std::vector<Vec<D>>* body) const {
+    (void)body;
+    return nullptr;
+  }
 
   /// \brief Occupancy probability (or cost) at x.
   virtual double occupancy(const Point& x) const = 0;

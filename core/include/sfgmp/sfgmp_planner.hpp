@@ -149,6 +149,7 @@ struct InitialisationReport {
 /// (init.buildSeconds), so it measures what a query on a known map costs.
 template <int D>
 struct SfgmpResult : PlannerResult<D> {
+  SfgmpResult();           ///< no path yet (status NoSolution)
   GPPath<D> gp;            ///< the optimised path, queryable at any t in [0, 1]
   bool converged = false;  ///< the tolerance test was met (not just max iterations / budget)
   double meanQuerySeconds = 0;   ///< mean per-iteration time in field queries (s)
@@ -215,9 +216,9 @@ class SfgmpPlanner {
   /// \brief Warm start (replanning): plans from `start` to `goal` on the field as it is now (e.g.
   /// after new scans were inserted), with the rest of `previous`'s GP path as prior mean: from
   /// its point nearest `start` to its end, re-timed to [0, 1], its ends moved to start and goal.
-  /// When that prior is collision-free for the footprint it is refined alone; otherwise, with
-  /// init Auto or Global, the global stage's corridors are refined beside it and the best is
-  /// kept (as in solve()). `changed`, when given, bounds where the field changed since the
+  /// When that prior is collision-free for the footprint it is refined alone; with init Auto or
+  /// Global, when it is blocked (the global stage's corridors are then refined beside it) or its
+  /// refinement ends in collision (then the corridors alone), the best is kept as in solve(). `changed`, when given, bounds where the field changed since the
   /// lattice was built: the lattice is then updated there only (GlobalPlanner::refresh) instead
   /// of rebuilt. Throws as solve(), and when `previous` has no path.
   SfgmpResult<D> replan(const SfgmpResult<D>& previous, const Vec<D>& start, const Vec<D>& goal,
@@ -275,6 +276,8 @@ std::vector<Vec<2>> polygonFootprint(const PointSet<2>& vertices, double spacing
 
 extern template struct SfgmpOptions<2>;
 extern template struct SfgmpOptions<3>;
+extern template struct SfgmpResult<2>;
+extern template struct SfgmpResult<3>;
 extern template class SfgmpPlanner<2>;
 extern template class SfgmpPlanner<3>;
 
