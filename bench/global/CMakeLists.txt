@@ -3,8 +3,6 @@
 if(NOT TARGET sfgmp_ompl)
   return()
 endif()
-find_package(nlohmann_json 3 REQUIRED)
 add_executable(bench_global bench_global.cpp)
-target_link_libraries(bench_global PRIVATE sfgmp_ompl sfgmp_io sfgmp_core
-  nlohmann_json::nlohmann_json sfgmp_warnings)
-target_compile_definitions(bench_global PRIVATE SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_global PRIVATE sfgmp_bench_common sfgmp_ompl sfgmp_io sfgmp_core
+  sfgmp_warnings)

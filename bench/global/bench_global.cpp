@@ -15,6 +15,8 @@
 /// lengths beside RRT*'s (OMPL, --rrt-budget s) on the same pair. Times are wall-clock medians
 /// over the pairs (state the machine's load beside them); the lattice build is reported apart.
 
+#include "bench_common.hpp"
+
 #include "sfgmp/global_planner.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/carmen.hpp"
@@ -23,6 +25,7 @@
 #include "sfgmp/ompl/space.hpp"
 #include "sfgmp/random.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
+#include "sfgmp/statistics.hpp"
 
 #include <nlohmann/json.hpp>
 #include <ompl/base/ProblemDefinition.h>
@@ -38,7 +41,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -59,66 +61,13 @@ double since(Clock::time_point t0) {
 }
 
 struct Args {
-  std::string map, json;
+  std::string dataDir, map, json;
   int pairs = 30;
   std::uint64_t seed = 1;
   double rrtBudget = 2.0;
   double prmBudget = 3.0;
+  bool quick = false;
 };
-
-[[noreturn]] void usage(const std::string& why, int code = 2) {
-  std::fprintf(code ? stderr : stdout,
-               "%s%susage: bench_global [--map MAP.hmap] [--pairs N] [--seed S] "
-               "[--rrt-budget S] [--prm-budget S] [--json FILE] [--quick]\n",
-               why.empty() ? "" : ("bench_global: " + why).c_str(), why.empty() ? "" : "\n");
-  std::exit(code);
-}
-
-Args parse(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") usage("", 0);
-    if (k == "--quick") {
-      a.pairs = 8;
-      a.rrtBudget = 1.0;
-      continue;
-    }
-    if (i + 1 >= argc) usage("missing value after " + k);
-    const std::string v = argv[++i];
-    char* end = nullptr;
-    if (k == "--map") {
-      a.map = v;
-    } else if (k == "--json") {
-      a.json = v;
-    } else if (k == "--pairs") {
-      a.pairs = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-      if (*end || a.pairs < 1) usage("--pairs needs a positive integer, got " + v);
-    } else if (k == "--seed") {
-      a.seed = std::strtoull(v.c_str(), &end, 10);
-      if (*end) usage("--seed needs an integer, got " + v);
-    } else if (k == "--rrt-budget" || k == "--prm-budget") {
-      const double b = std::strtod(v.c_str(), &end);
-      if (*end || !(b > 0)) usage(k + " needs a positive number, got " + v);
-      (k == "--rrt-budget" ? a.rrtBudget : a.prmBudget) = b;
-    } else {
-      usage("unknown option " + k);
-    }
-  }
-  return a;
-}
-
-std::string dataDir() {
-  if (const char* env = std::getenv("SFGMP_DATA"); env && *env) return env;
-  return SFGMP_SOURCE_DIR "/../shared/datasets";
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -176,10 +125,10 @@ class Roadmap {
       : field_(field) {
     ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
     ::ompl::RNG::setSeed(seed);
-    si_ = ompl::makeSpaceInformation<2>(field, {Vec<2>::Zero()}, 0.5);
+    si_ = sfgmp::ompl::makeSpaceInformation<2>(field, {Vec<2>::Zero()}, 0.5);
     pdef_ = std::make_shared<ob::ProblemDefinition>(si_);
     pdef_->setOptimizationObjective(
-        ompl::makeObjective<2>(si_, field, {Vec<2>::Zero()}, w, field.resolution()));
+        sfgmp::ompl::makeObjective<2>(si_, field, {Vec<2>::Zero()}, w, field.resolution()));
     prm_ = std::make_shared<og::PRM>(si_);
     prm_->setProblemDefinition(pdef_);
     prm_->setup();
@@ -206,12 +155,12 @@ class Roadmap {
     b[0] = g[0];
     b[1] = g[1];
     pdef_->setStartAndGoalStates(a, b);
-    const ob::PlannerStatus st = prm_->solve(budget);
+    const ob::PlannerStatus st = prm_->solve(ob::timedPlannerTerminationCondition(budget));
     if (st != ob::PlannerStatus::EXACT_SOLUTION) return {};
     const auto* path = pdef_->getSolutionPath()->as<og::PathGeometric>();
     PointSet<2> out(static_cast<Eigen::Index>(path->getStateCount()), 2);
     for (std::size_t i = 0; i < path->getStateCount(); ++i)
-      out.row(static_cast<Eigen::Index>(i)) = ompl::toPoint<2>(path->getState(i)).transpose();
+      out.row(static_cast<Eigen::Index>(i)) = sfgmp::ompl::toPoint<2>(path->getState(i)).transpose();
     return out;
   }
 
@@ -241,11 +190,8 @@ void refine(const HilbertMap<2>& map, const Pair& p, const PointSet<2>& corridor
   row["sfgmp_ms"] = r.planSeconds * 1e3;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
-  const Args args = parse(argc, argv);
-  const std::string log = dataDir() + "/intel/intel.gfs.log";
+void benchmark(const Args& args) {
+  const std::string log = args.dataDir + "/intel/intel.gfs.log";
   const io::CarmenLog carmen = io::readCarmenLog(log);
   HilbertMap<2> map = [&] {
     if (!args.map.empty()) return io::loadMapAs<2>(args.map);
@@ -260,11 +206,11 @@ int main(int argc, char** argv) try {
   // Reference lengths: RRT* on each pair.
   std::vector<double> rrt(pairs.size(), std::numeric_limits<double>::quiet_NaN());
   {
-    ompl::OmplOptions<2> oo;
+    sfgmp::ompl::OmplOptions<2> oo;
     oo.timeBudget = args.rrtBudget;
-    ompl::OmplPlanner<2> planner(map, ompl::PlannerKind::RrtStar, oo);
+    sfgmp::ompl::OmplPlanner<2> planner(map, sfgmp::ompl::PlannerKind::RrtStar, oo);
     for (std::size_t i = 0; i < pairs.size(); ++i) {
-      oo.seed = ompl::omplSeed(args.seed + i);
+      oo.seed = sfgmp::ompl::omplSeed(args.seed + i);
       planner.setOptions(oo);
       const PlannerResult<2> r = planner.solve(pairs[i].start, pairs[i].goal);
       if (r.metrics.success) rrt[i] = r.metrics.length;
@@ -317,7 +263,7 @@ int main(int argc, char** argv) try {
     designs.push_back(std::move(d));
   }
   {
-    Roadmap prm(map, w, args.prmBudget, ompl::omplSeed(args.seed));
+    Roadmap prm(map, w, args.prmBudget, sfgmp::ompl::omplSeed(args.seed));
     DesignStats d;
     d.name = "roadmap (OMPL PRM, " + std::to_string(prm.milestones()) + " vertices)";
     d.buildSeconds = prm.buildSeconds();
@@ -386,11 +332,35 @@ int main(int argc, char** argv) try {
   j["rrtstar_budget"] = args.rrtBudget;
   j["rrtstar_lengths"] = rrt;
   if (!args.json.empty())
-    std::ofstream(args.json) << j.dump(2) << "\n";
+    bench::writeJson(args.json, j);
   else
     std::printf("\n%s\n", j["designs"].dump().c_str());
-  return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "bench_global: error: %s\n", e.what());
-  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"The global stage's designs on the Intel map (lattice resolutions, k corridors, a "
+               "multi-query PRM roadmap): build time, memory, query time, corridor quality, "
+               "SFGMP refined from each, beside RRT*'s length on the same pairs.",
+               "bench_global"};
+  bench::addDataDir(app, args.dataDir);
+  app.add_option("--map", args.map, "Hilbert map (.hmap); default: fitted from the Intel log");
+  app.add_option("--pairs", args.pairs, "Random pairs of log poses (--quick: 8)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", args.seed, "Seed of the pairs and of the OMPL planners")
+      ->capture_default_str();
+  app.add_option("--rrt-budget", args.rrtBudget, "RRT*'s budget per pair (s; --quick: 1)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--prm-budget", args.prmBudget, "Time to grow the PRM roadmap (s)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--json", args.json, "Write the figures as JSON");
+  app.add_flag("--quick", args.quick, "8 pairs, RRT* 1 s");
+  return bench::run(app, argc, argv, [&] {
+    if (args.quick && app.count("--pairs") == 0) args.pairs = 8;
+    if (args.quick && app.count("--rrt-budget") == 0) args.rrtBudget = 1.0;
+    benchmark(args);
+  });
 }

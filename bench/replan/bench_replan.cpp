@@ -19,11 +19,15 @@
 ///  - scratch: SfgmpPlanner(map).solve(robot, goal) with default options (lattice rebuilt).
 /// Success: evaluatePath on the updated map. Times are wall-clock medians (state the load).
 
+#include "bench_common.hpp"
+
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/carmen.hpp"
+#include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
+#include "sfgmp/statistics.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -31,9 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -46,77 +48,11 @@ namespace {
 using namespace sfgmp;
 
 struct Args {
-  std::string map, json;
+  std::string dataDir, map, json;
   std::string pairs = SFGMP_SOURCE_DIR "/datasets/intel_pairs.csv";
   int reps = 3;
   bool quick = false;
 };
-
-[[noreturn]] void usage(const std::string& why, int code = 2) {
-  std::fprintf(code ? stderr : stdout,
-               "%s%susage: bench_replan [--map MAP.hmap] [--pairs CSV] [--reps N] [--json FILE] "
-               "[--quick]\n",
-               why.empty() ? "" : ("bench_replan: " + why).c_str(), why.empty() ? "" : "\n");
-  std::exit(code);
-}
-
-Args parse(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") usage("", 0);
-    if (k == "--quick") {
-      a.quick = true;
-      continue;
-    }
-    if (i + 1 >= argc) usage("missing value after " + k);
-    const std::string v = argv[++i];
-    char* end = nullptr;
-    if (k == "--map") {
-      a.map = v;
-    } else if (k == "--pairs") {
-      a.pairs = v;
-    } else if (k == "--json") {
-      a.json = v;
-    } else if (k == "--reps") {
-      a.reps = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-      if (*end || a.reps < 1) usage("--reps needs a positive integer, got " + v);
-    } else {
-      usage("unknown option " + k);
-    }
-  }
-  if (a.quick) a.reps = 1;
-  return a;
-}
-
-std::string dataDir() {
-  if (const char* env = std::getenv("SFGMP_DATA"); env && *env) return env;
-  return SFGMP_SOURCE_DIR "/../shared/datasets";
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-/// Start-goal pairs from a CSV with the header start_x,start_y,goal_x,goal_y.
-std::vector<std::pair<Vec<2>, Vec<2>>> readPairs(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::pair<Vec<2>, Vec<2>>> out;
-  for (int no = 2; std::getline(in, line); ++no) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    double v[4];
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3]) != 4)
-      throw std::runtime_error(path + ":" + std::to_string(no) + ": expected 4 numbers");
-    out.push_back({Vec<2>(v[0], v[1]), Vec<2>(v[2], v[3])});
-  }
-  return out;
-}
 
 /// The point at a fraction of a polyline's arc length, and the unit tangent there.
 std::pair<Vec<2>, Vec<2>> along(const PointSet<2>& path, double fraction) {
@@ -168,19 +104,16 @@ struct Variant {
   int ok = 0, runs = 0, kept = 0;  // kept: the returned path started from the previous one
 };
 
-}  // namespace
-
-int main(int argc, char** argv) try {
-  const Args args = parse(argc, argv);
+void benchmark(const Args& args) {
   const HilbertMap<2> base = [&] {
     if (!args.map.empty()) return io::loadMapAs<2>(args.map);
-    const std::string log = dataDir() + "/intel/intel.gfs.log";
+    const std::string log = args.dataDir + "/intel/intel.gfs.log";
     std::fprintf(stderr, "bench_replan: fitting the Intel map from %s (sfgmp fit defaults)\n",
                  log.c_str());
     return HilbertMap<2>::fit(scansToPoints(io::readCarmenLog(log).scans, ScanSamplingOptions{}),
                               HilbertMapOptions::defaultsFor(FeatureKind::Sparse));
   }();
-  auto pairs = readPairs(args.pairs);
+  std::vector<StartGoal<2>> pairs = io::readPairs<2>(args.pairs);
   if (args.quick) {
     decltype(pairs) some;
     for (std::size_t i = 0; i < pairs.size(); i += 4) some.push_back(pairs[i]);
@@ -203,7 +136,7 @@ int main(int argc, char** argv) try {
       SfgmpOptions<2> so;
       so.seed = static_cast<std::uint64_t>(r);
       SfgmpPlanner<2> planner(map, so);
-      const auto [start, goal] = pairs[p];
+      const Vec<2> start = pairs[p].start, goal = pairs[p].goal;
       const SfgmpResult<2> first = planner.solve(start, goal);
       if (!first.metrics.success) {
         ++firstFailed;
@@ -286,11 +219,27 @@ int main(int argc, char** argv) try {
   }
   nlohmann::json j = {{"summary", summary}, {"cases", rows}, {"blocked", blocked}};
   if (!args.json.empty())
-    std::ofstream(args.json) << j.dump(2) << "\n";
+    bench::writeJson(args.json, j);
   else
     std::printf("\n%s\n", summary.dump().c_str());
-  return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "bench_replan: error: %s\n", e.what());
-  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"Warm-start replanning after new scans block the path, beside planning from "
+               "scratch, on the Intel map: time and success.",
+               "bench_replan"};
+  bench::addDataDir(app, args.dataDir);
+  app.add_option("--map", args.map, "Hilbert map (.hmap); default: fitted from the Intel log");
+  app.add_option("--pairs", args.pairs, "Pairs CSV")->capture_default_str();
+  app.add_option("--reps", args.reps, "Repetitions (SFGMP seeds) per pair (--quick: 1)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--json", args.json, "Write the figures as JSON");
+  app.add_flag("--quick", args.quick, "Every 4th pair, 1 repetition");
+  return bench::run(app, argc, argv, [&] {
+    if (args.quick && app.count("--reps") == 0) args.reps = 1;
+    benchmark(args);
+  });
 }

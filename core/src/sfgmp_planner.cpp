@@ -7,6 +7,8 @@
 
 #include <optional>
 
+#include "sfgmp/random.hpp"
+
 #include "planner_common.hpp"
 
 #include <Eigen/Cholesky>
@@ -15,7 +17,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <random>
 #include <sstream>
 #include <utility>
 
@@ -101,7 +102,7 @@ class Optimisation {
         path_(std::move(path)),
         t0_(t0),
         threshold_(options.metrics.successThreshold),
-        rng_(options.seed),
+        rng_(Rng::unmixed(options.seed)),
         stop_(options.tolerance, options.toleranceIterations, options.timeBudget) {}
 
   SfgmpResult<D> run() {
@@ -203,9 +204,9 @@ class Optimisation {
     priors_.clear();
     double queryTime = 0;
     for (int b = 0; b < o_.batchSize; ++b) {
-      const double t = detail::uniform01(rng_);
-      const Vec<D>& u = o_.bodyPoints[static_cast<std::size_t>(
-          bodies == 1 ? 0 : detail::uniformIndex(rng_, bodies))];
+      const double t = rng_.uniform();
+      const Vec<D>& u =
+          o_.bodyPoints[static_cast<std::size_t>(bodies == 1 ? 0 : rng_.index(bodies))];
       Vec<D> xi, d2;
       path_.evaluate(t, &xi, nullptr, &d2);
       const Vec<D> x = xi + u;  // x(xi, u) = xi + u, so J = I
@@ -344,7 +345,7 @@ class Optimisation {
   GPPath<D> path_;
   const Clock::time_point t0_;
   const double threshold_;
-  std::mt19937_64 rng_;
+  Rng rng_;
   detail::StopRule stop_;
   std::vector<PathObservation<D>> boundary_;
   double lambda_ = 0;

@@ -1,31 +1,24 @@
 /// \file bind_comparison.cpp
-/// \brief Bindings of plugins/ompl's comparison.hpp: SFGMP against RRT*, PRM* (and RKHS,
-/// RRT-Connect) over start-goal pairs — the paper's Table I made repeatable. Empty without the
-/// OMPL plugin.
+/// \brief Bindings of experiments/comparison.hpp: SFGMP against RRT*, PRM* (and RKHS,
+/// RRT-Connect) over start-goal pairs — the paper's Table I made repeatable (only with the OMPL
+/// plugin); and the pairs files it reads (io/csv.hpp, always).
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
 
+#include "sfgmp/experiments/planners.hpp"
+#include "sfgmp/io/csv.hpp"
 #ifdef SFGMP_HAVE_OMPL
-#include "sfgmp/ompl/comparison.hpp"
+#include "sfgmp/experiments/comparison.hpp"
 #endif
 
 namespace sfgmp::python {
-
-#ifdef SFGMP_HAVE_OMPL
-
 namespace {
-
-ompl::SfgmpInit sfgmpInitFromString(const std::string& s) {
-  if (s == "coarse") return ompl::SfgmpInit::Coarse;
-  if (s == "straight") return ompl::SfgmpInit::Straight;
-  throw InvalidArgument("unknown SFGMP initialisation '" + s + "' (expected coarse or straight)");
-}
 
 // Pairs from a (K, 2 D) array [start, goal] or a sequence of (start, goal).
 template <int D>
-std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
-  std::vector<ompl::StartGoal<D>> pairs;
+std::vector<StartGoal<D>> toPairs(py::handle obj) {
+  std::vector<StartGoal<D>> pairs;
   if (py::isinstance<py::array>(obj)) {
     DoubleArray a = toDoubleArray(obj, "pairs");
     if (a.ndim() != 2 || a.shape(1) != 2 * D)
@@ -33,7 +26,7 @@ std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
                             ") (start then goal coordinates), got shape " + shapeString(a));
     requireFinite(a, "pairs");
     for (py::ssize_t i = 0; i < a.shape(0); ++i) {
-      ompl::StartGoal<D> p;
+      StartGoal<D> p;
       for (int k = 0; k < D; ++k) {
         p.start[k] = a.data()[i * 2 * D + k];
         p.goal[k] = a.data()[i * 2 * D + D + k];
@@ -45,7 +38,7 @@ std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
   for (py::handle item : py::reinterpret_borrow<py::iterable>(obj)) {
     auto seq = py::reinterpret_borrow<py::sequence>(item);
     if (py::len(seq) != 2) throw py::value_error("each pair must be (start, goal)");
-    ompl::StartGoal<D> p;
+    StartGoal<D> p;
     p.start = toPoint<D>(seq[0], "start");
     p.goal = toPoint<D>(seq[1], "goal");
     pairs.push_back(p);
@@ -54,7 +47,7 @@ std::vector<ompl::StartGoal<D>> toPairs(py::handle obj) {
 }
 
 template <int D>
-py::array_t<double> pairsToNumpy(const std::vector<ompl::StartGoal<D>>& pairs) {
+py::array_t<double> pairsToNumpy(const std::vector<StartGoal<D>>& pairs) {
   auto out = newMatrix(static_cast<Eigen::Index>(pairs.size()), 2 * D);
   double* o = out.mutable_data();
   for (std::size_t i = 0; i < pairs.size(); ++i)
@@ -65,7 +58,76 @@ py::array_t<double> pairsToNumpy(const std::vector<ompl::StartGoal<D>>& pairs) {
   return out;
 }
 
-py::dict statsDict(const ompl::PlannerStats& s) {
+void bindPairs(py::module_& m) {
+  m.def(
+      "read_pairs",
+      [](PathLike path) -> py::object {
+        const std::string p = toPath(path);
+        const int dim = withFile(p, FileAccess::Read, [&] { return io::pairsDimension(p); });
+        if (dim == 2)
+          return pairsToNumpy<2>(withFile(p, FileAccess::Read, [&] { return io::readPairs<2>(p); }));
+        return pairsToNumpy<3>(withFile(p, FileAccess::Read, [&] { return io::readPairs<3>(p); }));
+      },
+      py::arg("path"),
+      "Reads a pairs CSV file (header start_x,start_y[,start_z],goal_x,goal_y[,goal_z], any "
+      "order): an array (K, 2 D), start then goal per row. OSError / FormatError on bad files.");
+  m.def(
+      "write_pairs",
+      [](ArrayLike pairs, PathLike path) {
+        const std::string p = toPath(path);
+        DoubleArray a = toDoubleArray(pairs, "pairs");
+        if (a.ndim() == 2 && a.shape(1) == 6) {
+          const auto v = toPairs<3>(pairs);
+          withFile(p, FileAccess::Write, [&] { io::writePairs<3>(v, p); });
+        } else {
+          const auto v = toPairs<2>(pairs);
+          withFile(p, FileAccess::Write, [&] { io::writePairs<2>(v, p); });
+        }
+      },
+      py::arg("pairs"), py::arg("path"),
+      "Writes pairs (K, 4) or (K, 6) as the CSV read_pairs reads, atomically.");
+}
+
+// Planner names (experiments/planners.hpp): the one table sfgmp.plan selects from.
+void bindPlanners(py::module_& m) {
+  m.def("planner_names", &experiments::availablePlanners,
+        "The planners sfgmp.plan and run_comparison accept, as built: 'sfgmp', 'rkhs' and, with "
+        "the OMPL plugin, 'rrtstar', 'prmstar', 'rrtconnect'.");
+  m.def(
+      "planner_name",
+      [](const std::string& name) {
+        return experiments::toString(experiments::plannerFromName(name));
+      },
+      py::arg("name"),
+      "The planner `name` if it is one of planner_names(); ValueError naming it otherwise.");
+  // The planner an options object belongs to (sfgmp.plan without planner=...).
+  const auto named = [&m](auto tag, const char* name) {
+    using O = typename decltype(tag)::type;
+    m.def("planner_for_options", [name](const O&) { return std::string(name); },
+          py::arg("options"));
+  };
+  named(std::common_type<SfgmpOptions<2>>{}, "sfgmp");
+  named(std::common_type<SfgmpOptions<3>>{}, "sfgmp");
+  named(std::common_type<RkhsOptions<2>>{}, "rkhs");
+  named(std::common_type<RkhsOptions<3>>{}, "rkhs");
+  m.def(
+      "planner_for_options",
+      [](py::handle options) -> std::string {
+        throw py::value_error("options of type " +
+                              py::cast<std::string>(py::type::of(options).attr("__name__")) +
+                              " select no planner (OMPL options need planner='rrtstar', "
+                              "'prmstar' or 'rrtconnect')");
+      },
+      py::arg("options"),
+      "The planner an options object configures: 'sfgmp' for SfgmpOptionsND, 'rkhs' for "
+      "RkhsOptionsND; ValueError for any other.");
+}
+
+#ifdef SFGMP_HAVE_OMPL
+
+namespace ex = experiments;
+
+py::dict statsDict(const ex::PlannerStats& s) {
   py::dict d;
   d["runs"] = s.runs;
   d["complete_runs"] = s.completeRuns;
@@ -76,12 +138,14 @@ py::dict statsDict(const ompl::PlannerStats& s) {
   d["length_std"] = s.lengthStd;
   d["time_mean"] = s.timeMean;
   d["time_median"] = s.timeMedian;
+  d["start_length_mean"] = s.startLengthMean;
+  d["start_max_occupancy_mean"] = s.startMaxOccupancyMean;
   return d;
 }
 
 template <int D>
 void bindComparisonDim(py::module_& m) {
-  using Options = ompl::ComparisonOptions<D>;
+  using Options = ex::ComparisonOptions<D>;
   OptionsBinder<Options>(m, dimName("ComparisonOptions", D),
                          "Everything that configures run_comparison (the paper's Table I).")
       .field("planners", &Options::planners,
@@ -90,34 +154,41 @@ void bindComparisonDim(py::module_& m) {
       .field("budget", &Options::budget, "time budget of RRT*, PRM* and RRT-Connect (s)")
       .field("seed", &Options::seed,
              "base seed: repetition r of pair i uses mixSeed(seed + 7919 i + r)")
-      .enumField("sfgmp_init", &Options::sfgmpInit, &sfgmpInitFromString,
-                 "SFGMP's prior mean: 'coarse' (an RRT-Connect path, §III-C-2) or 'straight'")
-      .field("coarse", &Options::coarse, "options of the coarse initial path (CoarsePathOptionsND)")
-      .field("sfgmp", &Options::sfgmp, "SFGMP's options (its seed is replaced per run)")
+      .field("coarse", &Options::coarse,
+             "options of the coarse initial path when sfgmp.init is 'coarse' (CoarsePathOptionsND)")
+      .field("sfgmp", &Options::sfgmp,
+             "SFGMP's options (its seed is replaced per run; sfgmp.init chooses the initial path)")
       .field("rkhs", &Options::rkhs, "the RKHS planner's options")
       .field("ompl", &Options::ompl,
              "the OMPL planners' options (time_budget and seed are replaced per run)")
       .field("metrics", &Options::metrics, "how every path is measured (PathMetricsOptions)")
       .finish();
 
-  using Run = ompl::RunRecord<D>;
+  using Run = ex::RunRecord<D>;
   py::class_<Run>(m, dimName("RunRecord", D).c_str(), "One run of one planner on one pair.")
       .def_readonly("status", &Run::status, "the planner's outcome (PlannerStatus)")
       .def_property_readonly("path", [](const Run& r) { return toNumpy<D>(r.path); },
                              "its polyline (N, D); (0, D) without a path")
       .def_readonly("metrics", &Run::metrics, "evaluate_path of the path (PathMetrics)")
       .def_readonly("complete", &Run::complete, "a path with both ends at start and goal")
-      .def_readonly("seconds", &Run::seconds, "wall time, coarse initial path included (s)")
-      .def_readonly("coarse_seconds", &Run::coarseSeconds,
-                    "SFGMP: time of the coarse initial path (s); else 0")
-      .def_readonly("coarse_failed", &Run::coarseFailed,
-                    "SFGMP: the coarse path failed, the line was used instead")
+      .def_readonly("seconds", &Run::seconds,
+                    "wall time, SFGMP's initial path included, a lattice build excluded (s)")
+      .def_readonly("init_used", &Run::initUsed,
+                    "SFGMP: where its path started (Initialisation)")
+      .def_readonly("init_seconds", &Run::initSeconds,
+                    "SFGMP: time to obtain its starting path(s) (s)")
+      .def_readonly("build_seconds", &Run::buildSeconds,
+                    "SFGMP: the lattice build the run waited for (s), not in seconds")
+      .def_readonly("start_length", &Run::startLength,
+                    "SFGMP: length of the polyline its path started from (m)")
+      .def_readonly("start_max_occupancy", &Run::startMaxOccupancy,
+                    "SFGMP: max occupancy of that polyline")
       .def_readonly("iterations", &Run::iterations, "the planner's iteration count")
       .def_readonly("seed", &Run::seed, "the seed the run used")
       .def_readonly("max_occupancy_trace", &Run::maxOccupancyTrace,
                     "max occupancy after each iteration (SFGMP, RKHS; empty for OMPL)");
 
-  using Pair = ompl::PairResult<D>;
+  using Pair = ex::PairResult<D>;
   py::class_<Pair>(m, dimName("PairResult", D).c_str(), "All runs of all planners on one pair.")
       .def_property_readonly("start", [](const Pair& p) { return toNumpy<D>(p.pair.start); },
                              "start (D,)")
@@ -126,7 +197,7 @@ void bindComparisonDim(py::module_& m) {
       .def_readonly("runs", &Pair::runs, "planner -> list of RunRecordND")
       .def_readonly("stats", &Pair::stats, "planner -> PlannerStats");
 
-  using Comp = ompl::Comparison<D>;
+  using Comp = ex::Comparison<D>;
   auto cls = py::class_<Comp>(m, dimName("Comparison", D).c_str(),
                               "A whole comparison: every run, per-pair and pooled statistics.")
       .def_readonly("planners", &Comp::planners, "planner names in report order")
@@ -134,21 +205,21 @@ void bindComparisonDim(py::module_& m) {
       .def_readonly("summary", &Comp::summary, "planner -> PlannerStats pooled over all pairs")
       .def_readonly("repetitions", &Comp::repetitions, "runs per planner and pair")
       .def_readonly("budget", &Comp::budget, "the OMPL planners' budget (s)")
-      .def("to_json", [](const Comp& c) { return ompl::comparisonJson<D>(c); },
+      .def("to_json", [](const Comp& c) { return ex::comparisonJson<D>(c); },
            "The JSON of `sfgmp compare --json`: {\"pairs\": [...], \"summary\": {PLANNER: STATS}} "
            "(NaN as null).")
-      .def("to_markdown", [](const Comp& c) { return ompl::comparisonTable<D>(c); },
+      .def("to_markdown", [](const Comp& c) { return ex::comparisonTable<D>(c); },
            "A markdown report: the summary in the form of the paper's Table I, then one row per "
            "pair and planner.");
   if constexpr (D == 2) {
     cls.def(
         "write_figures",
         [](const Comp& c, const OccupancyField<2>& field, PathLike dir,
-           const std::optional<ompl::FigureOptions>& options) {
+           const std::optional<ex::FigureOptions>& options) {
           const std::string d = toPath(dir, "dir");
-          const ompl::FigureOptions o = options.value_or(ompl::FigureOptions{});
+          const ex::FigureOptions o = options.value_or(ex::FigureOptions{});
           return withFile(d, FileAccess::Write,
-                          [&] { return ompl::writeComparisonFigures(c, field, d, o); });
+                          [&] { return ex::writeComparisonFigures(c, field, d, o); });
         },
         py::arg("field"), py::arg("dir"), py::arg("options") = py::none(),
         "Writes pair_<i>_<planner>.png (the map with paths, Fig. 6a-c) and "
@@ -161,7 +232,7 @@ void bindComparisonDim(py::module_& m) {
          Callback progress) {
         const auto p = toPairs<D>(pairs);
         const Options o = options.value_or(Options{});
-        ompl::ComparisonProgress cb;
+        ex::ComparisonProgress cb;
         if (!progress.is_none()) {
           PyCallback fn(progress, "progress (fraction, message) -> None");
           cb = [fn](double fraction, const std::string& message) { fn(fraction, message); };
@@ -169,7 +240,7 @@ void bindComparisonDim(py::module_& m) {
         Comp result;
         {
           py::gil_scoped_release release;
-          result = ompl::runComparison<D>(field, p, o, cb);
+          result = ex::runComparison<D>(field, p, o, cb);
         }
         return result;
       },
@@ -199,74 +270,50 @@ ValueError
              : "The same for 3D fields.");
 }
 
-}  // namespace
-
-void bindComparison(py::module_& m) {
-  py::enum_<ompl::SfgmpInit> init(m, "SfgmpInit", "How SFGMP's prior mean is chosen in a comparison.");
-  init.value("coarse", ompl::SfgmpInit::Coarse, "a coarse RRT-Connect path (§III-C-2)")
-      .value("straight", ompl::SfgmpInit::Straight, "the straight line start -> goal");
-  enumFromString(init, &sfgmpInitFromString);
-  py::class_<ompl::PlannerStats>(m, "PlannerStats", "Figures of one planner over a set of runs.")
-      .def_readonly("runs", &ompl::PlannerStats::runs, "runs counted")
-      .def_readonly("complete_runs", &ompl::PlannerStats::completeRuns,
+void bindComparisonAll(py::module_& m) {
+  py::class_<ex::PlannerStats>(m, "PlannerStats", "Figures of one planner over a set of runs.")
+      .def_readonly("runs", &ex::PlannerStats::runs, "runs counted")
+      .def_readonly("complete_runs", &ex::PlannerStats::completeRuns,
                     "runs with a complete path (the occupancy / length sample)")
-      .def_readonly("success_rate", &ompl::PlannerStats::successRate, "fraction of successes")
-      .def_readonly("max_occupancy_mean", &ompl::PlannerStats::maxOccupancyMean, "mean max occupancy")
-      .def_readonly("max_occupancy_std", &ompl::PlannerStats::maxOccupancyStd,
+      .def_readonly("success_rate", &ex::PlannerStats::successRate, "fraction of successes")
+      .def_readonly("max_occupancy_mean", &ex::PlannerStats::maxOccupancyMean, "mean max occupancy")
+      .def_readonly("max_occupancy_std", &ex::PlannerStats::maxOccupancyStd,
                     "sample standard deviation of max occupancy")
-      .def_readonly("length_mean", &ompl::PlannerStats::lengthMean, "mean length (m)")
-      .def_readonly("length_std", &ompl::PlannerStats::lengthStd, "length standard deviation (m)")
-      .def_readonly("time_mean", &ompl::PlannerStats::timeMean, "mean wall time per run (s)")
-      .def_readonly("time_median", &ompl::PlannerStats::timeMedian, "median wall time per run (s)")
+      .def_readonly("length_mean", &ex::PlannerStats::lengthMean, "mean length (m)")
+      .def_readonly("length_std", &ex::PlannerStats::lengthStd, "length standard deviation (m)")
+      .def_readonly("time_mean", &ex::PlannerStats::timeMean, "mean wall time per run (s)")
+      .def_readonly("time_median", &ex::PlannerStats::timeMedian, "median wall time per run (s)")
+      .def_readonly("start_length_mean", &ex::PlannerStats::startLengthMean,
+                    "SFGMP: mean length of the starting polylines (m); NaN for the others")
+      .def_readonly("start_max_occupancy_mean", &ex::PlannerStats::startMaxOccupancyMean,
+                    "SFGMP: mean max occupancy of the starting polylines; NaN for the others")
       .def("to_dict", &statsDict, "The figures as a dict.")
-      .def("__repr__", [](const ompl::PlannerStats& s) {
+      .def("__repr__", [](const ex::PlannerStats& s) {
         return "PlannerStats(" + py::cast<std::string>(py::repr(statsDict(s))) + ")";
       });
 
-  OptionsBinder<ompl::FigureOptions>(m, "FigureOptions", "Options of Comparison2D.write_figures.")
-      .field("overlay_runs", &ompl::FigureOptions::overlayRuns,
+  OptionsBinder<ex::FigureOptions>(m, "FigureOptions", "Options of Comparison2D.write_figures.")
+      .field("overlay_runs", &ex::FigureOptions::overlayRuns,
              "repetitions drawn per planner (Fig. 6a-c show five)")
-      .field("pixel_size", &ompl::FigureOptions::pixelSize, "m per pixel of the map images")
-      .field("all_pairs", &ompl::FigureOptions::allPairs,
+      .field("pixel_size", &ex::FigureOptions::pixelSize, "m per pixel of the map images")
+      .field("all_pairs", &ex::FigureOptions::allPairs,
              "figures for every pair; False: only the first pair")
       .finish();
 
   bindComparisonDim<2>(m);
   bindComparisonDim<3>(m);
-
-  m.def(
-      "read_pairs",
-      [](PathLike path) -> py::object {
-        const std::string p = toPath(path);
-        const int dim = withFile(p, FileAccess::Read, [&] { return ompl::pairsDimension(p); });
-        if (dim == 2)
-          return pairsToNumpy<2>(withFile(p, FileAccess::Read, [&] { return ompl::readPairs<2>(p); }));
-        return pairsToNumpy<3>(withFile(p, FileAccess::Read, [&] { return ompl::readPairs<3>(p); }));
-      },
-      py::arg("path"),
-      "Reads a pairs CSV file (header start_x,start_y[,start_z],goal_x,goal_y[,goal_z], any "
-      "order): an array (K, 2 D), start then goal per row. OSError / FormatError on bad files.");
-  m.def(
-      "write_pairs",
-      [](ArrayLike pairs, PathLike path) {
-        const std::string p = toPath(path);
-        DoubleArray a = toDoubleArray(pairs, "pairs");
-        if (a.ndim() == 2 && a.shape(1) == 6) {
-          const auto v = toPairs<3>(pairs);
-          withFile(p, FileAccess::Write, [&] { ompl::writePairs<3>(v, p); });
-        } else {
-          const auto v = toPairs<2>(pairs);
-          withFile(p, FileAccess::Write, [&] { ompl::writePairs<2>(v, p); });
-        }
-      },
-      py::arg("pairs"), py::arg("path"),
-      "Writes pairs (K, 4) or (K, 6) as the CSV read_pairs reads, atomically.");
 }
 
-#else
+#endif  // SFGMP_HAVE_OMPL
 
-void bindComparison(py::module_&) {}
+}  // namespace
 
+void bindComparison(py::module_& m) {
+  bindPairs(m);
+  bindPlanners(m);
+#ifdef SFGMP_HAVE_OMPL
+  bindComparisonAll(m);
 #endif
+}
 
 }  // namespace sfgmp::python

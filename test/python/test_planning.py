@@ -153,6 +153,26 @@ def test_random_world_and_training_data():
     assert g.shape == (1, 2)
 
 
+def test_plan_selects_the_planner_by_name(two_disc_map, two_disc_world):
+    names = sfgmp.planner_names()
+    assert names[:2] == ["sfgmp", "rkhs"]
+    assert ("rrtstar" in names) == sfgmp.HAVE_OMPL
+    s, g = two_disc_world.start, two_disc_world.goal
+    rkhs = sfgmp.plan(two_disc_map, s, g, sfgmp.RkhsOptions2D(max_iterations=20))
+    assert isinstance(rkhs, sfgmp.RkhsResult2D)  # chosen by the options' type
+    sf = sfgmp.plan(two_disc_map, s, g, planner="SFGMP")  # names are case-insensitive
+    assert isinstance(sf, sfgmp.SfgmpResult2D)
+    with pytest.raises(ValueError, match=r"unknown planner 'astar' \(expected sfgmp, rkhs"):
+        sfgmp.plan(two_disc_map, s, g, planner="astar")
+    with pytest.raises(ValueError, match="select no planner"):
+        sfgmp.plan(two_disc_map, s, g, sfgmp.PathMetricsOptions())
+    with pytest.raises(ValueError, match="takes none"):
+        sfgmp.plan(two_disc_map, s, g, planner="rkhs", initial=[s, g])
+    if not sfgmp.HAVE_OMPL:
+        with pytest.raises(ValueError, match="needs the OMPL plugin"):
+            sfgmp.plan(two_disc_map, s, g, planner="rrtstar")
+
+
 @pytest.mark.skipif(not sfgmp.HAVE_OMPL, reason="built without the OMPL plugin")
 def test_ompl_baselines(two_disc_map, two_disc_world):
     options = sfgmp.OmplOptions2D(time_budget=2.0, seed=5)
@@ -205,7 +225,9 @@ def test_comparison_end_to_end(two_disc_map, two_disc_world, tmp_path):
     assert files
 
 
-def test_simulation_study_smoke():
+def test_simulation_study_smoke(tmp_path):
+    import json
+
     options = sfgmp.SimulationOptions(seeds=2, rkhs_support=[5, 50])
     assert options.world == sfgmp.SimulationOptions.default_world()
     seen = []
@@ -226,6 +248,20 @@ def test_simulation_study_smoke():
                                   report.world.goal, signed_distance=report.world)
     assert metrics.max_occupancy == pytest.approx(run.on_map.max_occupancy, abs=1e-12)
     assert metrics.min_clearance == pytest.approx(run.on_map.min_clearance, abs=1e-12)
+    # The report of `sfgmp simulate --out`, made from Python.
+    assert report.options == options
+    assert report.rkhs_map_successes == sum(r.success for r in report.rkhs_map)
+    j = json.loads(report.to_json())
+    assert j["sfgmp_successes"] == report.sfgmp_successes
+    assert j["rkhs_hilbert_map_successes"] == report.rkhs_map_successes
+    assert [r["support"] for r in j["rkhs_hilbert_map"]] == [5, 50]
+    assert j["sfgmp"][0]["on_hilbert_map"]["max_occupancy"] == run.on_map.max_occupancy
+    table = report.to_markdown()
+    assert table.startswith("# Simulation study") and table.count("(Fig. 4) |") == 2
+    files = report.write_figures(tmp_path / "figures")
+    assert sorted(f.rsplit("/", 1)[1] for f in files) == [
+        "fig1_rkhs_cost_field.png", "fig2_hilbert_map.png", "fig3_rkhs_hilbert_map.png",
+        "fig4a_sfgmp_paths.png", "fig4b_convergence.png"]
 
 
 def test_default_plan_goes_round_an_obstacle_crossed_through_its_centre(

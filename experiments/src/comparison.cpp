@@ -1,92 +1,29 @@
 /// \file comparison.cpp
 /// \brief SFGMP vs the OMPL baselines over start-goal pairs (see comparison.hpp).
 
-#include "sfgmp/ompl/comparison.hpp"
+#include "sfgmp/experiments/comparison.hpp"
 
-#include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/random.hpp"
+#include "sfgmp/statistics.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
-namespace sfgmp::ompl {
+namespace sfgmp::experiments {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string item;
-  std::stringstream ss(line);
-  while (std::getline(ss, item, ',')) out.push_back(trim(item));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-/// Column indices of the coordinates, from the header; -1 when absent.
-struct PairColumns {
-  int start[3] = {-1, -1, -1};
-  int goal[3] = {-1, -1, -1};
-  std::size_t count = 0;
-};
-
-PairColumns parseHeader(const std::string& header, const std::string& path) {
-  PairColumns c;
-  const auto names = splitCsv(header);
-  c.count = names.size();
-  const char* axes = "xyz";
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    for (int a = 0; a < 3; ++a) {
-      if (names[i] == std::string("start_") + axes[a]) c.start[a] = static_cast<int>(i);
-      if (names[i] == std::string("goal_") + axes[a]) c.goal[a] = static_cast<int>(i);
-    }
-  }
-  for (int a = 0; a < 2; ++a) {
-    if (c.start[a] < 0 || c.goal[a] < 0)
-      throw std::runtime_error(path + ":1: the header needs start_x,start_y,goal_x,goal_y (got '" +
-                               trim(header) + "')");
-  }
-  if ((c.start[2] < 0) != (c.goal[2] < 0))
-    throw std::runtime_error(path + ":1: the header has only one of start_z, goal_z");
-  return c;
-}
-
-std::string readHeader(std::ifstream& in, const std::string& path) {
-  std::string header;
-  if (!in || !std::getline(in, header))
-    throw std::runtime_error(path + ": cannot read a pairs file (missing or empty)");
-  // Tolerate a UTF-8 byte-order mark.
-  if (header.size() >= 3 && header.compare(0, 3, "\xEF\xBB\xBF") == 0) header.erase(0, 3);
-  return header;
-}
-
-double parseNumber(const std::string& text, const std::string& where, const char* column) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0' || !std::isfinite(v))
-    throw std::runtime_error(where + ": " + column + " '" + text + "' is not a finite number");
-  return v;
-}
 
 std::string pointJsonText(const double* v, int d) {
   std::ostringstream os;
@@ -97,12 +34,7 @@ std::string pointJsonText(const double* v, int d) {
 }
 
 std::string displayName(const std::string& planner) {
-  if (planner == "sfgmp") return "SFGMP";
-  if (planner == "rrtstar") return "RRT*";
-  if (planner == "prmstar") return "PRM*";
-  if (planner == "rkhs") return "RKHS";
-  if (planner == "rrtconnect") return "RRT-Connect";
-  return planner;
+  return experiments::displayName(plannerFromName(planner));
 }
 
 io::Rgb plannerColour(const std::string& planner) {
@@ -128,29 +60,6 @@ void recordPath(RunRecord<D>& run, const PlannerResult<D>& result, const Occupan
   for (const auto& it : result.trace) run.maxOccupancyTrace.push_back(it.maxOccupancy);
 }
 
-double meanOf(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double sampleStd(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  if (v.size() == 1) return 0;
-  const double m = meanOf(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-double medianOf(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 nlohmann::json statsJson(const PlannerStats& s) {
   const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
   return {{"success_rate", num(s.successRate)},
@@ -158,7 +67,9 @@ nlohmann::json statsJson(const PlannerStats& s) {
           {"max_occupancy_std", num(s.maxOccupancyStd)},
           {"length_mean", num(s.lengthMean)},
           {"length_std", num(s.lengthStd)},
-          {"time_mean", num(s.timeMean)}};
+          {"time_mean", num(s.timeMean)},
+          {"start_length_mean", num(s.startLengthMean)},
+          {"start_max_occupancy_mean", num(s.startMaxOccupancyMean)}};
 }
 
 std::string fmt(const char* format, double v) {
@@ -180,80 +91,12 @@ std::string asciiMeanStd(double mean, double stdev, const char* format) {
 
 }  // namespace
 
-int pairsDimension(const std::string& path) {
-  std::ifstream in(path);
-  const PairColumns c = parseHeader(readHeader(in, path), path);
-  return c.start[2] >= 0 ? 3 : 2;
-}
-
-template <int D>
-std::vector<StartGoal<D>> readPairs(const std::string& path) {
-  std::ifstream in(path);
-  const PairColumns c = parseHeader(readHeader(in, path), path);
-  const int dim = c.start[2] >= 0 ? 3 : 2;
-  if (dim != D)
-    throw std::runtime_error(path + ":1: the pairs are " + std::to_string(dim) +
-                             "D but a " + std::to_string(D) + "D map is used");
-  std::vector<StartGoal<D>> pairs;
-  std::string line;
-  long lineNo = 1;
-  static const char* startNames[3] = {"start_x", "start_y", "start_z"};
-  static const char* goalNames[3] = {"goal_x", "goal_y", "goal_z"};
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (trim(line).empty()) continue;
-    const std::string where = path + ":" + std::to_string(lineNo);
-    const auto fields = splitCsv(line);
-    if (fields.size() != c.count)
-      throw std::runtime_error(where + ": " + std::to_string(fields.size()) +
-                               " fields, the header has " + std::to_string(c.count));
-    StartGoal<D> p;
-    for (int a = 0; a < D; ++a) {
-      p.start[a] = parseNumber(fields[static_cast<std::size_t>(c.start[a])], where, startNames[a]);
-      p.goal[a] = parseNumber(fields[static_cast<std::size_t>(c.goal[a])], where, goalNames[a]);
-    }
-    pairs.push_back(p);
-  }
-  if (in.bad()) throw std::runtime_error(path + ": read error");
-  if (pairs.empty()) throw std::runtime_error(path + ": no pairs after the header");
-  return pairs;
-}
-
-template <int D>
-void writePairs(const std::vector<StartGoal<D>>& pairs, const std::string& path) {
-  std::string text = D == 3 ? "start_x,start_y,start_z,goal_x,goal_y,goal_z\n"
-                            : "start_x,start_y,goal_x,goal_y\n";
-  char buf[64];
-  for (const auto& p : pairs) {
-    for (int half = 0; half < 2; ++half) {
-      const Vec<D>& v = half == 0 ? p.start : p.goal;
-      for (int a = 0; a < D; ++a) {
-        if (!std::isfinite(v[a])) throw InvalidArgument("writePairs: a coordinate is not finite");
-        // Shortest text that reads back to the same double.
-        const auto res = std::to_chars(buf, buf + sizeof buf, v[a]);
-        text.append(buf, res.ptr);
-        text += (half == 1 && a == D - 1) ? "\n" : ",";
-      }
-    }
-  }
-  io::writeFileAtomic(path, text);
-}
-
-const std::vector<std::string>& knownPlanners() {
-  static const std::vector<std::string> names = {"sfgmp", "rrtstar", "prmstar", "rkhs",
-                                                 "rrtconnect"};
-  return names;
-}
-
 template <int D>
 void ComparisonOptions<D>::validate() const {
   if (planners.empty()) throw InvalidArgument("ComparisonOptions::planners is empty");
   std::set<std::string> seen;
   for (const auto& p : planners) {
-    const auto& known = knownPlanners();
-    if (std::find(known.begin(), known.end(), p) == known.end())
-      throw InvalidArgument("unknown planner '" + p +
-                            "' (expected sfgmp, rrtstar, prmstar, rkhs or rrtconnect)");
+    plannerFromName(p);  // throws for an unknown name
     if (!seen.insert(p).second) throw InvalidArgument("planner '" + p + "' listed twice");
   }
   if (repetitions < 1)
@@ -265,7 +108,7 @@ void ComparisonOptions<D>::validate() const {
   coarse.validate();
   sfgmp.validate();
   rkhs.validate();
-  OmplOptions<D> o = ompl;
+  ::sfgmp::ompl::OmplOptions<D> o = ompl;
   o.timeBudget = budget;
   o.validate();
 }
@@ -274,7 +117,7 @@ template <int D>
 PlannerStats summarize(const std::vector<const RunRecord<D>*>& runs) {
   PlannerStats s;
   s.runs = static_cast<int>(runs.size());
-  std::vector<double> occ, len, time;
+  std::vector<double> occ, len, time, startLen, startOcc;
   int successes = 0;
   for (const RunRecord<D>* r : runs) {
     time.push_back(r->seconds);
@@ -282,16 +125,24 @@ PlannerStats summarize(const std::vector<const RunRecord<D>*>& runs) {
     if (r->complete) {
       occ.push_back(r->metrics.maxOccupancy);
       len.push_back(r->metrics.length);
+      if (std::isfinite(r->startLength)) {
+        startLen.push_back(r->startLength);
+        startOcc.push_back(r->startMaxOccupancy);
+      }
     }
   }
   s.completeRuns = static_cast<int>(occ.size());
   s.successRate = runs.empty() ? kNaN : static_cast<double>(successes) / s.runs;
-  s.maxOccupancyMean = meanOf(occ);
+  s.maxOccupancyMean = mean(occ);
   s.maxOccupancyStd = sampleStd(occ);
-  s.lengthMean = meanOf(len);
+  s.lengthMean = mean(len);
   s.lengthStd = sampleStd(len);
-  s.timeMean = meanOf(time);
-  s.timeMedian = medianOf(time);
+  s.timeMean = mean(time);
+  s.timeMedian = median(time);
+  if (!startLen.empty()) {
+    s.startLengthMean = mean(startLen);
+    s.startMaxOccupancyMean = mean(startOcc);
+  }
   return s;
 }
 
@@ -337,38 +188,28 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
       for (const std::string& name : options.planners) {
         RunRecord<D> run;
         run.seed = seed;
-        if (name == "sfgmp") {
-          SfgmpOptions<D> so = options.sfgmp;
-          so.seed = seed;
-          SfgmpPlanner<D> planner(field, so);
-          SfgmpResult<D> result;
-          if (options.sfgmpInit == SfgmpInit::Coarse) {
-            CoarsePathOptions<D> co = options.coarse;
-            co.seed = omplSeed(seed);
-            SfgmpFromCoarse<D> fc = solveFromCoarsePath<D>(planner, q.start, q.goal, co,
-                                                           options.metrics.endpointTolerance);
-            run.coarseSeconds = fc.coarse.planSeconds;
-            run.coarseFailed = !fc.coarseUsed;
-            result = std::move(fc.result);
-          } else {
-            result = planner.solve(q.start, q.goal);
+        // Every planner gets this repetition's seed (OMPL's reduced to its range).
+        PlannerOptions<D> po;
+        po.sfgmp = options.sfgmp;
+        po.sfgmp.seed = seed;
+        po.rkhs = options.rkhs;
+        po.coarse = options.coarse;
+        po.coarse.seed = ompl::omplSeed(seed);
+        po.ompl = options.ompl;
+        po.ompl.timeBudget = options.budget;
+        po.ompl.seed = ompl::omplSeed(seed);
+        const PlanOutcome<D> outcome = plan<D>(plannerFromName(name), field, q.start, q.goal, po);
+        if (const auto& sf = outcome.sfgmp) {
+          run.initUsed = sf->init.used;
+          run.initSeconds = sf->init.seconds;
+          run.buildSeconds = sf->init.buildSeconds;
+          if (sf->init.chosen >= 0) {
+            run.startLength = sf->init.startLength;
+            run.startMaxOccupancy = sf->init.startMaxOccupancy;
           }
-          recordPath<D>(run, result, field, q, options.metrics);
-          run.seconds = run.coarseSeconds + result.planSeconds;
-        } else if (name == "rkhs") {
-          RkhsPlanner<D> planner(field, options.rkhs);
-          const RkhsResult<D> result = planner.solve(q.start, q.goal);
-          recordPath<D>(run, result, field, q, options.metrics);
-          run.seconds = result.planSeconds;
-        } else {
-          OmplOptions<D> oo = options.ompl;
-          oo.timeBudget = options.budget;
-          oo.seed = omplSeed(seed);
-          OmplPlanner<D> planner(field, plannerKindFromString(name), oo);
-          const PlannerResult<D> result = planner.solve(q.start, q.goal);
-          recordPath<D>(run, result, field, q, options.metrics);
-          run.seconds = result.planSeconds;
         }
+        recordPath<D>(run, outcome.result, field, q, options.metrics);
+        run.seconds = outcome.result.planSeconds;
         pr.runs[name].push_back(std::move(run));
         done += 1;
         if (progress) {
@@ -420,7 +261,7 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
   v.lengthFactor = lengthFactor;
   v.budget = comparison.budget;
   std::vector<double> times;
-  double coarse = 0;
+  double init = 0;
   for (std::size_t k = 0; k < comparison.pairs.size(); ++k) {
     const auto& pr = comparison.pairs[k];
     const PlannerStats& sf = pr.stats.at("sfgmp");
@@ -436,17 +277,16 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
     if (!(occupancy && length)) v.dominanceMissingPairs.push_back(k);
     for (const auto& run : pr.runs.at("sfgmp")) {
       times.push_back(run.seconds);
-      coarse += run.coarseSeconds;
+      init += run.initSeconds;
+      v.sfgmpBuildSeconds += run.buildSeconds;
     }
   }
   if (!comparison.pairs.empty())
     v.dominatedFraction = 1.0 - static_cast<double>(v.dominanceMissingPairs.size()) /
                                     static_cast<double>(comparison.pairs.size());
   if (!times.empty()) {
-    v.sfgmpMeanCoarseSeconds = coarse / static_cast<double>(times.size());
-    std::sort(times.begin(), times.end());
-    const std::size_t n = times.size();
-    v.sfgmpMedianSeconds = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+    v.sfgmpMeanInitSeconds = init / static_cast<double>(times.size());
+    v.sfgmpMedianSeconds = median(times);
   }
   return v;
 }
@@ -458,8 +298,8 @@ std::string comparisonTable(const Comparison<D>& comparison) {
      << " start-goal pair(s) x " << comparison.repetitions
      << " repetition(s); OMPL planners' budget " << fmt("%g", comparison.budget)
      << " s. Mean ± sample std over runs with a complete path; success = max occupancy < 0.5"
-        " with both ends at start and goal; time per run (SFGMP: coarse initial path "
-        "included).\n\n";
+        " with both ends at start and goal; time per run (SFGMP: its initial path included, the "
+        "global stage's one-off lattice build excluded).\n\n";
   os << "| |";
   for (const auto& n : comparison.planners) os << " " << displayName(n) << " |";
   os << "\n| --- |";
@@ -478,6 +318,10 @@ std::string comparisonTable(const Comparison<D>& comparison) {
   row("Planning time, mean [s]", [](const PlannerStats& s) { return fmt("%.3f", s.timeMean); });
   row("Planning time, median [s]",
       [](const PlannerStats& s) { return fmt("%.3f", s.timeMedian); });
+  row("Starting path: maximum occupancy",
+      [](const PlannerStats& s) { return fmt("%.2f", s.startMaxOccupancyMean); });
+  row("Starting path: length [m]",
+      [](const PlannerStats& s) { return fmt("%.2f", s.startLengthMean); });
   os << "\nThe paper's Table I (one pair of about 21 m on its Intel-Lab map), for scale: SFGMP "
         "0.36 ± 0.02 / 20.90 ± 0.10 m, RRT* 0.44 ± 0.03 / 21.50 ± 0.10 m, PRM* 0.46 ± 0.03 / "
         "22.50 ± 0.50 m (maximum occupancy / length).\n";
@@ -493,14 +337,15 @@ std::string comparisonTable(const Comparison<D>& comparison) {
        << "- " << (v->everyPair() ? "PASS" : "FAIL") << " SFGMP succeeds in every run on every "
        << "pair: " << n - v->sfgmpMissingPairs.size() << "/" << n << " pairs (missing: "
        << list(v->sfgmpMissingPairs) << ")\n"
-       << "- " << (v->dominates() ? "PASS" : "FAIL") << " on >= 90 % of pairs SFGMP's mean max "
+       << "- " << (v->dominates() ? "PASS" : "FAIL") << " on every pair SFGMP's mean max "
        << "occupancy <= RRT*'s and PRM*'s and its mean length <= " << fmt("%.2f", v->lengthFactor)
        << " x RRT*'s: " << fmt("%.0f %%", 100 * v->dominatedFraction) << " (missing: "
        << list(v->dominanceMissingPairs) << ")\n"
-       << "- " << (v->fast() ? "PASS" : "FAIL") << " SFGMP's median time, coarse initial path "
-       << "included, <= budget / 10 = " << fmt("%.3f", 0.1 * v->budget)
-       << " s: " << fmt("%.4f", v->sfgmpMedianSeconds) << " s (coarse path "
-       << fmt("%.4f", v->sfgmpMeanCoarseSeconds) << " s on average)\n";
+       << "- " << (v->fast() ? "PASS" : "FAIL") << " SFGMP's median time, initial path "
+       << "included, <= 0.030 s: " << fmt("%.4f", v->sfgmpMedianSeconds)
+       << " s (initial path " << fmt("%.4f", v->sfgmpMeanInitSeconds)
+       << " s on average; the lattice build, once per map, " << fmt("%.3f", v->sfgmpBuildSeconds)
+       << " s apart)\n";
   }
 
   os << "\n| pair | start | goal | planner | success | max occupancy | length [m] | time [s] |\n"
@@ -639,8 +484,6 @@ template struct ComparisonOptions<2>;
 template struct ComparisonOptions<3>;
 
 #define SFGMP_INSTANTIATE(D)                                                                   \
-  template std::vector<StartGoal<D>> readPairs<D>(const std::string&);                         \
-  template void writePairs<D>(const std::vector<StartGoal<D>>&, const std::string&);           \
   template PlannerStats summarize<D>(const std::vector<const RunRecord<D>*>&);                 \
   template Comparison<D> runComparison<D>(const OccupancyField<D>&,                            \
                                           const std::vector<StartGoal<D>>&,                    \
@@ -653,4 +496,4 @@ SFGMP_INSTANTIATE(2)
 SFGMP_INSTANTIATE(3)
 #undef SFGMP_INSTANTIATE
 
-}  // namespace sfgmp::ompl
+}  // namespace sfgmp::experiments

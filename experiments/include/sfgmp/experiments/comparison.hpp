@@ -11,13 +11,18 @@
 ///    the runs that returned a complete path (both ends at start and goal, valid or not), so an
 ///    SFGMP path through an obstacle counts while an OMPL "approximate solution" that stops
 ///    short of the goal does not; NaN (JSON null) when no run returned one;
-///  - time_mean: mean wall time per run over all runs (s). For SFGMP with the coarse
-///    initialisation it includes the coarse RRT-Connect path.
+///  - time_mean: mean wall time per run over all runs (s). For SFGMP it includes obtaining the
+///    initial path (the global stage's query, a coarse RRT-Connect path), not the global
+///    stage's lattice build (once per map; RunRecord::buildSeconds);
+///  - start_length_mean, start_max_occupancy_mean (SFGMP): the polylines its returned paths
+///    started from, over the complete runs, beside length_mean and max_occupancy_mean: what
+///    the optimisation itself changed.
 ///
 /// Seeds: repetition r of pair i runs every planner with seed mixSeed(seed + 7919 i + r)
 /// (OMPL gets it reduced to [1, 2^31 - 1]); the same options give the same SFGMP / RKHS paths.
 /// OMPL runs end on their time budget, so they are reproducible only in distribution.
 
+#include "sfgmp/experiments/planners.hpp"
 #include "sfgmp/ompl/baselines.hpp"
 #include "sfgmp/planner_status.hpp"
 #include "sfgmp/rkhs_planner.hpp"
@@ -26,59 +31,29 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace sfgmp::ompl {
-
-/// \brief One planning query.
-template <int D>
-struct StartGoal {
-  Vec<D> start = Vec<D>::Zero();  ///< start (m)
-  Vec<D> goal = Vec<D>::Zero();   ///< goal (m)
-};
-
-/// \brief The dimension of a pairs CSV file, from its header: 2 for
-/// `start_x,start_y,goal_x,goal_y`, 3 when `start_z` and `goal_z` are present too.
-/// Throws std::runtime_error naming the file when it cannot be read or the header lacks a
-/// column.
-int pairsDimension(const std::string& path);
-
-/// \brief Reads a pairs CSV file: a header naming the columns (any order; start_x, start_y,
-/// goal_x, goal_y, and start_z, goal_z for D = 3; other columns are ignored), then one pair per
-/// line; blank lines are skipped. Throws std::runtime_error "FILE:LINE: what is wrong" for a
-/// missing column, a wrong number of fields or a non-finite number, and when there are no pairs.
-template <int D>
-std::vector<StartGoal<D>> readPairs(const std::string& path);
-
-/// \brief Writes pairs as CSV (the header readPairs wants; each number the shortest text that
-/// reads back to the same double) atomically. Throws InvalidArgument on a non-finite coordinate.
-template <int D>
-void writePairs(const std::vector<StartGoal<D>>& pairs, const std::string& path);
-
-/// \brief The planner names a comparison knows: "sfgmp", "rrtstar", "prmstar", "rkhs",
-/// "rrtconnect".
-const std::vector<std::string>& knownPlanners();
-
-/// \brief How SFGMP's prior mean is chosen in a comparison.
-enum class SfgmpInit { Coarse, Straight };
+namespace sfgmp::experiments {
 
 /// \brief Everything that configures a comparison.
 template <int D>
 struct ComparisonOptions {
-  /// Planners, in report order (names from knownPlanners(), no duplicates).
+  /// Planners, in report order (names from plannerNames(), no duplicates).
   std::vector<std::string> planners = {"sfgmp", "rrtstar", "prmstar"};
   int repetitions = 10;      ///< runs per planner and pair
   double budget = 1.0;       ///< time budget of RRT*, PRM* and RRT-Connect (s)
   std::uint64_t seed = 1;    ///< base seed (see the file comment)
-  /// SFGMP's prior mean: a coarse RRT-Connect path (§III-C-2; `coarse` options) or the line.
-  SfgmpInit sfgmpInit = SfgmpInit::Coarse;
-  /// When the coarse path fails (no path), SFGMP falls back to the straight line.
-  CoarsePathOptions<D> coarse;
-  SfgmpOptions<D> sfgmp;     ///< SFGMP's options (its seed is replaced per run)
+  /// SFGMP's coarse RRT-Connect path, when sfgmp.init is coarse (the line when it fails).
+  ::sfgmp::ompl::CoarsePathOptions<D> coarse;
+  /// SFGMP's options (its seed is replaced per run); sfgmp.init chooses its prior mean (auto,
+  /// the default: the straight line when collision-free, else the global stage's corridors).
+  SfgmpOptions<D> sfgmp;
   RkhsOptions<D> rkhs;       ///< the RKHS planner's options
-  OmplOptions<D> ompl;       ///< the OMPL planners' options (timeBudget, seed replaced per run)
+  /// The OMPL planners' options (timeBudget, seed replaced per run).
+  ::sfgmp::ompl::OmplOptions<D> ompl;
   PathMetricsOptions metrics;  ///< how every path is measured
 
   /// \brief Throws InvalidArgument naming the first option out of range.
@@ -92,9 +67,15 @@ struct RunRecord {
   PointSet<D> path;           ///< its polyline (empty without a path)
   PathMetrics metrics;        ///< evaluatePath(path) (default values without a path)
   bool complete = false;      ///< a path with both ends at start and goal
-  double seconds = 0;         ///< wall time, coarse initial path included (s)
-  double coarseSeconds = 0;   ///< SFGMP: time of the coarse initial path (s); else 0
-  bool coarseFailed = false;  ///< SFGMP: the coarse path failed, the line was used instead
+  double seconds = 0;         ///< wall time, SFGMP's initial path included (s)
+  /// SFGMP: where its path started (straight, global, coarse, given); Straight for the others.
+  Initialisation initUsed = Initialisation::Straight;
+  double initSeconds = 0;     ///< SFGMP: time to obtain its starting path(s), in `seconds` (s)
+  double buildSeconds = 0;    ///< SFGMP: lattice build the run waited for, not in `seconds` (s)
+  /// SFGMP: length and max occupancy of the polyline its returned path started from (NaN for
+  /// the others): what the optimisation itself changed.
+  double startLength = std::numeric_limits<double>::quiet_NaN();
+  double startMaxOccupancy = std::numeric_limits<double>::quiet_NaN();
   int iterations = 0;         ///< the planner's iteration count
   std::uint64_t seed = 0;     ///< the seed the run used
   /// Max occupancy along the path after each iteration (SFGMP, RKHS; empty for OMPL ones).
@@ -112,6 +93,10 @@ struct PlannerStats {
   double lengthStd = 0;          ///< length_std (m)
   double timeMean = 0;           ///< time_mean (s)
   double timeMedian = 0;         ///< median wall time per run (s)
+  /// SFGMP: mean length / max occupancy of the starting polylines over the complete runs
+  /// (start_length_mean, start_max_occupancy_mean); NaN for the other planners.
+  double startLengthMean = std::numeric_limits<double>::quiet_NaN();
+  double startMaxOccupancyMean = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// \brief The statistics of a set of runs.
@@ -150,8 +135,8 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
 
 /// \brief The comparison as JSON text: {"pairs": [{"start": [...], "goal": [...], "results":
 /// {PLANNER: STATS}}, ...], "summary": {PLANNER: STATS}} with STATS = {"success_rate",
-/// "max_occupancy_mean", "max_occupancy_std", "length_mean", "length_std", "time_mean"};
-/// NaN is written as null.
+/// "max_occupancy_mean", "max_occupancy_std", "length_mean", "length_std", "time_mean",
+/// "start_length_mean", "start_max_occupancy_mean"}; NaN is written as null.
 template <int D>
 std::string comparisonJson(const Comparison<D>& comparison);
 
@@ -166,13 +151,17 @@ struct SfgmpVersusBaselines {
   /// needs a complete path itself).
   std::vector<std::size_t> dominanceMissingPairs;
   double dominatedFraction = 0;  ///< 1 - |dominanceMissingPairs| / pairs
-  double sfgmpMedianSeconds = 0;  ///< median SFGMP wall time per run, coarse path included (s)
-  double sfgmpMeanCoarseSeconds = 0;  ///< mean time of the coarse initial path per run (s)
+  /// Median SFGMP wall time per run, its initial path included, a lattice build excluded (s).
+  double sfgmpMedianSeconds = 0;
+  double sfgmpMeanInitSeconds = 0;  ///< mean time to obtain the initial path per run (s)
+  double sfgmpBuildSeconds = 0;     ///< lattice builds over all runs (s; once per map)
   double budget = 0;             ///< the OMPL planners' budget (s)
 
   bool everyPair() const { return sfgmpMissingPairs.empty(); }  ///< SFGMP succeeds everywhere
-  bool dominates(double fraction = 0.9) const { return dominatedFraction >= fraction; }
-  bool fast(double share = 0.1) const { return sfgmpMedianSeconds <= share * budget; }
+  /// SFGMP dominates on at least `fraction` of the pairs (issue 8: every pair).
+  bool dominates(double fraction = 1.0) const { return dominatedFraction >= fraction; }
+  /// SFGMP's median time is at most `seconds` (issue 8: 30 ms).
+  bool fast(double seconds = 0.03) const { return sfgmpMedianSeconds <= seconds; }
 };
 
 /// \brief SfgmpVersusBaselines of a comparison that ran "sfgmp", "rrtstar" and "prmstar";
@@ -210,4 +199,4 @@ std::vector<std::string> writeComparisonFigures(const Comparison<2>& comparison,
 extern template struct ComparisonOptions<2>;
 extern template struct ComparisonOptions<3>;
 
-}  // namespace sfgmp::ompl
+}  // namespace sfgmp::experiments
