@@ -14,7 +14,8 @@
 /// given that budget; then issue 8's three targets with PASS/FAIL (success in every run,
 /// dominance on every pair, median time <= 30 ms with the one-off lattice build apart), the
 /// pairs that miss, and one JSON line (the comparison plus the targets).
-/// With --out, also the comparison's JSON, markdown table and figures.
+/// With --out, also the comparison's JSON, markdown table and figure data (sfgmp.plot draws
+/// the figures).
 
 #include "bench_common.hpp"
 
@@ -252,7 +253,7 @@ void benchmark(const Args& args) {
                           j.dump() + "\n");
       io::writeFileAtomic((std::filesystem::path(args.out) / "table.md").string(),
                           experiments::comparisonTable<2>(c));
-      experiments::writeComparisonFigures(c, map, args.out);
+      experiments::writeComparisonFigureData(c, map, args.out);
     }
   }
 }

@@ -23,30 +23,7 @@
 
 namespace sfgmp {
 
-void GlobalPlannerOptions::validate() const {
-  auto fail = [](const std::string& what, double v) {
-    std::ostringstream msg;
-    msg << "GlobalPlannerOptions::" << what << ", got " << v;
-    throw InvalidArgument(msg.str());
-  };
-  if (!(cellSize >= 0) || !std::isfinite(cellSize)) fail("cellSize must be >= 0", cellSize);
-  if (!(validThreshold > 0 && validThreshold <= 1))
-    fail("validThreshold (P_valid) must be in (0, 1]", validThreshold);
-  if (!(footprintRadius >= 0) || !std::isfinite(footprintRadius))
-    fail("footprintRadius must be >= 0", footprintRadius);
-  if (!std::isfinite(occupancyWeight))
-    fail("occupancyWeight must be finite (negative: from lambda)", occupancyWeight);
-  if (corridors < 1) fail("corridors must be >= 1", corridors);
-  if (!(corridorSlack >= 0) || !std::isfinite(corridorSlack))
-    fail("corridorSlack must be >= 0", corridorSlack);
-  if (!(minObstacleSize >= 0) || !std::isfinite(minObstacleSize))
-    fail("minObstacleSize must be >= 0", minObstacleSize);
-  if (!(alternativeRadius >= 0) || !std::isfinite(alternativeRadius))
-    fail("alternativeRadius must be >= 0", alternativeRadius);
-  if (maxNodes < 16 || maxNodes > (std::int64_t(1) << 31) - 1)
-    fail("maxNodes must be in [16, 2^31 - 1]", static_cast<double>(maxNodes));
-  if (maxExpansions < 0) fail("maxExpansions must be >= 0", static_cast<double>(maxExpansions));
-}
+void GlobalPlannerOptions::validate() const { validateFields(*this); }
 
 namespace detail {
 

@@ -16,25 +16,15 @@
 
 namespace sfgmp {
 
-std::string toString(Initialisation init) {
-  switch (init) {
-    case Initialisation::Auto: return "auto";
-    case Initialisation::Straight: return "straight";
-    case Initialisation::Global: return "global";
-    case Initialisation::Coarse: return "coarse";
-    case Initialisation::Given: return "given";
-    case Initialisation::Warm: return "warm";
-  }
-  return "unknown";
-}
+std::string toString(Initialisation init) { return enumName(init); }
 
 Initialisation initialisationFromString(const std::string& name) {
-  if (name == "auto") return Initialisation::Auto;
-  if (name == "straight") return Initialisation::Straight;
-  if (name == "global") return Initialisation::Global;
-  if (name == "coarse") return Initialisation::Coarse;
-  throw InvalidArgument("unknown initialisation '" + name +
-                        "' (expected auto, straight, global or coarse)");
+  const Initialisation init = enumFromName<Initialisation>(name, "initialisation");
+  if (init == Initialisation::Given || init == Initialisation::Warm)
+    throw InvalidArgument("initialisation = '" + name +
+                          "': expected one of auto, straight, global, coarse (given and warm "
+                          "only describe results)");
+  return init;
 }
 
 namespace {

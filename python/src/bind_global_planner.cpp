@@ -4,6 +4,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "bind_options.hpp"
 
 #include "sfgmp/global_planner.hpp"
 
@@ -101,29 +102,9 @@ body_points : array_like, shape (K, D), optional
 }  // namespace
 
 void bindGlobalPlanner(py::module_& m) {
-  OptionsBinder<GlobalPlannerOptions>(m, "GlobalPlannerOptions",
-                                      "Everything that configures the global stage (lattice, "
-                                      "footprint, k corridors).")
-      .field("cell_size", &GlobalPlannerOptions::cellSize,
-             "lattice spacing h (m); 0: half the field's resolution")
-      .field("valid_threshold", &GlobalPlannerOptions::validThreshold,
-             "P_valid: a node is valid when its footprint is below this")
-      .field("footprint_radius", &GlobalPlannerOptions::footprintRadius,
-             "radius of a disc / ball robot (m); 0: the body points alone")
-      .field("occupancy_weight", &GlobalPlannerOptions::occupancyWeight,
-             "w of the move cost ds (1 + w c); negative: 1 / lambda of the SFGMP options")
-      .field("corridors", &GlobalPlannerOptions::corridors,
-             "k: corridors returned, in distinct homotopy classes")
-      .field("corridor_slack", &GlobalPlannerOptions::corridorSlack,
-             "alternatives costing more than (1 + slack) x the best are dropped")
-      .field("min_obstacle_size", &GlobalPlannerOptions::minObstacleSize,
-             "2D: obstacles smaller than this (m) do not separate classes")
-      .field("alternative_radius", &GlobalPlannerOptions::alternativeRadius,
-             "3D alternatives: cost raised within this distance of earlier corridors (m)")
-      .field("max_nodes", &GlobalPlannerOptions::maxNodes, "upper bound on lattice nodes")
-      .field("max_expansions", &GlobalPlannerOptions::maxExpansions,
-             "upper bound on search states per query; 0: 8 x the nodes")
-      .finish();
+  bindOptions<GlobalPlannerOptions>(m, "GlobalPlannerOptions",
+                                    "Everything that configures the global stage (lattice, "
+                                    "footprint, k corridors).");
   py::class_<LatticeInfo>(m, "LatticeInfo", "Build figures of one lattice.")
       .def_readonly("cell_size", &LatticeInfo::cellSize, "h used (m)")
       .def_readonly("nodes", &LatticeInfo::nodes, "lattice nodes")

@@ -51,6 +51,7 @@
 /// and (2D) has the same word.
 
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/planner_status.hpp"
 
 #include <cstdint>
@@ -61,35 +62,69 @@
 
 namespace sfgmp {
 
-/// \brief Everything that configures the global stage (the lattice and its queries).
+/// \brief Everything that configures the global stage (the lattice and its queries); every
+/// field's meaning, unit and range is in OptionTable<GlobalPlannerOptions> below.
 struct GlobalPlannerOptions {
-  /// Lattice spacing h (m); 0: half the field's resolution(), so that a wall as thin as the
-  /// field's length scale still covers a node. Raised when the lattice would exceed maxNodes.
   double cellSize = 0.0;
-  double validThreshold = 0.5;   ///< P_valid: a node is valid when its footprint is below this
-  /// Radius of a disc (2D) / ball (3D) robot (m): no node with p >= P_valid within it; 0: the
-  /// footprint is the body points alone.
+  double validThreshold = 0.5;
   double footprintRadius = 0.0;
-  /// w of the move cost ds (1 + w c) (1 / occupancy); negative: 1 / lambda of the SFGMP options
-  /// served (see the file comment), and 4 (= 1 / 0.25, SFGMP's default lambda) when the global
-  /// planner is used alone.
   double occupancyWeight = -1.0;
-  int corridors = 3;             ///< k: corridors returned, in distinct homotopy classes (>= 1)
-  /// Alternatives costing more than (1 + corridorSlack) x the best corridor are not returned:
-  /// refinement shortens a simplified corridor by a few per cent at most, so they cannot win.
+  int corridors = 3;
   double corridorSlack = 0.1;
-  /// 2D: islands whose bounding-box diagonal is below this (m) do not separate classes.
   double minObstacleSize = 1.0;
-  /// 3D alternatives: the cost is raised within this distance of earlier corridors (m); 0: 1 m.
   double alternativeRadius = 0.0;
-  /// Upper bound on lattice nodes; a finer cellSize is coarsened to fit (memory: ~13 B / node).
   std::int64_t maxNodes = std::int64_t(1) << 25;
-  /// Upper bound on search states expanded per query (the search ends with the corridors found
-  /// so far); 0: 8 x the lattice's nodes.
   std::int64_t maxExpansions = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
+};
+
+/// \brief The fields of GlobalPlannerOptions: meaning, unit and range.
+template <>
+struct OptionTable<GlobalPlannerOptions> {
+  static constexpr const char* name = "GlobalPlannerOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = GlobalPlannerOptions;
+    v(field("cellSize", &O::cellSize, "m",
+            "lattice spacing h; 0: half the field's resolution, so that a wall as thin as the "
+            "field's length scale still covers a node; raised when the lattice would exceed "
+            "maxNodes")
+          .nonNegative());
+    v(field("validThreshold", &O::validThreshold, "",
+            "P_valid: a node is valid when its footprint's occupancy is below this")
+          .inLeftOpenRange(0, 1));
+    v(field("footprintRadius", &O::footprintRadius, "m",
+            "radius of a disc (2D) / ball (3D) robot: no node with p >= P_valid within it; 0: "
+            "the footprint is the body points alone")
+          .nonNegative());
+    v(field("occupancyWeight", &O::occupancyWeight, "1/occupancy",
+            "w of the move cost ds (1 + w c); negative: 1 / lambda of the SFGMP options served, "
+            "and 4 (1 / SFGMP's default lambda) when the global planner is used alone"));
+    v(field("corridors", &O::corridors, "",
+            "k: corridors returned, in distinct homotopy classes")
+          .atLeast(1));
+    v(field("corridorSlack", &O::corridorSlack, "",
+            "alternatives costing more than (1 + corridorSlack) x the best corridor are not "
+            "returned (refinement shortens a simplified corridor by a few per cent at most)")
+          .nonNegative());
+    v(field("minObstacleSize", &O::minObstacleSize, "m",
+            "2D: islands whose bounding-box diagonal is below this do not separate classes")
+          .nonNegative());
+    v(field("alternativeRadius", &O::alternativeRadius, "m",
+            "3D alternatives: the cost is raised within this distance of earlier corridors; "
+            "0: 1 m")
+          .nonNegative());
+    v(field("maxNodes", &O::maxNodes, "",
+            "upper bound on lattice nodes; a finer cellSize is coarsened to fit (about 13 B per "
+            "node)")
+          .inRange(16, 2147483647.0));
+    v(field("maxExpansions", &O::maxExpansions, "",
+            "upper bound on search states expanded per query (the search ends with the "
+            "corridors found so far); 0: 8 x the lattice's nodes")
+          .nonNegative());
+  }
 };
 
 /// \brief One corridor: a collision-free (on the lattice) polyline from start to goal.
