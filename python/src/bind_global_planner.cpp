@@ -5,6 +5,7 @@
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
 #include "bind_options.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/global_planner.hpp"
 
@@ -67,6 +68,7 @@ body_points : array_like, shape (K, D), optional
         const Vec<D> s = toPoint<D>(start, "start");
         const Vec<D> g = toPoint<D>(goal, "goal");
         py::gil_scoped_release release;
+        const ReadLock lock(field);
         return p.plan(field, s, g, weight);
       },
       py::arg("field"), py::arg("start"), py::arg("goal"), py::arg("occupancy_weight") = -1.0,
@@ -77,6 +79,7 @@ body_points : array_like, shape (K, D), optional
       "build",
       [](const Planner& p, const OccupancyField<D>& field) {
         py::gil_scoped_release release;
+        const ReadLock lock(field);
         return p.build(field);
       },
       py::arg("field"), "Builds (or fetches) the lattice for the field's current revision.");
@@ -84,6 +87,7 @@ body_points : array_like, shape (K, D), optional
       "refresh",
       [](const Planner& p, const OccupancyField<D>& field, const Box<D>& changed) {
         py::gil_scoped_release release;
+        const ReadLock lock(field);
         return p.refresh(field, changed);
       },
       py::arg("field"), py::arg("changed"),

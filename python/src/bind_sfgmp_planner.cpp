@@ -5,6 +5,7 @@
 #include "bind_common.hpp"
 #include "bind_options.hpp"
 #include "bind_modules.hpp"
+#include "map_guard.hpp"
 
 #include "sfgmp/sfgmp_planner.hpp"
 
@@ -73,15 +74,18 @@ Examples
                                                                "callback (record, gp) -> None");
         if (initial.is_none()) {
           py::gil_scoped_release release;
+          const ReadLock lock(planner.field());
           return planner.solve(s, g);
         }
         if (py::isinstance<GPPath<D>>(initial)) {
           const GPPath<D> path = py::cast<GPPath<D>>(initial);
           py::gil_scoped_release release;
+          const ReadLock lock(planner.field());
           return planner.solve(s, g, path);
         }
         const PointSet<D> polyline = PointsIn<D>(initial, "initial").copy();
         py::gil_scoped_release release;
+        const ReadLock lock(planner.field());
         return planner.solve(s, g, polyline);
       },
       py::arg("start"), py::arg("goal"), py::arg("initial") = py::none(),
@@ -115,6 +119,7 @@ ValueError
         const Vec<D> s = toPoint<D>(start, "start");
         const Vec<D> g = toPoint<D>(goal, "goal");
         py::gil_scoped_release release;
+        const ReadLock lock(planner.field());
         return planner.replan(previous, s, g, changed);
       },
       py::arg("previous"), py::arg("start"), py::arg("goal"), py::arg("changed") = py::none(),

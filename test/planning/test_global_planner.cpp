@@ -3,7 +3,7 @@
 /// known lengths), a sealed world, a brute-force search on a small lattice, distinct homotopy
 /// classes, footprints, 3D alternatives, and the lattice's reuse and invalidation.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/footprint_field.hpp"
 #include "sfgmp/global_planner.hpp"
 #include "sfgmp/sfgmp_planner.hpp"  // discFootprint
@@ -19,7 +19,7 @@
 namespace sfgmp {
 namespace {
 
-using testing::GeometryField;
+using test::GeometryField;
 
 /// True when every point of the densely sampled path is outside the obstacles.
 template <int D>
@@ -42,8 +42,8 @@ double coordinateWhereXIs(const PointSet<D>& path, double x, int axis) {
 
 TEST(GlobalPlanner, FindsTheMazesOneSolutionAtItsKnownLength) {
   GlobalPlanner<2>::clearCache();
-  const World<2> w = testing::mazeWorld();
-  const GeometryField<2> field(w);
+  const World<2> w = test::mazeWorld();
+  const GeometryField<2> field(w, 0.05, 0.1);
   GlobalPlannerOptions o;
   o.occupancyWeight = 0;  // shortest length: the taut string is the oracle
   o.corridors = 3;
@@ -53,7 +53,7 @@ TEST(GlobalPlanner, FindsTheMazesOneSolutionAtItsKnownLength) {
   // One solution: every wall is attached to the border, so there is one homotopy class.
   ASSERT_EQ(plan.corridors.size(), 1u);
   const Corridor<2>& c = plan.corridors.front();
-  const double shortest = testing::mazeShortestLength();
+  const double shortest = test::mazeShortestLength();
   const double h = gp.info().cellSize;
   EXPECT_GE(c.length, shortest - 1e-9);
   // Simplified lattice path: within a few cells of the taut string round six corners.
@@ -66,8 +66,8 @@ TEST(GlobalPlanner, FindsTheMazesOneSolutionAtItsKnownLength) {
 }
 
 TEST(GlobalPlanner, ReturnsBothCorridorsAtTheirKnownLengthsInDistinctClasses) {
-  const World<2> w = testing::twoCorridorWorld();
-  const GeometryField<2> field(w);
+  const World<2> w = test::twoCorridorWorld();
+  const GeometryField<2> field(w, 0.05, 0.1);
   GlobalPlannerOptions o;
   o.occupancyWeight = 0;
   o.corridors = 2;
@@ -109,7 +109,7 @@ TEST(GlobalPlanner, KCorridorsAreInDistinctHomotopyClasses) {
   for (double x : {3.0, 6.0, 9.0}) w.boxes.push_back({Vec<2>(x, 4.0), Vec<2>(0.6, 1.2)});
   w.start = Vec<2>(1, 4.2);
   w.goal = Vec<2>(11, 3.8);
-  const GeometryField<2> field(w);
+  const GeometryField<2> field(w, 0.05, 0.1);
   GlobalPlannerOptions o;
   o.corridors = 4;
   o.corridorSlack = 1.0;
@@ -140,8 +140,8 @@ TEST(GlobalPlanner, KCorridorsAreInDistinctHomotopyClasses) {
 }
 
 TEST(GlobalPlanner, ReportsNoPathOnASealedWorldWithoutSearching) {
-  const World<2> w = testing::sealedWorld();
-  const GeometryField<2> field(w);
+  const World<2> w = test::sealedWorld();
+  const GeometryField<2> field(w, 0.05, 0.1);
   GlobalPlanner<2> gp;
   const GlobalPlan<2> plan = gp.plan(field, w.start, w.goal);
   EXPECT_EQ(plan.status, PlannerStatus::NoSolution);
@@ -160,7 +160,7 @@ TEST(GlobalPlanner, AgreesWithBellmanFordOnASmallLattice) {
   w.bounds = {Vec<2>(0, 0), Vec<2>(3, 2)};
   w.discs.push_back({Vec<2>(1.4, 1.1), 0.45});
   w.boxes.push_back({Vec<2>(2.2, 0.6), Vec<2>(0.15, 0.5)});
-  const GeometryField<2> field(w, 6.0);  // soft: the occupancy term matters
+  const GeometryField<2> field(w, 1.0 / 6.0, 0.1);  // soft: the occupancy term matters
   GlobalPlannerOptions o;
   o.cellSize = 0.1;
   o.occupancyWeight = 4.0;
@@ -218,7 +218,7 @@ TEST(GlobalPlanner, TheFootprintMustFitThroughAGap) {
   w.boxes.push_back({Vec<2>(3, 3.125), Vec<2>(0.2, 0.875)});  // y in [2.25, 4]: a 0.5 m gap
   w.start = Vec<2>(1, 2);
   w.goal = Vec<2>(5, 2);
-  const GeometryField<2> field(w);
+  const GeometryField<2> field(w, 0.05, 0.1);
   for (double radius : {0.0, 0.15, 0.35}) {
     GlobalPlannerOptions o;
     o.footprintRadius = radius;
@@ -247,7 +247,7 @@ TEST(GlobalPlanner, ThreeDimensionsAlternativesPassThroughDifferentWindows) {
   w.boxes.push_back({Vec<3>(3, 3.75, 2), Vec<3>(0.1, 0.25, 0.5)});
   w.start = Vec<3>(1, 2.2, 2);
   w.goal = Vec<3>(5, 2.2, 2);
-  const GeometryField<3> field(w, 20.0, 0.2);
+  const GeometryField<3> field(w, 0.05, 0.2);
   GlobalPlannerOptions o;
   o.corridors = 2;
   o.corridorSlack = 0.5;
@@ -266,15 +266,15 @@ TEST(GlobalPlanner, ThreeDimensionsAlternativesPassThroughDifferentWindows) {
   // Sealed in 3D: close both windows.
   World<3> sealed = w;
   sealed.boxes.push_back({Vec<3>(3, 2, 2), Vec<3>(0.1, 2, 0.5)});
-  const GeometryField<3> closed(sealed, 20.0, 0.2);
+  const GeometryField<3> closed(sealed, 0.05, 0.2);
   EXPECT_EQ(GlobalPlanner<3>(o).plan(closed, w.start, w.goal).status, PlannerStatus::NoSolution);
 }
 
 TEST(GlobalPlanner, TheLatticeIsBuiltOncePerRevisionAndShared) {
   GlobalPlanner<2>::clearCache();
-  const World<2> w = testing::fixtureWorld();
-  HilbertMap<2> map = testing::fixtureMap();  // a copy: a new revision
-  EXPECT_NE(map.revision(), testing::fixtureMap().revision());
+  const World<2> w = test::fixtureWorld();
+  HilbertMap<2> map = test::fixtureMap();  // a copy: a new revision
+  EXPECT_NE(map.revision(), test::fixtureMap().revision());
   GlobalPlanner<2> gp;
   const Vec<2> s(0.7, 3.5), g(5.3, 3.5);
   const GlobalPlan<2> first = gp.plan(map, s, g);
@@ -302,7 +302,7 @@ TEST(GlobalPlanner, TheLatticeIsBuiltOncePerRevisionAndShared) {
   const GlobalPlan<2> after = gp.plan(map, s, g);
   EXPECT_GT(after.buildSeconds, 0.0);
   // refresh() over the changed region agrees with the rebuild.
-  HilbertMap<2> again = testing::fixtureMap();
+  HilbertMap<2> again = test::fixtureMap();
   GlobalPlanner<2> incremental;
   incremental.build(again);
   for (int e = 0; e < 20; ++e) again.partialFit(wall);
@@ -322,8 +322,8 @@ TEST(GlobalPlanner, AFootprintFieldIsSampledThroughItsBase) {
   // A FootprintField made per query (as the MRPT planner does) reuses one lattice of its base
   // map, and agrees with planning on the base with the same body points.
   GlobalPlanner<2>::clearCache();
-  const World<2> w = testing::twoCorridorWorld();
-  const GeometryField<2> base(w);
+  const World<2> w = test::twoCorridorWorld();
+  const GeometryField<2> base(w, 0.05, 0.1);
   const std::vector<Vec<2>> body = discFootprint<2>(0.3, 12, true);
   GlobalPlannerOptions o;
   o.corridors = 2;

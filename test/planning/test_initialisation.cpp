@@ -3,7 +3,7 @@
 /// stage's corridors otherwise; several corridors are refined deterministically; no path is a
 /// status; warm-start replanning continues the previous path or reroutes round new obstacles.
 
-#include "fixtures.hpp"
+#include "fixtures/worlds.hpp"
 #include "sfgmp/sfgmp_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -13,12 +13,12 @@
 namespace sfgmp {
 namespace {
 
-using testing::GeometryField;
+using test::GeometryField;
 
 TEST(Initialisation, AutoTakesTheStraightLineWhenItIsFree) {
-  const HilbertMap<2>& map = testing::fixtureMap();
+  const HilbertMap<2>& map = test::fixtureMap();
   const Vec<2> s(0.7, 3.5), g(5.3, 3.5);  // above the disc: the line is free
-  ASSERT_TRUE(evaluatePath<2>(map, testing::segment<2>(s, g), s, g).success);
+  ASSERT_TRUE(evaluatePath<2>(map, test::segment<2>(s, g), s, g).success);
   SfgmpOptions<2> o;
   o.seed = 4;
   const SfgmpResult<2> autoRun = SfgmpPlanner<2>(map, o).solve(s, g);
@@ -33,8 +33,8 @@ TEST(Initialisation, AutoTakesTheStraightLineWhenItIsFree) {
 }
 
 TEST(Initialisation, AutoGoesRoundAnObstacleOnTheLineThroughItsCentre) {
-  const World<2> w = testing::centreBlockedWorld();
-  const HilbertMap<2>& map = testing::centreBlockedMap();
+  const World<2> w = test::centreBlockedWorld();
+  const HilbertMap<2>& map = test::centreBlockedMap();
   for (std::uint64_t seed : {0u, 1u, 2u}) {
     SfgmpOptions<2> o;
     o.seed = seed;
@@ -54,8 +54,8 @@ TEST(Initialisation, AutoGoesRoundAnObstacleOnTheLineThroughItsCentre) {
 }
 
 TEST(Initialisation, CorridorsAreRefinedDeterministicallyAndTheBestKept) {
-  const World<2> w = testing::twoCorridorWorld();
-  const GeometryField<2> field(w);
+  const World<2> w = test::twoCorridorWorld();
+  const GeometryField<2> field(w, 0.05, 0.1);
   SfgmpOptions<2> o;
   o.init = Initialisation::Global;
   o.globalStage.corridors = 2;
@@ -81,8 +81,8 @@ TEST(Initialisation, CorridorsAreRefinedDeterministicallyAndTheBestKept) {
 }
 
 TEST(Initialisation, NoPathIsAStatusWithAReason) {
-  const World<2> w = testing::sealedWorld();
-  const GeometryField<2> field(w);
+  const World<2> w = test::sealedWorld();
+  const GeometryField<2> field(w, 0.05, 0.1);
   const SfgmpResult<2> r = SfgmpPlanner<2>(field).solve(w.start, w.goal);
   EXPECT_EQ(r.status, PlannerStatus::NoSolution);
   EXPECT_EQ(r.path.rows(), 0);
@@ -91,10 +91,10 @@ TEST(Initialisation, NoPathIsAStatusWithAReason) {
 }
 
 TEST(Initialisation, CoarseNeedsACoarsePlanner) {
-  const World<2> w = testing::centreBlockedWorld();
+  const World<2> w = test::centreBlockedWorld();
   SfgmpOptions<2> o;
   o.init = Initialisation::Coarse;
-  SfgmpPlanner<2> planner(testing::centreBlockedMap(), o);
+  SfgmpPlanner<2> planner(test::centreBlockedMap(), o);
   EXPECT_THROW(planner.solve(w.start, w.goal), InvalidArgument);
   // Any coarse planner will do: here a polyline above the disc.
   planner.setCoarsePlanner([](const Vec<2>& s, const Vec<2>& g) {
@@ -112,8 +112,8 @@ TEST(Initialisation, CoarseNeedsACoarsePlanner) {
 }
 
 TEST(Initialisation, ReplanContinuesThePreviousPathOnAnUnchangedMap) {
-  const World<2> w = testing::centreBlockedWorld();
-  const HilbertMap<2>& map = testing::centreBlockedMap();
+  const World<2> w = test::centreBlockedWorld();
+  const HilbertMap<2>& map = test::centreBlockedMap();
   SfgmpPlanner<2> planner(map);
   const SfgmpResult<2> first = planner.solve(w.start, w.goal);
   ASSERT_TRUE(first.metrics.success);
@@ -134,8 +134,8 @@ TEST(Initialisation, ReplanContinuesThePreviousPathOnAnUnchangedMap) {
 }
 
 TEST(Initialisation, ReplanReroutesWhenNewScansBlockThePath) {
-  const World<2> w = testing::centreBlockedWorld();
-  HilbertMap<2> map = testing::centreBlockedMap();
+  const World<2> w = test::centreBlockedWorld();
+  HilbertMap<2> map = test::centreBlockedMap();
   SfgmpPlanner<2> planner(map);
   const SfgmpResult<2> first = planner.solve(w.start, w.goal);
   ASSERT_TRUE(first.metrics.success);
@@ -161,10 +161,10 @@ TEST(Initialisation, ReplanReroutesWhenNewScansBlockThePath) {
 }
 
 TEST(Initialisation, ThreeDimensionalAutoGoesRoundTheBall) {
-  const World<3> w = testing::fixtureWorld3();
+  const World<3> w = test::fixtureWorld3();
   World<3> centred = w;
   centred.discs[0].centre = Vec<3>(3.0, 2.0, 2.0);  // on the line
-  const GeometryField<3> field(centred, 20.0, 0.2);
+  const GeometryField<3> field(centred, 0.05, 0.2);
   const SfgmpResult<3> r = SfgmpPlanner<3>(field).solve(w.start, w.goal);
   ASSERT_EQ(r.status, PlannerStatus::ExactSolution);
   EXPECT_EQ(r.init.used, Initialisation::Global);

@@ -65,7 +65,7 @@ def ring_map(ring):
 
 @pytest.fixture(scope="session")
 def fixture_world():
-    """The C++ planning tests' fixture world (test/planning/fixtures.hpp): 6 m x 4 m, one disc
+    """The C++ planning tests' fixture world (test/fixtures/worlds.hpp): 6 m x 4 m, one disc
     slightly off the start-goal line and one box beside it."""
     return sfgmp.World2D(
         bounds=((0.0, 0.0), (6.0, 4.0)),
@@ -105,7 +105,7 @@ def two_disc_map(two_disc_world):
 @pytest.fixture(scope="session")
 def centre_blocked_world():
     """A disc centred on the start-goal line: the straight line crosses it through its centre
-    (test/planning/fixtures.hpp's centreBlockedWorld)."""
+    (test/fixtures/worlds.hpp's centreBlockedWorld)."""
     return sfgmp.World2D(
         bounds=((0.0, 0.0), (6.0, 4.0)),
         discs=[sfgmp.Disc2D(centre=[3.0, 2.0], radius=0.7)],

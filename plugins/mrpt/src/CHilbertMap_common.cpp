@@ -27,6 +27,7 @@ HilbertMap<2> detail::makeEmptyMap(const HilbertMapOptions& options, const Box<2
   if (!extent.lo.allFinite() || !extent.hi.allFinite() ||
       !(extent.hi.array() > extent.lo.array()).all())
     throw InvalidArgument("CHilbertMap: the extent must satisfy min_x < max_x and min_y < max_y");
+  HilbertMap<2>::checkMemoryFor(options, extent);
   std::unique_ptr<FeatureMap<2>> features;
   switch (options.features) {
     case FeatureKind::Sparse:
@@ -63,6 +64,7 @@ CHilbertMap::CHilbertMap(HilbertMap<2> map) : map_(std::move(map)) {}
 void CHilbertMap::setHilbertMap(HilbertMap<2> map) {
   map_ = std::move(map);
   insertedScans_ = 0;
+  mapChanged();
 }
 
 double CHilbertMap::occupancy(double x, double y) const { return map_.occupancy(Vec<2>(x, y)); }
@@ -72,6 +74,16 @@ bool CHilbertMap::isEmpty() const { return map_.weights().isZero(0.0); }
 void CHilbertMap::internal_clear() {
   map_ = HilbertMap<2>(map_.features().clone(), map_.options(), map_.bounds());
   insertedScans_ = 0;
+  mapChanged();
+}
+
+void CHilbertMap::mapChanged() {
+  std::lock_guard<std::mutex> lock(derived_.mutex);
+  derived_.model.reset();
+  derived_.scan.reset();
+  derived_.boundary.reset();
+  derived_.boundary3d.reset();
+  derived_.texture.reset();
 }
 
 std::string CHilbertMap::asString() const {

@@ -59,50 +59,38 @@ ScanSamplingOptions CHilbertMap::TInsertionOptions::sampling(std::int64_t k) con
 
 void CHilbertMap::TLikelihoodOptions::loadFromConfigFile(const CConfigFileBase& s,
                                                          const std::string& sec) {
-  decimation = readInt(s, sec, "decimation", decimation);
-  rangeLimit = readDouble(s, sec, "rangeLimit", rangeLimit);
-  probabilityFloor = readDouble(s, sec, "probabilityFloor", probabilityFloor);
-  occupiedThreshold = readDouble(s, sec, "occupiedThreshold", occupiedThreshold);
-  searchStep = readDouble(s, sec, "searchStep", searchStep);
+  model.decimation = readInt(s, sec, "decimation", model.decimation);
+  model.rangeLimit = readDouble(s, sec, "rangeLimit", model.rangeLimit);
+  boundary.occupiedThreshold =
+      readDouble(s, sec, "occupiedThreshold", boundary.occupiedThreshold);
+  boundary.step = readDouble(s, sec, "searchStep", boundary.step);
   searchRadius = readDouble(s, sec, "searchRadius", searchRadius);
   inSection(sec, [&] { validate(); });
 }
 
 void CHilbertMap::TLikelihoodOptions::saveToConfigFile(CConfigFileBase& t,
                                                        const std::string& sec) const {
-  t.write(sec, "decimation", decimation, -1, -1, "use every decimation-th beam");
-  writeDouble(t, sec, "rangeLimit", rangeLimit, "hits farther than this are ignored (m)");
-  writeDouble(t, sec, "probabilityFloor", probabilityFloor, "p clipped below this before log");
-  writeDouble(t, sec, "occupiedThreshold", occupiedThreshold,
-          "matching: obstacle where p exceeds this");
-  writeDouble(t, sec, "searchStep", searchStep, "matching: search grid step (m), 0 = auto");
+  t.write(sec, "decimation", model.decimation, -1, -1, "use every decimation-th beam");
+  writeDouble(t, sec, "rangeLimit", model.rangeLimit, "returns farther than this are ignored (m)");
+  writeDouble(t, sec, "occupiedThreshold", boundary.occupiedThreshold,
+              "matching: the boundary of p > this");
+  writeDouble(t, sec, "searchStep", boundary.step, "matching: boundary lattice step (m), 0 = auto");
   writeDouble(t, sec, "searchRadius", searchRadius,
           "squareDistanceToClosestCorrespondence radius (m)");
 }
 
 void CHilbertMap::TLikelihoodOptions::dumpToTextStream(std::ostream& out) const {
   out << "\n----------- [CHilbertMap::TLikelihoodOptions] ------------\n\n"
-      << "decimation                              = " << decimation << "\n"
-      << "rangeLimit                              = " << rangeLimit << "\n"
-      << "probabilityFloor                        = " << probabilityFloor << "\n"
-      << "occupiedThreshold                       = " << occupiedThreshold << "\n"
-      << "searchStep                              = " << searchStep << "\n"
+      << "decimation                              = " << model.decimation << "\n"
+      << "rangeLimit                              = " << model.rangeLimit << "\n"
+      << "occupiedThreshold                       = " << boundary.occupiedThreshold << "\n"
+      << "searchStep                              = " << boundary.step << "\n"
       << "searchRadius                            = " << searchRadius << "\n";
 }
 
 void CHilbertMap::TLikelihoodOptions::validate() const {
-  if (decimation < 1)
-    throw InvalidArgument("decimation must be >= 1, got " + std::to_string(decimation));
-  if (!(rangeLimit > 0))
-    throw InvalidArgument("rangeLimit must be > 0, got " + std::to_string(rangeLimit));
-  if (!(probabilityFloor > 0 && probabilityFloor < 1))
-    throw InvalidArgument("probabilityFloor must lie in (0, 1), got " +
-                          std::to_string(probabilityFloor));
-  if (!(occupiedThreshold > 0 && occupiedThreshold < 1))
-    throw InvalidArgument("occupiedThreshold must lie in (0, 1), got " +
-                          std::to_string(occupiedThreshold));
-  if (!(searchStep >= 0))
-    throw InvalidArgument("searchStep must be >= 0, got " + std::to_string(searchStep));
+  model.validate();
+  boundary.validate();
   if (!(searchRadius > 0))
     throw InvalidArgument("searchRadius must be > 0, got " + std::to_string(searchRadius));
 }
