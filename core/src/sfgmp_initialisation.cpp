@@ -43,6 +43,50 @@ PointSet<D> segment(const Vec<D>& a, const Vec<D>& b) {
   return p;
 }
 
+/// Every body point below the success threshold along the densely sampled polyline.
+template <int D>
+bool footprintFree(const OccupancyField<D>& field, const SfgmpOptions<D>& o,
+                   const PointSet<D>& polyline) {
+  const double res = field.resolution();
+  const double spacing = o.metrics.spacing > 0              ? o.metrics.spacing
+                         : std::isfinite(res) && res > 0 ? std::min(0.02, 0.5 * res)
+                                                         : 0.02;
+  const PointSet<D> dense = densify<D>(polyline, spacing);
+  PointSet<D> moved(dense.rows(), D);
+  Eigen::VectorXd p(dense.rows());
+  for (const Vec<D>& u : o.bodyPoints) {
+    moved = dense.rowwise() + u.transpose();
+    field.occupancyBatch(moved, p);
+    if (!(p.maxCoeff() < o.metrics.successThreshold)) return false;
+  }
+  return true;
+}
+
+/// A prior mean that stays where its starting polyline is free: GPPath::fromPolyline smooths
+/// the polyline at the kernel's length scale, which is a fraction of the path's duration, so on a
+/// long corridor with sharp turns (20-30 m, doors 1 m wide) the prior cuts the corners through
+/// walls, and SFGMP cannot bring back samples above P_safe. When the polyline is free but its
+/// prior is not, the length scale is halved (at most three times, to 1/8) until the prior is
+/// free too; the run then uses that kernel.
+template <int D>
+GPPath<D> followingPrior(const PointSet<D>& polyline, const OccupancyField<D>& field,
+                         const SfgmpOptions<D>& options) {
+  const auto free = [&](const PointSet<D>& p) { return footprintFree<D>(field, options, p); };
+  GPPathOptions<D> o = options.path;
+  GPPath<D> prior = GPPath<D>::fromPolyline(polyline, o);
+  if (o.supportSize > 0 || o.maxTerms > 0) return prior;  // a fixed basis: the caller's choice
+  // The prior sampled 5 cm apart (footprintFree densifies further).
+  const int n = std::clamp(static_cast<int>(std::ceil(pathLength<D>(polyline) / 0.05)) + 2, 101,
+                           4001);
+  if (free(prior.polyline(n)) || !free(polyline)) return prior;
+  for (int halving = 0; halving < 3; ++halving) {
+    o.kernel.lengthScale *= 0.5;
+    prior = GPPath<D>::fromPolyline(polyline, o);
+    if (free(prior.polyline(n))) break;
+  }
+  return prior;
+}
+
 }  // namespace
 
 template <int D>
@@ -53,20 +97,7 @@ std::shared_ptr<GlobalPlanner<D>> SfgmpPlanner<D>::globalPlanner() const {
 
 template <int D>
 bool SfgmpPlanner<D>::collisionFree(const PointSet<D>& polyline) const {
-  // Every body point below the success threshold along the densely sampled polyline.
-  const double res = field_.resolution();
-  const double spacing = options_.metrics.spacing > 0 ? options_.metrics.spacing
-                         : (std::isfinite(res) && res > 0) ? std::min(0.02, 0.5 * res)
-                                                           : 0.02;
-  const PointSet<D> dense = densify<D>(polyline, spacing);
-  PointSet<D> moved(dense.rows(), D);
-  Eigen::VectorXd p(dense.rows());
-  for (const Vec<D>& u : options_.bodyPoints) {
-    moved = dense.rowwise() + u.transpose();
-    field_.occupancyBatch(moved, p);
-    if (!(p.maxCoeff() < options_.metrics.successThreshold)) return false;
-  }
-  return true;
+  return footprintFree<D>(field_, options_, polyline);
 }
 
 template <int D>
@@ -179,7 +210,7 @@ SfgmpResult<D> SfgmpPlanner<D>::fromGlobalStage(const Vec<D>& start, const Vec<D
   report.seconds += since(q0) - plan.buildSeconds;
   std::vector<Start> starts = std::move(extra);
   for (const Corridor<D>& c : plan.corridors)
-    starts.push_back({GPPath<D>::fromPolyline(c.path, options_.path), c.path});
+    starts.push_back({followingPrior<D>(c.path, field_, options_), c.path});
   if (starts.empty()) {
     SfgmpResult<D> out;
     out.status = plan.status == PlannerStatus::ExactSolution ? PlannerStatus::NoSolution
@@ -241,7 +272,8 @@ SfgmpResult<D> SfgmpPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal) {
       }
       report.used = Initialisation::Coarse;
       std::vector<Start> one;
-      one.push_back({GPPath<D>::fromPolyline(coarse.path, options_.path), coarse.path});
+      one.push_back({followingPrior<D>(coarse.path, field_, options_),
+                     coarse.path});
       return refineBest(start, goal, std::move(one), report, t0);
     }
     default: break;
@@ -254,7 +286,8 @@ template <int D>
 SfgmpResult<D> SfgmpPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal,
                                       const PointSet<D>& initial) {
   return fromGiven(start, goal, [&] {
-    return Start{GPPath<D>::fromPolyline(initial, options_.path), initial};
+    return Start{followingPrior<D>(initial, field_, options_),
+                 initial};
   });
 }
 
@@ -311,7 +344,8 @@ SfgmpResult<D> SfgmpPlanner<D>::replan(const SfgmpResult<D>& previous, const Vec
   rest.row(rest.rows() - 1) = goal.transpose();
   std::vector<Start> starts;
   if (pathLength<D>(rest) > 0)
-    starts.push_back({GPPath<D>::fromPolyline(rest, options_.path), rest});
+    starts.push_back({followingPrior<D>(rest, field_, options_),
+                      rest});
   else
     starts.push_back({GPPath<D>(start, goal, options_.path), segment<D>(start, goal)});
   const double thr = options_.metrics.successThreshold;

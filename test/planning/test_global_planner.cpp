@@ -370,5 +370,37 @@ TEST(GlobalPlanner, BadOptionsAreNamed) {
   EXPECT_THROW(GlobalPlanner<2>({}, std::vector<Vec<2>>{}), InvalidArgument);
 }
 
+TEST(GlobalPlanner, OptionsRoundTripThroughTheirTextForm) {
+  // The table is what the CLI, Python, the MRPT .ini and JSON see: every field, nested in
+  // SfgmpOptions as globalStage.*, back to the same value.
+  SfgmpOptions<2> o;
+  o.init = Initialisation::Straight;
+  o.threads = 3;
+  o.globalStage.cellSize = 0.07;
+  o.globalStage.corridors = 5;
+  o.globalStage.maxNodes = 123456;
+  o.globalStage.occupancyWeight = -1.0;
+  SfgmpOptions<2> back;
+  fieldsFromText(fieldsToText(o), back, "test");
+  EXPECT_EQ(back.init, Initialisation::Straight);
+  EXPECT_EQ(back.threads, 3);
+  EXPECT_EQ(back.globalStage.cellSize, 0.07);
+  EXPECT_EQ(back.globalStage.corridors, 5);
+  EXPECT_EQ(back.globalStage.maxNodes, 123456);
+  EXPECT_EQ(fieldsToText(back), fieldsToText(o));
+  SfgmpOptions<2> bad;
+  EXPECT_TRUE(setFieldText(bad, "globalStage.corridors", "0", "test"));
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("globalStage.corridors"), std::string::npos) << e.what();
+  }
+  // "given" and "warm" name results, not options.
+  EXPECT_TRUE(setFieldText(bad = {}, "init", "warm", "test"));
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+  EXPECT_THROW(initialisationFromString("given"), InvalidArgument);
+}
+
 }  // namespace
 }  // namespace sfgmp

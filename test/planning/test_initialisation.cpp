@@ -53,6 +53,36 @@ TEST(Initialisation, AutoGoesRoundAnObstacleOnTheLineThroughItsCentre) {
   EXPECT_FALSE(SfgmpPlanner<2>(map, o).solve(w.start, w.goal).metrics.success);
 }
 
+TEST(Initialisation, ThePriorOfACorridorWithSharpTurnsStaysInTheCorridor) {
+  // The maze's one corridor is 28 m long with four hairpin turns round 0.3 m walls. Fitted at
+  // the default length scale (0.1 of the duration: 2.8 m) its prior cuts the corners through
+  // the walls; the prior SFGMP starts from (maxIterations 0 returns it) must be as free as the
+  // corridor, and the refined path collision-free.
+  const World<2> w = test::mazeWorld();
+  const GeometryField<2> field(w, 0.05, 0.1);
+  SfgmpOptions<2> o;
+  o.init = Initialisation::Global;
+  const GlobalPlan<2> plan = GlobalPlanner<2>(o.globalStage).plan(field, w.start, w.goal, 4.0);
+  ASSERT_FALSE(plan.corridors.empty());
+  const PointSet<2>& corridor = plan.corridors.front().path;
+  ASSERT_TRUE(evaluatePath<2>(field, corridor, w.start, w.goal).success);
+  const GPPath<2> plain = GPPath<2>::fromPolyline(corridor, o.path);
+  EXPECT_FALSE(evaluatePath<2>(field, plain.polyline(2001), w.start, w.goal).success)
+      << "the default fit no longer cuts the maze's corners: the test lost its point";
+  SfgmpOptions<2> zero = o;
+  zero.maxIterations = 0;
+  const SfgmpResult<2> prior = SfgmpPlanner<2>(field, zero).solve(w.start, w.goal);
+  EXPECT_TRUE(prior.metrics.success) << "prior max occupancy " << prior.metrics.maxOccupancy;
+  const SfgmpResult<2> r = SfgmpPlanner<2>(field, o).solve(w.start, w.goal);
+  EXPECT_EQ(r.status, PlannerStatus::ExactSolution) << r.metrics.maxOccupancy;
+  const PathMetrics m =
+      evaluatePath<2>(field, r.path, w.start, w.goal, {}, w.signedDistanceFunction());
+  EXPECT_GT(m.minClearance, 0.0);
+  // The same rule for a polyline given by the caller.
+  const SfgmpResult<2> given = SfgmpPlanner<2>(field, zero).solve(w.start, w.goal, corridor);
+  EXPECT_TRUE(given.metrics.success) << given.metrics.maxOccupancy;
+}
+
 TEST(Initialisation, CorridorsAreRefinedDeterministicallyAndTheBestKept) {
   const World<2> w = test::twoCorridorWorld();
   const GeometryField<2> field(w, 0.05, 0.1);

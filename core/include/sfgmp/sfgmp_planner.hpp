@@ -265,6 +265,13 @@ using SfgmpCallback = std::function<void(const IterationRecord&, const GPPath<D>
 /// distance squared so that paths of different lengths compare). Each refinement uses the same
 /// seed, so the result does not depend on the number of threads.
 ///
+/// Priors from polylines (corridors, coarse paths, given polylines, the rest of a previous path)
+/// are GPPath::fromPolyline fits; when the polyline is collision-free for the footprint but its
+/// fit is not (a long path with sharp turns: the kernel's length scale is a fraction of the
+/// path's duration, so the fit cuts corners through walls, where samples above P_safe never
+/// move), the fit's length scale is halved, at most three times, until it is free too, and that
+/// run uses the shorter kernel (unless path.supportSize or path.maxTerms fix the basis).
+///
 /// Status: InvalidStart / InvalidGoal when p(start) / p(goal) >= 0.5 (no path); NoSolution when
 /// the global stage finds no corridor (init.message says why, the path is empty); otherwise
 /// ExactSolution when the final path passes evaluatePath's success test, Timeout when the time
