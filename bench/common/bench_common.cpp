@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <limits>
 #include <queue>
 
@@ -37,6 +38,13 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
 
 void writeJson(const std::string& path, const nlohmann::json& j) {
   if (!path.empty()) io::writeFileAtomic(path, j.dump(2) + "\n");
+}
+
+std::vector<double> loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::vector<double> load(3);
+  if (!(in >> load[0] >> load[1] >> load[2])) return {};
+  return load;
 }
 
 std::vector<double> gridDistances(const Grid& g, int source, bool cornerCutting) {

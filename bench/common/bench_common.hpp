@@ -25,6 +25,11 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
 /// \brief Writes `j` (indented) to `path` atomically; nothing when `path` is empty.
 void writeJson(const std::string& path, const nlohmann::json& j);
 
+/// \brief The 1, 5 and 15 minute load averages (/proc/loadavg), printed beside every timing
+/// figure (timings on a shared machine are only comparable at similar load); empty when
+/// unavailable.
+std::vector<double> loadAverage();
+
 /// \brief A grid of cells for shortest paths: row-major, nx x ny cells of `cell` metres.
 struct Grid {
   int nx = 0, ny = 0;       ///< cells per row, rows

@@ -20,6 +20,7 @@
 #include "bench_common.hpp"
 
 #include "sfgmp/experiments/comparison.hpp"
+#include "sfgmp/global_planner.hpp"
 #include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/carmen.hpp"
@@ -103,6 +104,7 @@ void benchmark(const Args& args) {
     options.sfgmp.init = initialisationFromString(args.init);
     std::fprintf(stderr, "bench_compare: %zu pairs x %d reps, RRT*/PRM* budget %g s, SFGMP init %s\n",
                  pairs.size(), args.reps, args.budget, args.init.c_str());
+    const std::vector<double> loadBefore = bench::loadAverage();
     const auto t0 = std::chrono::steady_clock::now();
     int lastDecile = -1;
     const experiments::Comparison<2> c = experiments::runComparison<2>(
@@ -115,6 +117,11 @@ void benchmark(const Args& args) {
         });
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::vector<double> loadAfter = bench::loadAverage();
+    // The global stage's lattice of this map (built once by the first SFGMP query, shared by
+    // the others through the process-wide cache; this fetches it).
+    const LatticeInfo lattice =
+        GlobalPlanner<2>(options.sfgmp.globalStage, options.sfgmp.bodyPoints).build(map);
 
     // --- per pair and overall, side by side -------------------------------------------------
     const char* names[3] = {"sfgmp", "rrtstar", "prmstar"};
@@ -223,6 +230,17 @@ void benchmark(const Args& args) {
     std::printf("  [%s] SFGMP median time, initial path included, <= 0.030 s: %.4f s (initial "
                 "path %.4f s on average; the one-off lattice build %.3f s apart)\n",
                 t3 ? "PASS" : "FAIL", medianTime, v.sfgmpMeanInitSeconds, v.sfgmpBuildSeconds);
+    std::printf("  [info] global stage per map: lattice %lld nodes (h = %.3f m, %d components, %d "
+                "islands), built in %.3f s, %.1f MB\n",
+                static_cast<long long>(lattice.nodes), lattice.cellSize, lattice.components,
+                lattice.islands, lattice.buildSeconds, lattice.bytes / 1e6);
+    const auto loadText = [](const std::vector<double>& l) {
+      return l.size() == 3 ? cell(l[0], l[1], "%.1f, %.1f") + ", " + cell(l[2], 0, "%.1f")
+                           : std::string("unknown");
+    };
+    std::printf("  [info] load average (1, 5, 15 min) before %s, after %s; every time above is "
+                "wall time on this shared machine\n",
+                loadText(loadBefore).c_str(), loadText(loadAfter).c_str());
     if (!longRatios.empty())
       std::printf("  [info] SFGMP mean length / RRT* (%g s) mean length: median %.3f, max %.3f "
                   "over the pairs\n",
@@ -240,6 +258,12 @@ void benchmark(const Args& args) {
                     {"sfgmp_missing_pairs", sfgmpMisses},
                     {"dominance_missing_pairs", dominanceMisses}};
     j["improvement_over_start"] = improvement;
+    j["lattice"] = {{"nodes", lattice.nodes},           {"cell_size", lattice.cellSize},
+                    {"valid_nodes", lattice.validNodes}, {"components", lattice.components},
+                    {"islands", lattice.islands},       {"build_seconds", lattice.buildSeconds},
+                    {"bytes", lattice.bytes}};
+    j["load_average_before"] = loadBefore;
+    j["load_average_after"] = loadAfter;
     j["sfgmp_init"] = args.init;
     if (longRun) j["rrtstar_long"] = nlohmann::json::parse(experiments::comparisonJson<2>(*longRun));
     j["pair_ids"] = ids;

@@ -144,6 +144,7 @@ void benchmark(const Args& args) {
   const int worlds = args.worlds;
   const std::string& jsonPath = args.jsonPath;
   nlohmann::json j;
+  const std::vector<double> loadBefore = bench::loadAverage();
 
   // --- 1. Simulation study -------------------------------------------------------------------
   std::fprintf(stderr, "simulation study...\n");
@@ -421,6 +422,14 @@ void benchmark(const Args& args) {
   std::printf("| breakdown per iteration: map queries / GP update (medians; queries include the "
               "trace's %d grid points) | %.1f us / %.1f us | — |\n",
               SfgmpOptions<2>{}.convergenceSamples, median(queryUs), median(updateUs));
+  const std::vector<double> loadAfter = bench::loadAverage();
+  j["load_average_before"] = loadBefore;
+  j["load_average_after"] = loadAfter;
+  if (loadBefore.size() == 3 && loadAfter.size() == 3)
+    std::printf("\nLoad average (1, 5, 15 min): %.1f, %.1f, %.1f before, %.1f, %.1f, %.1f after; "
+                "times are wall times on this shared machine.\n",
+                loadBefore[0], loadBefore[1], loadBefore[2], loadAfter[0], loadAfter[1],
+                loadAfter[2]);
   if (!jsonPath.empty()) {
     bench::writeJson(jsonPath, j);
   } else {

@@ -129,6 +129,7 @@ void benchmark(const Args& args) {
   Variant warmFull{"warm start, lattice rebuilt", {}, {}, 0, 0, 0};
   Variant scratch{"from scratch (auto), lattice rebuilt", {}, {}, 0, 0, 0};
   int blocked = 0, cases = 0, firstFailed = 0;
+  const std::vector<double> loadBefore = bench::loadAverage();
   nlohmann::json rows = nlohmann::json::array();
   for (std::size_t p = 0; p < pairs.size(); ++p)
     for (int r = 0; r < args.reps; ++r) {
@@ -217,7 +218,17 @@ void benchmark(const Args& args) {
                        {"median_lattice_ms", median(v->buildMs)},
                        {"kept_previous", v->kept}});
   }
-  nlohmann::json j = {{"summary", summary}, {"cases", rows}, {"blocked", blocked}};
+  const std::vector<double> loadAfter = bench::loadAverage();
+  if (loadBefore.size() == 3 && loadAfter.size() == 3)
+    std::printf("\nLoad average (1, 5, 15 min): %.1f, %.1f, %.1f before, %.1f, %.1f, %.1f after "
+                "(wall times on a shared machine).\n",
+                loadBefore[0], loadBefore[1], loadBefore[2], loadAfter[0], loadAfter[1],
+                loadAfter[2]);
+  nlohmann::json j = {{"summary", summary},
+                      {"cases", rows},
+                      {"blocked", blocked},
+                      {"load_average_before", loadBefore},
+                      {"load_average_after", loadAfter}};
   if (!args.json.empty())
     bench::writeJson(args.json, j);
   else
