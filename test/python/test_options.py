@@ -20,6 +20,7 @@ STRUCTS = [
     (CORE / "path_metrics.hpp", "PathMetricsOptions", sfgmp.PathMetricsOptions),
     (CORE / "gp_path.hpp", "PathKernel", sfgmp.PathKernel),
     (CORE / "gp_path.hpp", "GPPathOptions", sfgmp.GPPathOptions2D),
+    (CORE / "global_planner.hpp", "GlobalPlannerOptions", sfgmp.GlobalPlannerOptions),
     (CORE / "sfgmp_planner.hpp", "SfgmpOptions", sfgmp.SfgmpOptions2D),
     (CORE / "sfgmp_planner.hpp", "SfgmpOptions", sfgmp.SfgmpOptions3D),
     (CORE / "rkhs_planner.hpp", "RkhsOptions", sfgmp.RkhsOptions2D),
