@@ -18,7 +18,6 @@
 #include <queue>
 #include <sstream>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 
 namespace sfgmp {
@@ -774,7 +773,7 @@ std::vector<LatticePath> search(const Lattice<D>& L, const Vec<D>& goal,
                                 const std::vector<Anchor>& starts,
                                 const std::vector<Anchor>& goals, double w, int classes,
                                 double slack, std::int64_t maxExpansions,
-                                const std::unordered_set<Index>* penalised,
+                                const std::vector<char>* penalised,
                                 std::int64_t& expansions) {
   // Moves as index offsets (border nodes are invalid, so a valid node's neighbours exist).
   struct Step {
@@ -810,7 +809,7 @@ std::vector<LatticePath> search(const Lattice<D>& L, const Vec<D>& goal,
   const float* cost = L.cost.data();
   const std::int32_t* comp = L.component.data();
   const auto c = [&](Index i) {
-    if (penalised && penalised->count(i)) return 1.0;
+    if (penalised && (*penalised)[static_cast<std::size_t>(i)]) return 1.0;
     return static_cast<double>(cost[i]);
   };
   // Goal in lattice units relative to the origin: h(v) = |x_v - goal| = L.h |c_v - goalCell|.
@@ -1263,15 +1262,40 @@ GlobalPlan<D> GlobalPlanner<D>::plan(const OccupancyField<D>& field, const Vec<D
     paths = detail::search<D>(*L, goal, starts, goals, w, options_.corridors,
                               options_.corridorSlack, cap, nullptr, out.expansions);
   } else {
-    // 3D alternatives: repeated searches with the occupancy taken as 1 near earlier corridors.
+    // 3D alternatives: repeated searches with the occupancy taken as 1 near earlier corridors
+    // (a tube of `radius` round each), except within `radius` of start and goal, where every
+    // corridor must pass: penalising the ends too makes the f-bound of the next search several
+    // times the first corridor's cost, so A* expands most of the lattice. The alternatives
+    // together get at most 2 x the first search's expansions (they are optional: fewer
+    // corridors come back when they need more).
     const double radius = options_.alternativeRadius > 0 ? options_.alternativeRadius : 1.0;
-    std::unordered_set<detail::Index> penalised;
     const int rad = static_cast<int>(std::ceil(radius / L->h));
+    std::vector<char> penalised(static_cast<std::size_t>(L->size), 0);
+    std::vector<detail::Index> seedOf(static_cast<std::size_t>(L->size), -1);
+    const auto cellOf = [&](const Vec<D>& x) {
+      std::array<int, D> c{};
+      for (int k = 0; k < D; ++k) c[k] = static_cast<int>(std::lround((x[k] - L->origin[k]) / L->h));
+      return c;
+    };
+    const std::array<int, D> startCell = cellOf(start), goalCell = cellOf(goal);
+    const auto within = [&](const std::array<int, D>& a, const std::array<int, D>& b) {
+      double d2 = 0;
+      for (int k = 0; k < D; ++k) d2 += double(a[k] - b[k]) * (a[k] - b[k]);
+      return d2 <= double(rad) * rad;
+    };
+    std::int64_t budget = 0;
     for (int attempt = 0; attempt < 2 * options_.corridors &&
                           static_cast<int>(paths.size()) < options_.corridors;
          ++attempt) {
-      auto found = detail::search<D>(*L, goal, starts, goals, w, 1, 0.0, cap,
-                                     attempt == 0 ? nullptr : &penalised, out.expansions);
+      std::int64_t used = 0;
+      auto found = detail::search<D>(*L, goal, starts, goals, w, 1, 0.0,
+                                     attempt == 0 ? cap : std::min(cap, budget),
+                                     attempt == 0 ? nullptr : &penalised, used);
+      out.expansions += used;
+      if (attempt == 0)
+        budget = std::max<std::int64_t>(2 * used, 1 << 16);
+      else
+        budget -= used;
       if (found.empty()) break;
       detail::LatticePath p = std::move(found.front());
       // Its cost without the penalty, for the slack test.
@@ -1286,29 +1310,30 @@ GlobalPlan<D> GlobalPlanner<D>::plan(const OccupancyField<D>& field, const Vec<D
           cost += detail::segmentCost<D>(*L, poly.row(i - 1).transpose(), poly.row(i).transpose(), w);
       }
       p.cost = cost;
-      for (detail::Index node : p.nodes) {
-        const auto c = L->coords(node);
-        // A box of half-width rad around each node, trimmed to the ball.
-        std::array<int, D> lo{}, ext{};
-        detail::Index count = 1;
-        for (int k = 0; k < D; ++k) {
-          lo[k] = c[k] - rad;
-          ext[k] = 2 * rad + 1;
-          count *= ext[k];
-        }
-        for (detail::Index j = 0; j < count; ++j) {
-          std::array<int, D> q{};
-          detail::Index t = j;
-          double d2 = 0;
-          for (int k = 0; k < D; ++k) {
-            q[k] = lo[k] + static_cast<int>(t % ext[k]);
-            t /= ext[k];
-            d2 += double(q[k] - c[k]) * (q[k] - c[k]);
+      // The tube: a flood from the corridor's nodes, each cell taking its seed's distance, so
+      // only cells within `rad` of the corridor are visited.
+      std::vector<detail::Index> queue(p.nodes.begin(), p.nodes.end());
+      for (detail::Index node : p.nodes) seedOf[static_cast<std::size_t>(node)] = node;
+      for (std::size_t qi = 0; qi < queue.size(); ++qi) {
+        const detail::Index u = queue[qi];
+        const auto cu = L->coords(u);
+        const auto seed = L->coords(seedOf[static_cast<std::size_t>(u)]);
+        if (!within(cu, startCell) && !within(cu, goalCell))
+          penalised[static_cast<std::size_t>(u)] = 1;
+        for (int k = 0; k < D; ++k)
+          for (int dir = -1; dir <= 1; dir += 2) {
+            std::array<int, D> cv = cu;
+            cv[k] += dir;
+            if (!L->inside(cv) || !within(cv, seed)) continue;
+            const detail::Index v = L->index(cv);
+            if (seedOf[static_cast<std::size_t>(v)] >= 0) continue;
+            seedOf[static_cast<std::size_t>(v)] = seedOf[static_cast<std::size_t>(u)];
+            queue.push_back(v);
           }
-          if (d2 <= double(rad) * rad && L->inside(q)) penalised.insert(L->index(q));
-        }
       }
+      for (detail::Index v : queue) seedOf[static_cast<std::size_t>(v)] = -1;
       paths.push_back(std::move(p));
+      if (budget <= 0) break;
     }
   }
   for (const auto& p : paths) {
