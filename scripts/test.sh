@@ -75,7 +75,7 @@ if has unit; then
   bash scripts/build.sh
   run_suites "${BUILD_DIR:-build}"
 fi
-if has asan || has fuzz; then
+if has asan; then
   stage "asan: ASan + UBSan build (serves the fuzzers too)"
   BUILD_DIR=build-asan SFGMP_SANITIZER=address bash scripts/build.sh
 fi
@@ -85,6 +85,7 @@ if has asan; then
     ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"
 fi
 if has fuzz; then
+  # Without the asan stage, scripts/fuzz.sh builds only the fuzz targets (and what they link).
   stage "fuzz: every target for ${FUZZ_SECONDS:-25} s"
   BUILD_DIR=build-asan bash scripts/fuzz.sh
 fi
@@ -96,7 +97,10 @@ if has tsan; then
   archer="$(dirname "$(clang++ -print-file-name=libomp.so)")/libarcher.so"
   [ -f "$archer" ] || archer=/usr/lib/llvm-14/lib/libarcher.so
   export OMP_TOOL_LIBRARIES="$archer"
-  build-tsan/test/concurrency/test_concurrency
+  # libomp itself is not instrumented: Archer reports its own internal locking as races unless
+  # TSan ignores what uninstrumented modules do on their own (what Archer asks for at start-up).
+  TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" \
+    build-tsan/test/concurrency/test_concurrency
   # The TSan runtime cannot be preloaded into python3: the interpreter runs as an executable of
   # the TSan build (python_launcher) instead. The interpreter and numpy are not instrumented: TSan
   # ignores what they do on their own (ignore_noninstrumented_modules), and numpy's BLAS runs on

@@ -86,9 +86,16 @@ class Optimisation {
   using Key = std::pair<int, double>;
 
   /// InvalidStart / InvalidGoal when an end is occupied (no path).
-  std::optional<PlannerStatus> occupiedEndpoint() const {
-    if (field_.occupancy(start_) >= threshold_) return PlannerStatus::InvalidStart;
-    if (field_.occupancy(goal_) >= threshold_) return PlannerStatus::InvalidGoal;
+  /// An occupied end: no path, and the metrics say how occupied (every path would touch it).
+  std::optional<PlannerStatus> occupiedEndpoint() {
+    if (const double p = field_.occupancy(start_); p >= threshold_) {
+      result_.metrics.maxOccupancy = p;
+      return PlannerStatus::InvalidStart;
+    }
+    if (const double p = field_.occupancy(goal_); p >= threshold_) {
+      result_.metrics.maxOccupancy = p;
+      return PlannerStatus::InvalidGoal;
+    }
     return std::nullopt;
   }
 
