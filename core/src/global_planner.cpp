@@ -735,11 +735,13 @@ struct SearchState {
 struct SearchScratch {
   std::vector<std::uint32_t> generation;
   std::vector<std::int32_t> head;
+  std::vector<std::uint16_t> words;  // states (distinct words) at the node
   std::uint32_t current = 0;
   void reset(Index size) {
     if (generation.size() != static_cast<std::size_t>(size)) {
       generation.assign(static_cast<std::size_t>(size), 0);
       head.assign(static_cast<std::size_t>(size), -1);
+      words.assign(static_cast<std::size_t>(size), 0);
       current = 0;
     }
     if (++current == 0) {  // wrapped: clear once every 2^32 queries
@@ -751,8 +753,14 @@ struct SearchScratch {
     const auto i = static_cast<std::size_t>(node);
     return generation[i] == current ? head[i] : -1;
   }
+  int count(Index node) const {
+    const auto i = static_cast<std::size_t>(node);
+    return generation[i] == current ? words[i] : 0;
+  }
+  /// Makes `state` the node's first state (a new word there).
   void setFirst(Index node, int state) {
     const auto i = static_cast<std::size_t>(node);
+    words[i] = generation[i] == current ? static_cast<std::uint16_t>(words[i] + 1) : 1;
     generation[i] = current;
     head[i] = state;
   }
@@ -794,6 +802,7 @@ std::vector<LatticePath> search(const Lattice<D>& L, const Vec<D>& goal,
     steps.push_back(std::move(st));
   }
   const bool words = D == 2 && L.islands > 0;
+  const int maxWords = words ? std::max(4, 2 * classes) : 1;
   WordTrie trie;
   thread_local SearchScratch scratch;
   scratch.reset(L.size);
@@ -835,6 +844,11 @@ std::vector<LatticePath> search(const Lattice<D>& L, const Vec<D>& goal,
     while (id >= 0 && states[static_cast<std::size_t>(id)].trie != t)
       id = states[static_cast<std::size_t>(id)].next;
     if (id < 0) {
+      // A new word at this node. Near many small islands the words reaching one node multiply
+      // (every way round every island); past maxWords per node the later (costlier) ones are
+      // dropped, which bounds the search at maxWords states per node: the k best classes need
+      // a few prefixes per node, not every one.
+      if (node >= 0 && scratch.count(node) >= maxWords) return;
       id = static_cast<int>(states.size());
       const int head = node >= 0 ? scratch.first(node) : goalHead;
       states.push_back({node, t, parent, head, g, false});
