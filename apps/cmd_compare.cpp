@@ -22,7 +22,7 @@ struct CompareOptions {
   CommonOptions common;
   std::string map, pairs, start, goal, out;
   std::vector<std::string> planners = {"sfgmp", "rrtstar", "prmstar"};
-  std::string init = "coarse", figures = "first";
+  std::string init = "auto", figures = "first";
   int reps = 10;
   double budget = 1.0;
   std::uint64_t seed = 1;
@@ -52,8 +52,7 @@ void compare(const CompareOptions& o, const OccupancyField<D>& field) {
   options.repetitions = o.reps;
   options.budget = o.budget;
   options.seed = o.seed;
-  options.sfgmpInit =
-      o.init == "straight" ? experiments::SfgmpInit::Straight : experiments::SfgmpInit::Coarse;
+  options.sfgmp.init = initialisationFromString(o.init);
   try {
     options.validate();
   } catch (const InvalidArgument& e) {
@@ -137,9 +136,11 @@ const Register reg("compare", [](CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Base seed of the repetitions")->default_val(1);
   cmd->add_option("--init", o->init,
-                  "SFGMP's prior mean: coarse (simplified RRT-Connect path) or straight")
-      ->default_val("coarse")
-      ->check(oneOf({"coarse", "straight"}));
+                  "SFGMP's initial path: auto (default: the straight line when collision-free,\n"
+                  "else the global stage's corridors), straight, global or coarse (a simplified\n"
+                  "RRT-Connect path)")
+      ->default_val("auto")
+      ->check(oneOf({"auto", "straight", "global", "coarse"}));
   cmd->add_option("--out", o->out,
                   "Folder for comparison.json, table.md and the figure data (none: stdout only)");
   cmd->add_option("--figures", o->figures,

@@ -25,7 +25,7 @@ namespace {
 
 struct PlanOptions {
   CommonOptions common;
-  std::string map, start, goal, planner = "sfgmp", init = "straight", output, png;
+  std::string map, start, goal, planner = "sfgmp", init = "auto", output, png;
   double radius = 0;
   OptionArgs planners;  // every SfgmpOptions field, and every RkhsOptions field as --rkhs.*
 };
@@ -50,10 +50,11 @@ std::string initialPathFile(const PlanOptions& o) {
   try {
     return resolveInput(o.init, o.common);
   } catch (const io::InputNotFound& e) {
-    const std::vector<std::string> names{"straight", "coarse"};
+    const std::vector<std::string> names{"auto", "straight", "global", "coarse"};
     if (!closestName(o.init, names).empty())
-      throw CLI::ValidationError("--init", "'" + o.init + "' is neither straight, coarse nor a file" +
-                                               didYouMean(o.init, names));
+      throw CLI::ValidationError("--init", "'" + o.init +
+                                               "' is neither auto, straight, global, coarse nor "
+                                               "a file" + didYouMean(o.init, names));
     throw std::runtime_error("--init: " + std::string(e.what()));
   }
 }
@@ -76,6 +77,29 @@ void writeImage(const OccupancyField<2>& map, const PointSet<2>& path, const Vec
   io::writePng(image.image, file);
 }
 
+/// The initialisation report as JSON: which initial path was used and what it cost.
+nlohmann::json initJson(const InitialisationReport& r) {
+  nlohmann::json starts = nlohmann::json::array();
+  for (const RefinedStart& s : r.starts)
+    starts.push_back({{"start_length", s.startLength},
+                      {"start_max_occupancy", s.startMaxOccupancy},
+                      {"length", s.length},
+                      {"max_occupancy", s.maxOccupancy},
+                      {"objective", s.objective},
+                      {"success", s.success},
+                      {"iterations", s.iterations}});
+  nlohmann::json j = {{"requested", toString(r.requested)},
+                      {"used", toString(r.used)},
+                      {"seconds", r.seconds},
+                      {"build_seconds", r.buildSeconds},
+                      {"start_length", r.startLength},
+                      {"start_max_occupancy", r.startMaxOccupancy},
+                      {"chosen", r.chosen},
+                      {"starts", starts}};
+  if (!r.message.empty()) j["message"] = r.message;
+  return j;
+}
+
 template <int D>
 void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   const Vec<D> start = point<D>(o.start, "--start");
@@ -83,7 +107,7 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   if (!o.png.empty() && D != 2)
     throw CLI::ValidationError("--png", "figures are drawn for 2D maps only");
 
-  if (o.init != "straight" && o.planner != "sfgmp")
+  if (o.init != "straight" && o.init != "auto" && o.planner != "sfgmp")
     throw CLI::ValidationError("--init", "the " + o.planner +
                                              " planner starts from the straight line");
 #ifndef SFGMP_HAVE_OMPL
@@ -91,13 +115,16 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
     throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
 #endif
   experiments::PlannerOptions<D> po;
-  if (o.radius > 0)
+  if (o.radius > 0) {
     po.sfgmp.bodyPoints = po.rkhs.bodyPoints = discFootprint<D>(o.radius, 8, true);
+    po.sfgmp.globalStage.footprintRadius = o.radius;  // the disc, filled, on the lattice
+  }
   o.planners.apply(po.sfgmp);
   o.planners.apply(po.rkhs, "rkhs.");
 #ifdef SFGMP_HAVE_OMPL
   // --init coarse: a short simplified RRT-Connect path as SFGMP's prior mean (§III-C-2); its
   // time is part of plan_seconds. Without a complete coarse path SFGMP starts from the line.
+  // --init auto / global: the global stage's lattice build is reported apart (init).
   // The OMPL planners take SFGMP's seed, body points, and time budget and iteration cap when
   // they are given.
   po.coarse.seed = po.ompl.seed = ompl::omplSeed(po.sfgmp.seed);
@@ -105,9 +132,9 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   if (po.sfgmp.timeBudget > 0) po.ompl.timeBudget = po.sfgmp.timeBudget;
   if (o.planners.given("maxIterations")) po.ompl.maxIterations = po.sfgmp.maxIterations;
 #endif
-  if (o.init == "coarse")
-    po.sfgmpInit = experiments::SfgmpInit::Coarse;
-  else if (o.init != "straight")
+  if (o.init == "auto" || o.init == "straight" || o.init == "global" || o.init == "coarse")
+    po.sfgmp.init = initialisationFromString(o.init);
+  else
     po.initialPath = io::readPolyline<D>(initialPathFile(o));
 
   experiments::PlanOutcome<D> outcome;
@@ -122,11 +149,8 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
     extra = {{"converged", r->converged},
              {"mean_query_seconds", r->meanQuerySeconds},
              {"mean_update_seconds", r->meanUpdateSeconds},
-             {"gp_terms", r->gp.numTerms()}};
-    if (outcome.coarse)  // --init coarse
-      extra.update({{"coarse_seconds", outcome.coarse->planSeconds},
-                    {"coarse_status", toString(outcome.coarse->status)},
-                    {"coarse_used", outcome.coarseUsed}});
+             {"gp_terms", r->gp.numTerms()},
+             {"init", initJson(r->init)}};
   } else if (const auto& r = outcome.rkhs) {
     extra = {{"converged", r->converged}, {"support", po.rkhs.supportPoints}};
   }
@@ -155,8 +179,8 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
         << m.maxOccupancy << ")";
     error = msg.str();
   }
-  if (!invalidEnd && !o.output.empty()) io::writePolyline<D>(result.path, o.output);
-  if (!invalidEnd && !o.png.empty()) {
+  if (!invalidEnd && !o.output.empty() && result.path.rows() > 0) io::writePolyline<D>(result.path, o.output);
+  if (!invalidEnd && !o.png.empty() && result.path.rows() > 0) {
     if constexpr (D == 2) writeImage(map, result.path, start, goal, o.png);
   }
   if (o.common.json) {
@@ -183,20 +207,27 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
   }
   if (!o.common.json) {
     std::cout << o.planner << " " << text(start) << " -> " << text(goal) << ": "
-              << toString(result.status) << ", max occupancy " << m.maxOccupancy << ", length "
-              << m.length << " m, " << result.iterations << " iterations, "
-              << result.planSeconds * 1e3 << " ms" << (m.success ? "" : " (NOT collision-free)")
-              << "\n";
+              << toString(result.status);
+    if (result.path.rows() > 0)
+      std::cout << ", max occupancy " << m.maxOccupancy << ", length " << m.length << " m, "
+                << result.iterations << " iterations, " << result.planSeconds * 1e3 << " ms"
+                << (m.success ? "" : " (NOT collision-free)");
+    if (const auto& r = outcome.sfgmp)
+      std::cout << "; initial path " << toString(r->init.used) << " (" << r->init.seconds * 1e3
+                << " ms"
+                << (r->init.buildSeconds > 0
+                        ? ", lattice built in " + std::to_string(r->init.buildSeconds) + " s"
+                        : std::string())
+                << ")";
+    std::cout << "\n";
   }
   if (!m.success) {
-    if (!o.common.quiet && o.planner == "sfgmp" && o.init == "straight")
+    if (!o.common.quiet && result.status == PlannerStatus::NoSolution && outcome.sfgmp)
+      std::cerr << "plan: no path: " << outcome.sfgmp->init.message << "\n";
+    else if (!o.common.quiet && o.planner == "sfgmp" && o.init == "straight")
       std::cerr << "plan: the path is not collision-free; when the straight line crosses a wall "
                    "end or a block of rooms the optimiser cannot leave it (a local minimum); "
-#ifdef SFGMP_HAVE_OMPL
-                   "try --init coarse\n";
-#else
-                   "give an initial path with --init FILE\n";
-#endif
+                   "the default --init auto starts from the global stage's corridors instead\n";
     throw Exit{kPlanFailed};
   }
 }
@@ -215,9 +246,10 @@ const Register reg("plan", [](CLI::App& app) {
       "plan",
       "Plan a path on a map with SFGMP (Algorithm 1; default) or a baseline (rkhs; with the\n"
       "OMPL plugin rrtstar, prmstar, rrtconnect).\n"
-      "Exit codes: 0 collision-free path; 3 path computed but not collision-free; 1 start/goal\n"
-      "outside the map or inside an obstacle, or an unreadable file; 2 a bad command line\n"
-      "(e.g. a malformed point). With --json every outcome prints one object with success,\n"
+      "Exit codes: 0 collision-free path; 3 path computed but not collision-free, or no path\n"
+      "exists at the map's resolution (status no_solution); 1 start/goal outside the map or\n"
+      "inside an obstacle, or an unreadable file; 2 a bad command line (e.g. a malformed\n"
+      "point). With --json every outcome prints one object with success,\n"
       "status (the planner's: exact_solution, approximate_solution, invalid_start, ...;\n"
       "usage_error or error when there is no plan) and, unless the exit code is 0, error.");
   cmd->add_option("MAP", o->map, "Map file (.hmap)")->required();
@@ -227,9 +259,11 @@ const Register reg("plan", [](CLI::App& app) {
                   "sfgmp, rkhs (or, with the OMPL plugin, rrtstar, prmstar, rrtconnect)")
       ->default_val("sfgmp")->check(oneOf(experiments::availablePlanners()));
   cmd->add_option("--init", o->init,
-                  "Initial path: 'straight' (default), 'coarse' (a simplified RRT-Connect path;\n"
-                  "OMPL plugin) or a CSV file of vertices x,y[,z]")
-      ->default_val("straight");
+                  "SFGMP's initial path: 'auto' (default: the straight line when it is\n"
+                  "collision-free, else the global stage's corridors), 'straight', 'global' (the\n"
+                  "corridors of a lattice search on the map), 'coarse' (a simplified RRT-Connect\n"
+                  "path; OMPL plugin) or a CSV file of vertices x,y[,z]")
+      ->default_val("auto");
   cmd->add_option("--radius", o->radius,
                   "Disc robot of this radius: 8 body points on its rim and the centre (m; 0: the "
                   "body points option)")
@@ -240,7 +274,9 @@ const Register reg("plan", [](CLI::App& app) {
       ->check(outputFormat({".png"}));
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
-  o->planners.add<SfgmpOptions<2>>(*cmd, "SFGMP options (SfgmpOptions; 3D maps take 3D points)");
+  // SfgmpOptions::init is --init above, which also takes a file of vertices.
+  o->planners.add<SfgmpOptions<2>>(*cmd, "SFGMP options (SfgmpOptions; 3D maps take 3D points)",
+                                   "", {"init"});
   o->planners.add<RkhsOptions<2>>(*cmd, "RKHS options (--planner rkhs; RkhsOptions)", "rkhs.");
   cmd->callback([o] { run(*o); });
 });

@@ -42,11 +42,12 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string loadAverage() {
-  std::ifstream in("/proc/loadavg");
-  std::string a, b, c;
-  if (!(in >> a >> b >> c)) return "unknown";
-  return a + " " + b + " " + c;
+std::string loadAverageText() {
+  const std::vector<double> load = loadAverage();
+  if (load.size() != 3) return "unknown";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.2f %.2f %.2f", load[0], load[1], load[2]);
+  return text;
 }
 
 double peakResidentBytes() {
@@ -57,6 +58,13 @@ double peakResidentBytes() {
 
 void writeJson(const std::string& path, const nlohmann::json& j) {
   if (!path.empty()) io::writeFileAtomic(path, j.dump(2) + "\n");
+}
+
+std::vector<double> loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::vector<double> load(3);
+  if (!(in >> load[0] >> load[1] >> load[2])) return {};
+  return load;
 }
 
 std::vector<double> gridDistances(const Grid& g, int source, bool cornerCutting) {

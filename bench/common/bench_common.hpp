@@ -29,9 +29,13 @@ void writeJson(const std::string& path, const nlohmann::json& j);
 /// \brief Seconds of the steady clock since t0.
 double secondsSince(std::chrono::steady_clock::time_point t0);
 
-/// \brief The load averages over 1, 5 and 15 minutes, as /proc/loadavg gives them ("1.2 3.4
-/// 5.6"; "unknown" where it cannot be read): stated beside every timing figure.
-std::string loadAverage();
+/// \brief The 1, 5 and 15 minute load averages (/proc/loadavg), printed beside every timing
+/// figure (timings on a shared machine are only comparable at similar load); empty when
+/// unavailable.
+std::vector<double> loadAverage();
+
+/// \brief loadAverage() as text ("1.2 3.4 5.6"; "unknown" when unavailable), for tables.
+std::string loadAverageText();
 
 /// \brief The largest resident set of this process so far (bytes; getrusage).
 double peakResidentBytes();

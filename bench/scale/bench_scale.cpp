@@ -120,7 +120,7 @@ nlohmann::json benchmarkMap(const std::string& name, const LabelledPoints<D>& al
   const HilbertMapOptions o = HilbertMapOptions::defaultsFor(FeatureKind::Sparse, all.resolution);
   std::fprintf(stderr, "%s: %ld train / %ld test points, spacing %.3g m, load %s\n", name.c_str(),
                static_cast<long>(train.size()), static_cast<long>(test.size()), o.spacing,
-               bench::loadAverage().c_str());
+               bench::loadAverageText().c_str());
   nlohmann::json j;
   j["dimension"] = D;
   j["n_train"] = train.size();

@@ -60,7 +60,9 @@ nlohmann::json statsJson(const PlannerStats& s) {
           {"max_occupancy_std", num(s.maxOccupancyStd)},
           {"length_mean", num(s.lengthMean)},
           {"length_std", num(s.lengthStd)},
-          {"time_mean", num(s.timeMean)}};
+          {"time_mean", num(s.timeMean)},
+          {"start_length_mean", num(s.startLengthMean)},
+          {"start_max_occupancy_mean", num(s.startMaxOccupancyMean)}};
 }
 
 std::string fmt(const char* format, double v) {
@@ -103,7 +105,7 @@ template <int D>
 PlannerStats summarize(const std::vector<const RunRecord<D>*>& runs) {
   PlannerStats s;
   s.runs = static_cast<int>(runs.size());
-  std::vector<double> occ, len, time;
+  std::vector<double> occ, len, time, startLen, startOcc;
   int successes = 0;
   for (const RunRecord<D>* r : runs) {
     time.push_back(r->seconds);
@@ -111,6 +113,10 @@ PlannerStats summarize(const std::vector<const RunRecord<D>*>& runs) {
     if (r->complete) {
       occ.push_back(r->metrics.maxOccupancy);
       len.push_back(r->metrics.length);
+      if (std::isfinite(r->startLength)) {
+        startLen.push_back(r->startLength);
+        startOcc.push_back(r->startMaxOccupancy);
+      }
     }
   }
   s.completeRuns = static_cast<int>(occ.size());
@@ -121,6 +127,10 @@ PlannerStats summarize(const std::vector<const RunRecord<D>*>& runs) {
   s.lengthStd = sampleStd(len);
   s.timeMean = mean(time);
   s.timeMedian = median(time);
+  if (!startLen.empty()) {
+    s.startLengthMean = mean(startLen);
+    s.startMaxOccupancyMean = mean(startOcc);
+  }
   return s;
 }
 
@@ -171,17 +181,20 @@ Comparison<D> runComparison(const OccupancyField<D>& field,
         po.sfgmp = options.sfgmp;
         po.sfgmp.seed = seed;
         po.rkhs = options.rkhs;
-        po.sfgmpInit = options.sfgmpInit;
-        po.endpointTolerance = options.metrics.endpointTolerance;
         po.coarse = options.coarse;
         po.coarse.seed = ompl::omplSeed(seed);
         po.ompl = options.ompl;
         po.ompl.timeBudget = options.budget;
         po.ompl.seed = ompl::omplSeed(seed);
         const PlanOutcome<D> outcome = plan<D>(plannerFromName(name), field, q.start, q.goal, po);
-        if (outcome.coarse) {
-          run.coarseSeconds = outcome.coarse->planSeconds;
-          run.coarseFailed = !outcome.coarseUsed;
+        if (const auto& sf = outcome.sfgmp) {
+          run.initUsed = sf->init.used;
+          run.initSeconds = sf->init.seconds;
+          run.buildSeconds = sf->init.buildSeconds;
+          if (sf->init.chosen >= 0) {
+            run.startLength = sf->init.startLength;
+            run.startMaxOccupancy = sf->init.startMaxOccupancy;
+          }
         }
         recordPath<D>(run, outcome.result, field, q, options.metrics);
         run.seconds = outcome.result.planSeconds;
@@ -236,7 +249,7 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
   v.lengthFactor = lengthFactor;
   v.budget = comparison.budget;
   std::vector<double> times;
-  double coarse = 0;
+  double init = 0;
   for (std::size_t k = 0; k < comparison.pairs.size(); ++k) {
     const auto& pr = comparison.pairs[k];
     const PlannerStats& sf = pr.stats.at("sfgmp");
@@ -252,14 +265,15 @@ std::optional<SfgmpVersusBaselines> sfgmpVersusBaselines(const Comparison<D>& co
     if (!(occupancy && length)) v.dominanceMissingPairs.push_back(k);
     for (const auto& run : pr.runs.at("sfgmp")) {
       times.push_back(run.seconds);
-      coarse += run.coarseSeconds;
+      init += run.initSeconds;
+      v.sfgmpBuildSeconds += run.buildSeconds;
     }
   }
   if (!comparison.pairs.empty())
     v.dominatedFraction = 1.0 - static_cast<double>(v.dominanceMissingPairs.size()) /
                                     static_cast<double>(comparison.pairs.size());
   if (!times.empty()) {
-    v.sfgmpMeanCoarseSeconds = coarse / static_cast<double>(times.size());
+    v.sfgmpMeanInitSeconds = init / static_cast<double>(times.size());
     v.sfgmpMedianSeconds = median(times);
   }
   return v;
@@ -272,8 +286,8 @@ std::string comparisonTable(const Comparison<D>& comparison) {
      << " start-goal pair(s) x " << comparison.repetitions
      << " repetition(s); OMPL planners' budget " << fmt("%g", comparison.budget)
      << " s. Mean ± sample std over runs with a complete path; success = max occupancy < 0.5"
-        " with both ends at start and goal; time per run (SFGMP: coarse initial path "
-        "included).\n\n";
+        " with both ends at start and goal; time per run (SFGMP: its initial path included, the "
+        "global stage's one-off lattice build excluded).\n\n";
   os << "| |";
   for (const auto& n : comparison.planners) os << " " << displayName(n) << " |";
   os << "\n| --- |";
@@ -292,6 +306,10 @@ std::string comparisonTable(const Comparison<D>& comparison) {
   row("Planning time, mean [s]", [](const PlannerStats& s) { return fmt("%.3f", s.timeMean); });
   row("Planning time, median [s]",
       [](const PlannerStats& s) { return fmt("%.3f", s.timeMedian); });
+  row("Starting path: maximum occupancy",
+      [](const PlannerStats& s) { return fmt("%.2f", s.startMaxOccupancyMean); });
+  row("Starting path: length [m]",
+      [](const PlannerStats& s) { return fmt("%.2f", s.startLengthMean); });
   os << "\nThe paper's Table I (one pair of about 21 m on its Intel-Lab map), for scale: SFGMP "
         "0.36 ± 0.02 / 20.90 ± 0.10 m, RRT* 0.44 ± 0.03 / 21.50 ± 0.10 m, PRM* 0.46 ± 0.03 / "
         "22.50 ± 0.50 m (maximum occupancy / length).\n";
@@ -307,14 +325,15 @@ std::string comparisonTable(const Comparison<D>& comparison) {
        << "- " << (v->everyPair() ? "PASS" : "FAIL") << " SFGMP succeeds in every run on every "
        << "pair: " << n - v->sfgmpMissingPairs.size() << "/" << n << " pairs (missing: "
        << list(v->sfgmpMissingPairs) << ")\n"
-       << "- " << (v->dominates() ? "PASS" : "FAIL") << " on >= 90 % of pairs SFGMP's mean max "
+       << "- " << (v->dominates() ? "PASS" : "FAIL") << " on every pair SFGMP's mean max "
        << "occupancy <= RRT*'s and PRM*'s and its mean length <= " << fmt("%.2f", v->lengthFactor)
        << " x RRT*'s: " << fmt("%.0f %%", 100 * v->dominatedFraction) << " (missing: "
        << list(v->dominanceMissingPairs) << ")\n"
-       << "- " << (v->fast() ? "PASS" : "FAIL") << " SFGMP's median time, coarse initial path "
-       << "included, <= budget / 10 = " << fmt("%.3f", 0.1 * v->budget)
-       << " s: " << fmt("%.4f", v->sfgmpMedianSeconds) << " s (coarse path "
-       << fmt("%.4f", v->sfgmpMeanCoarseSeconds) << " s on average)\n";
+       << "- " << (v->fast() ? "PASS" : "FAIL") << " SFGMP's median time, initial path "
+       << "included, <= 0.030 s: " << fmt("%.4f", v->sfgmpMedianSeconds)
+       << " s (initial path " << fmt("%.4f", v->sfgmpMeanInitSeconds)
+       << " s on average; the lattice build, once per map, " << fmt("%.3f", v->sfgmpBuildSeconds)
+       << " s apart)\n";
   }
 
   os << "\n| pair | start | goal | planner | success | max occupancy | length [m] | time [s] |\n"

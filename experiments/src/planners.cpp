@@ -105,27 +105,14 @@ PlanOutcome<D> plan(PlannerId planner, const OccupancyField<D>& field, const Vec
   out.planner = planner;
   if (planner == PlannerId::Sfgmp) {
     SfgmpPlanner<D> sfgmp(field, options.sfgmp);
-    SfgmpResult<D> r;
-    double coarseSeconds = 0;
-    if (options.initialPath.rows() > 0) {
-      r = sfgmp.solve(start, goal, options.initialPath);
-    } else if (options.sfgmpInit == SfgmpInit::Coarse) {
 #ifdef SFGMP_EXPERIMENTS_WITH_OMPL
-      ompl::SfgmpFromCoarse<D> fc =
-          ompl::solveFromCoarsePath<D>(sfgmp, start, goal, options.coarse,
-                                       options.endpointTolerance);
-      coarseSeconds = fc.coarse.planSeconds;
-      out.coarse = std::move(fc.coarse);
-      out.coarseUsed = fc.coarseUsed;
-      r = std::move(fc.result);
-#else
-      throw InvalidArgument("SFGMP from a coarse path needs the OMPL plugin, which was not built");
+    if (options.sfgmp.init == Initialisation::Coarse)
+      sfgmp.setCoarsePlanner(ompl::coarsePlanner<D>(field, options.coarse));
 #endif
-    } else {
-      r = sfgmp.solve(start, goal);
-    }
+    SfgmpResult<D> r = options.initialPath.rows() > 0
+                           ? sfgmp.solve(start, goal, options.initialPath)
+                           : sfgmp.solve(start, goal);
     out.result = r;
-    out.result.planSeconds += coarseSeconds;
     out.sfgmp = std::move(r);
   } else if (planner == PlannerId::Rkhs) {
     RkhsPlanner<D> rkhs(field, options.rkhs);

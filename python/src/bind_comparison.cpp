@@ -129,12 +129,6 @@ void bindPlanners(py::module_& m) {
 
 namespace ex = experiments;
 
-ex::SfgmpInit sfgmpInitFromString(const std::string& s) {
-  if (s == "coarse") return ex::SfgmpInit::Coarse;
-  if (s == "straight") return ex::SfgmpInit::Straight;
-  throw InvalidArgument("unknown SFGMP initialisation '" + s + "' (expected coarse or straight)");
-}
-
 py::dict statsDict(const ex::PlannerStats& s) {
   py::dict d;
   d["runs"] = s.runs;
@@ -146,6 +140,8 @@ py::dict statsDict(const ex::PlannerStats& s) {
   d["length_std"] = s.lengthStd;
   d["time_mean"] = s.timeMean;
   d["time_median"] = s.timeMedian;
+  d["start_length_mean"] = s.startLengthMean;
+  d["start_max_occupancy_mean"] = s.startMaxOccupancyMean;
   return d;
 }
 
@@ -160,10 +156,10 @@ void bindComparisonDim(py::module_& m) {
       .field("budget", &Options::budget, "time budget of RRT*, PRM* and RRT-Connect (s)")
       .field("seed", &Options::seed,
              "base seed: repetition r of pair i uses mixSeed(seed + 7919 i + r)")
-      .enumField("sfgmp_init", &Options::sfgmpInit, &sfgmpInitFromString,
-                 "SFGMP's prior mean: 'coarse' (an RRT-Connect path, §III-C-2) or 'straight'")
-      .field("coarse", &Options::coarse, "options of the coarse initial path (CoarsePathOptionsND)")
-      .field("sfgmp", &Options::sfgmp, "SFGMP's options (its seed is replaced per run)")
+      .field("coarse", &Options::coarse,
+             "options of the coarse initial path when sfgmp.init is 'coarse' (CoarsePathOptionsND)")
+      .field("sfgmp", &Options::sfgmp,
+             "SFGMP's options (its seed is replaced per run; sfgmp.init chooses the initial path)")
       .field("rkhs", &Options::rkhs, "the RKHS planner's options")
       .field("ompl", &Options::ompl,
              "the OMPL planners' options (time_budget and seed are replaced per run)")
@@ -177,11 +173,18 @@ void bindComparisonDim(py::module_& m) {
                              "its polyline (N, D); (0, D) without a path")
       .def_readonly("metrics", &Run::metrics, "evaluate_path of the path (PathMetrics)")
       .def_readonly("complete", &Run::complete, "a path with both ends at start and goal")
-      .def_readonly("seconds", &Run::seconds, "wall time, coarse initial path included (s)")
-      .def_readonly("coarse_seconds", &Run::coarseSeconds,
-                    "SFGMP: time of the coarse initial path (s); else 0")
-      .def_readonly("coarse_failed", &Run::coarseFailed,
-                    "SFGMP: the coarse path failed, the line was used instead")
+      .def_readonly("seconds", &Run::seconds,
+                    "wall time, SFGMP's initial path included, a lattice build excluded (s)")
+      .def_readonly("init_used", &Run::initUsed,
+                    "SFGMP: where its path started (Initialisation)")
+      .def_readonly("init_seconds", &Run::initSeconds,
+                    "SFGMP: time to obtain its starting path(s) (s)")
+      .def_readonly("build_seconds", &Run::buildSeconds,
+                    "SFGMP: the lattice build the run waited for (s), not in seconds")
+      .def_readonly("start_length", &Run::startLength,
+                    "SFGMP: length of the polyline its path started from (m)")
+      .def_readonly("start_max_occupancy", &Run::startMaxOccupancy,
+                    "SFGMP: max occupancy of that polyline")
       .def_readonly("iterations", &Run::iterations, "the planner's iteration count")
       .def_readonly("seed", &Run::seed, "the seed the run used")
       .def_readonly("max_occupancy_trace", &Run::maxOccupancyTrace,
@@ -275,10 +278,6 @@ ValueError
 }
 
 void bindComparisonAll(py::module_& m) {
-  py::enum_<ex::SfgmpInit> init(m, "SfgmpInit", "How SFGMP's prior mean is chosen in a comparison.");
-  init.value("coarse", ex::SfgmpInit::Coarse, "a coarse RRT-Connect path (§III-C-2)")
-      .value("straight", ex::SfgmpInit::Straight, "the straight line start -> goal");
-  enumFromString(init, &sfgmpInitFromString);
   py::class_<ex::PlannerStats>(m, "PlannerStats", "Figures of one planner over a set of runs.")
       .def_readonly("runs", &ex::PlannerStats::runs, "runs counted")
       .def_readonly("complete_runs", &ex::PlannerStats::completeRuns,
@@ -291,6 +290,10 @@ void bindComparisonAll(py::module_& m) {
       .def_readonly("length_std", &ex::PlannerStats::lengthStd, "length standard deviation (m)")
       .def_readonly("time_mean", &ex::PlannerStats::timeMean, "mean wall time per run (s)")
       .def_readonly("time_median", &ex::PlannerStats::timeMedian, "median wall time per run (s)")
+      .def_readonly("start_length_mean", &ex::PlannerStats::startLengthMean,
+                    "SFGMP: mean length of the starting polylines (m); NaN for the others")
+      .def_readonly("start_max_occupancy_mean", &ex::PlannerStats::startMaxOccupancyMean,
+                    "SFGMP: mean max occupancy of the starting polylines; NaN for the others")
       .def("to_dict", &statsDict, "The figures as a dict.")
       .def("__repr__", [](const ex::PlannerStats& s) {
         return "PlannerStats(" + py::cast<std::string>(py::repr(statsDict(s))) + ")";

@@ -112,12 +112,12 @@ TEST_F(ComparisonTest, EveryRunIsMeasuredByTheDenseMetric) {
     for (const char* name : {"rrtstar", "prmstar", "rrtconnect"})
       EXPECT_DOUBLE_EQ(c.pairs[i].stats.at(name).successRate, 1.0) << name;
   }
-  // SFGMP with the coarse start: the time includes the coarse path.
+  // SFGMP's initial path: its time is in the run's, its starting polyline is reported.
   for (const auto& pr : c.pairs)
     for (const auto& run : pr.runs.at("sfgmp")) {
-      EXPECT_GT(run.coarseSeconds, 0);
-      EXPECT_GE(run.seconds, run.coarseSeconds);
-      EXPECT_FALSE(run.coarseFailed);
+      EXPECT_GE(run.seconds, run.initSeconds);
+      EXPECT_TRUE(std::isfinite(run.startLength));
+      EXPECT_GE(run.startLength, (pr.pair.goal - pr.pair.start).norm() - 1e-9);
       EXPECT_FALSE(run.maxOccupancyTrace.empty());
     }
 }
@@ -173,7 +173,8 @@ TEST_F(ComparisonTest, JsonHasTheIssuesLayout) {
   EXPECT_EQ(j.size(), 2u);
   const std::set<std::string> statKeys = {"success_rate", "max_occupancy_mean",
                                           "max_occupancy_std", "length_mean",
-                                          "length_std", "time_mean"};
+                                          "length_std", "time_mean",
+                                          "start_length_mean", "start_max_occupancy_mean"};
   const auto checkStats = [&](const nlohmann::json& s, const PlannerStats& expected) {
     std::set<std::string> keys;
     for (const auto& [k, v] : s.items()) keys.insert(k);
@@ -243,7 +244,7 @@ TEST(SfgmpVersusBaselines, PairByPairCriteriaOnAHandMadeComparison) {
     for (double t : {0.01 * (k + 1), 0.05 * (k + 1)}) {
       RunRecord<2> run;
       run.seconds = t;
-      run.coarseSeconds = t / 2;
+      run.initSeconds = t / 2;
       pr.runs["sfgmp"].push_back(run);
     }
     c.pairs.push_back(pr);
@@ -255,10 +256,12 @@ TEST(SfgmpVersusBaselines, PairByPairCriteriaOnAHandMadeComparison) {
   EXPECT_NEAR(v->dominatedFraction, 1.0 / 3, 1e-12);
   // Times 0.01, 0.05, 0.02, 0.10, 0.03, 0.15: median (0.03 + 0.05) / 2.
   EXPECT_NEAR(v->sfgmpMedianSeconds, 0.04, 1e-12);
-  EXPECT_NEAR(v->sfgmpMeanCoarseSeconds, 0.18 / 6, 1e-12);
+  EXPECT_NEAR(v->sfgmpMeanInitSeconds, 0.18 / 6, 1e-12);
   EXPECT_FALSE(v->everyPair());
   EXPECT_FALSE(v->dominates());
-  EXPECT_TRUE(v->fast());
+  EXPECT_TRUE(v->dominates(0.3));
+  EXPECT_FALSE(v->fast());  // 40 ms > 30 ms
+  EXPECT_TRUE(v->fast(0.05));
   // A 4 % allowance lets pair 1 through.
   EXPECT_EQ(sfgmpVersusBaselines<2>(c, 1.04)->dominanceMissingPairs,
             std::vector<std::size_t>{2});
@@ -448,9 +451,9 @@ TEST(CompareCommand, RunsEndToEndAndWritesJsonTableAndFigures) {
     const int rc = WEXITSTATUS(std::system(plan.c_str()));
     EXPECT_TRUE(rc == 0 || rc == 3) << rc;  // 3: computed but not collision-free
     const nlohmann::json p = nlohmann::json::parse(readText(dir / "plan.json"));
-    EXPECT_TRUE(p["coarse_used"].get<bool>());
-    EXPECT_EQ(p["coarse_status"], "exact_solution");
-    EXPECT_GE(p["plan_seconds"].get<double>(), p["coarse_seconds"].get<double>());
+    EXPECT_EQ(p["init"]["requested"], "coarse");
+    EXPECT_EQ(p["init"]["used"], "coarse");  // the coarse path was complete
+    EXPECT_GE(p["plan_seconds"].get<double>(), p["init"]["seconds"].get<double>());
     const std::string figures = p["length"].dump() + " " + p["max_occupancy"].dump();
     if (k == 0) first = figures;
     else EXPECT_EQ(figures, first);

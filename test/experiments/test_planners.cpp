@@ -45,7 +45,7 @@ TEST(PlanByName, GivesWhatThePlannerGivesDirectly) {
   const PlanOutcome<2> sf = plan<2>(PlannerId::Sfgmp, field, s, g, o);
   ASSERT_TRUE(sf.sfgmp.has_value());
   EXPECT_FALSE(sf.rkhs.has_value());
-  EXPECT_FALSE(sf.coarse.has_value());
+  EXPECT_EQ(sf.sfgmp->init.requested, Initialisation::Auto);
   SfgmpPlanner<2> direct(field, o.sfgmp);
   EXPECT_EQ(sf.result.path, direct.solve(s, g).path);
   EXPECT_EQ(sf.result.path, sf.sfgmp->path);
@@ -70,12 +70,13 @@ TEST(PlanByName, CoarseInitialisationAndOmplPlanners) {
   const Vec<2> s(2, 2), g(8, 2);
   PlannerOptions<2> o;
   o.sfgmp.seed = 3;
-  o.sfgmpInit = SfgmpInit::Coarse;
+  o.sfgmp.init = Initialisation::Coarse;
   const PlanOutcome<2> sf = plan<2>(PlannerId::Sfgmp, field, s, g, o);
-  ASSERT_TRUE(sf.coarse.has_value());
-  EXPECT_TRUE(sf.coarseUsed);
-  // The time includes the coarse path's; SFGMP's own excludes it.
-  EXPECT_DOUBLE_EQ(sf.result.planSeconds, sf.sfgmp->planSeconds + sf.coarse->planSeconds);
+  ASSERT_TRUE(sf.sfgmp.has_value());
+  EXPECT_EQ(sf.sfgmp->init.used, Initialisation::Coarse);  // the coarse path was complete
+  // The time includes the coarse path's.
+  EXPECT_GT(sf.sfgmp->init.seconds, 0.0);
+  EXPECT_GE(sf.result.planSeconds, sf.sfgmp->init.seconds);
   EXPECT_TRUE(sf.result.metrics.success);
   o.ompl.timeBudget = 0.2;
   for (PlannerId p : {PlannerId::RrtStar, PlannerId::PrmStar, PlannerId::RrtConnect}) {

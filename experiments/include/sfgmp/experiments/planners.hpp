@@ -44,21 +44,16 @@ const std::vector<std::string>& availablePlanners();
 /// names when it is unknown, or saying that it needs the OMPL plugin when that was not built.
 PlannerId plannerFromName(const std::string& name);
 
-/// \brief How SFGMP's prior mean is chosen (when no initial path is given).
-enum class SfgmpInit { Coarse, Straight };
-
 /// \brief The options of every planner for one query by name; each planner reads its own.
 template <int D>
 struct PlannerOptions {
-  SfgmpOptions<D> sfgmp;  ///< SFGMP's options
+  /// SFGMP's options; its prior mean when `initialPath` is empty is sfgmp.init's (auto: the
+  /// straight line when collision-free, else the global stage's corridors; coarse: the OMPL
+  /// plugin's coarse RRT-Connect path with `coarse`, the line when it fails).
+  SfgmpOptions<D> sfgmp;
   RkhsOptions<D> rkhs;    ///< the RKHS planner's options
-  /// SFGMP's prior mean when `initialPath` is empty: the straight line, or a coarse
-  /// RRT-Connect path (§III-C-2; needs the OMPL plugin; the line when the coarse path fails).
-  SfgmpInit sfgmpInit = SfgmpInit::Straight;
-  /// SFGMP: an initial polyline (>= 2 vertices) as the prior mean; empty: by sfgmpInit.
+  /// SFGMP: an initial polyline (>= 2 vertices) as the prior mean; empty: by sfgmp.init.
   PointSet<D> initialPath;
-  /// A coarse path counts as complete when both its ends are within this of start and goal (m).
-  double endpointTolerance = 1e-3;
 #ifdef SFGMP_EXPERIMENTS_WITH_OMPL
   ::sfgmp::ompl::OmplOptions<D> ompl;             ///< RRT*, PRM*, RRT-Connect
   ::sfgmp::ompl::CoarsePathOptions<D> coarse;     ///< SFGMP's coarse initial path
@@ -69,15 +64,12 @@ struct PlannerOptions {
 template <int D>
 struct PlanOutcome {
   PlannerId planner = PlannerId::Sfgmp;  ///< who planned
-  /// Status, path, metrics, iterations and trace of the planner; planSeconds includes SFGMP's
-  /// coarse initial path.
+  /// Status, path, metrics, iterations and trace of the planner; SFGMP's planSeconds include
+  /// obtaining its initial path (global stage query, coarse path) but not a lattice build.
   PlannerResult<D> result;
-  /// SFGMP's full result (its planSeconds exclude the coarse path).
+  /// SFGMP's full result: its `init` says where it started and what that cost.
   std::optional<SfgmpResult<D>> sfgmp;
   std::optional<RkhsResult<D>> rkhs;    ///< the RKHS planner's full result
-  /// SFGMP from a coarse path: the coarse planner's outcome (its planSeconds are its time).
-  std::optional<PlannerResult<D>> coarse;
-  bool coarseUsed = false;  ///< the coarse path was complete and became SFGMP's prior mean
 };
 
 /// \brief Plans from start to goal with the named planner. Bad options, a start or goal that is
