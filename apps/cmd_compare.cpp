@@ -7,6 +7,7 @@
 #include "command.hpp"
 
 #include "sfgmp/experiments/comparison.hpp"
+#include "sfgmp/footprint_field.hpp"
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/csv.hpp"
 #include "sfgmp/io/map_file.hpp"
@@ -25,6 +26,7 @@ struct CompareOptions {
   std::string init = "coarse", figures = "first";
   int reps = 10;
   double budget = 1.0;
+  double radius = 0;
   std::uint64_t seed = 1;
 };
 
@@ -45,8 +47,14 @@ std::vector<StartGoal<D>> queries(const CompareOptions& o) {
 }
 
 template <int D>
-void compare(const CompareOptions& o, const OccupancyField<D>& field) {
+void compare(const CompareOptions& o, const OccupancyField<D>& map) {
   const std::vector<StartGoal<D>> pairs = queries<D>(o);
+  // A disc (2D) or ball (3D) robot: every planner plans its centre on the largest occupancy
+  // under the body, and every path is measured there (as `sfgmp plan --radius`).
+  std::unique_ptr<FootprintField<D>> robot;
+  if (o.radius > 0)
+    robot = std::make_unique<FootprintField<D>>(map, discBody<D>(o.radius, map.resolution()));
+  const OccupancyField<D>& field = robot ? static_cast<const OccupancyField<D>&>(*robot) : map;
   experiments::ComparisonOptions<D> options;
   options.planners = o.planners;
   options.repetitions = o.reps;
@@ -75,15 +83,11 @@ void compare(const CompareOptions& o, const OccupancyField<D>& field) {
     io::writeFileAtomic((dir / "comparison.json").string(), json + "\n");
     io::writeFileAtomic((dir / "table.md").string(), table);
     bool figureData = false;
-    if constexpr (D == 2) {
-      if (o.figures != "none") {
-        experiments::FigureOptions fo;
-        fo.allPairs = o.figures == "all";
-        experiments::writeComparisonFigureData(result, field, o.out, fo);
-        figureData = true;
-      }
-    } else if (!o.common.quiet && o.figures != "none") {
-      std::cerr << "compare: no figures for 3D maps\n";
+    if (o.figures != "none") {  // the map itself (3D: the slice at the first start's height)
+      experiments::FigureOptions fo;
+      fo.allPairs = o.figures == "all";
+      experiments::writeComparisonFigureData(result, map, o.out, fo);
+      figureData = true;
     }
     if (!o.common.quiet)
       std::cerr << "compare: wrote " << (dir / "comparison.json").string() << " and "
@@ -136,6 +140,12 @@ const Register reg("compare", [](CLI::App& app) {
       ->default_val(1.0)
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->seed, "Base seed of the repetitions")->default_val(1);
+  cmd->add_option("--radius", o->radius,
+                  "A disc (2D) or ball (3D) robot of this radius: every planner plans its centre on\n"
+                  "the largest occupancy under the body and every path is measured there (m; 0: a\n"
+                  "point robot)")
+      ->default_val(0.0)
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--init", o->init,
                   "SFGMP's prior mean: coarse (simplified RRT-Connect path) or straight")
       ->default_val("coarse")
@@ -143,7 +153,8 @@ const Register reg("compare", [](CLI::App& app) {
   cmd->add_option("--out", o->out,
                   "Folder for comparison.json, table.md and the figure data (none: stdout only)");
   cmd->add_option("--figures", o->figures,
-                  "Figure data with --out: for the first pair (as in the paper), all pairs, or none")
+                  "Figure data with --out: for the first pair (as in the paper), all pairs, or none\n"
+                  "(3D maps: the horizontal slice at the first start's height, paths projected)")
       ->default_val("first")
       ->check(CLI::IsMember({"all", "first", "none"}));
   cmd->add_flag("--json", o->common.json, "Print the comparison as one JSON object on stdout");

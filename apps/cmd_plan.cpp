@@ -9,6 +9,7 @@
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/io/render.hpp"
 #include "sfgmp/experiments/planners.hpp"
+#include "sfgmp/footprint_field.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -65,11 +66,17 @@ void writeImage(const OccupancyField<2>& map, const PointSet<2>& path, const Vec
 }
 
 template <int D>
-void plan(const PlanOptions& o, const HilbertMap<D>& map) {
+void plan(const PlanOptions& o, const HilbertMap<D>& hilbertMap) {
   const Vec<D> start = point<D>(o.start, "--start");
   const Vec<D> goal = point<D>(o.goal, "--goal");
-  if (!o.png.empty() && D != 2)
-    throw CLI::ValidationError("--png", "figures are drawn for 2D maps only");
+  // A disc (2D) or ball (3D) robot: every planner plans its centre on the largest occupancy
+  // under the body, and the path is measured there too.
+  std::unique_ptr<FootprintField<D>> robot;
+  if (o.radius > 0)
+    robot = std::make_unique<FootprintField<D>>(
+        hilbertMap, discBody<D>(o.radius, hilbertMap.resolution()));
+  const OccupancyField<D>& map = robot ? static_cast<const OccupancyField<D>&>(*robot)
+                                       : static_cast<const OccupancyField<D>&>(hilbertMap);
 
   if (o.init != "straight" && o.planner != "sfgmp")
     throw CLI::ValidationError("--init", "the " + o.planner +
@@ -79,8 +86,6 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
     throw CLI::ValidationError("--init", "'coarse' needs the OMPL plugin (not built in)");
 #endif
   experiments::PlannerOptions<D> po;
-  if (o.radius > 0)
-    po.sfgmp.bodyPoints = po.rkhs.bodyPoints = discFootprint<D>(o.radius, 8, true);
   o.planners.apply(po.sfgmp);
   o.planners.apply(po.rkhs, "rkhs.");
 #ifdef SFGMP_HAVE_OMPL
@@ -129,12 +134,19 @@ void plan(const PlanOptions& o, const HilbertMap<D>& map) {
     const Vec<D>& p = isStart ? start : goal;
     std::ostringstream msg;
     msg << (isStart ? "start " : "goal ") << text(p) << " is inside an obstacle (occupancy "
-        << std::setprecision(3) << map.occupancy(p) << " >= 0.5)";
+        << (robot ? "under the robot " : "") << std::setprecision(3) << map.occupancy(p)
+        << " >= 0.5)";
     throw std::runtime_error(msg.str());
   }
   if (!o.output.empty()) io::writePolyline<D>(result.path, o.output);
   if (!o.png.empty()) {
-    if constexpr (D == 2) writeImage(map, result.path, start, goal, o.png);
+    if constexpr (D == 2) {
+      writeImage(hilbertMap, result.path, start, goal, o.png);
+    } else {  // the slice at the start's height, the path projected onto it
+      const io::HorizontalSlice slice(hilbertMap, start[2]);
+      writeImage(slice, result.path.template leftCols<2>(), start.template head<2>(),
+                 goal.template head<2>(), o.png);
+    }
   }
   const PathMetrics& m = result.metrics;
   if (o.common.json) {
@@ -201,11 +213,15 @@ const Register reg("plan", [](CLI::App& app) {
                   "OMPL plugin) or a CSV file of vertices x,y[,z]")
       ->default_val("straight");
   cmd->add_option("--radius", o->radius,
-                  "Disc robot of this radius: 8 body points on its rim and the centre (m; 0: the "
+                  "A disc (2D) or ball (3D) robot of this radius: its centre is planned on the\n"
+                  "largest occupancy under the body (points on its boundary at most the map's\n"
+                  "resolution apart) and the path is measured there (m; 0: a point robot, or the\n"
                   "body points option)")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
   cmd->add_option("-o,--output", o->output, "Write the path as CSV (x,y[,z])");
-  cmd->add_option("--png", o->png, "Write the map image around the path with the path (2D maps)");
+  cmd->add_option("--png", o->png,
+                  "Write the map image around the path with the path (3D maps: the horizontal\n"
+                  "slice at the start's height, the path projected onto it)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
   o->planners.add<SfgmpOptions<2>>(*cmd, "SFGMP options (SfgmpOptions; 3D maps take 3D points)");

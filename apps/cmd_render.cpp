@@ -22,36 +22,12 @@ struct RenderCmdOptions {
   int maxPoints = 200000;
 };
 
-/// The horizontal slice z = const of a 3D field, as a 2D field (for pictures of 3D maps).
-class Slice final : public OccupancyField<2> {
- public:
-  Slice(const OccupancyField<3>& field, double z) : field_(field), z_(z) {}
-  double occupancy(const Point& x) const override { return field_.occupancy(Vec<3>(x[0], x[1], z_)); }
-  double occupancy(const Point& x, Point& g) const override {
-    Vec<3> g3;
-    const double p = field_.occupancy(Vec<3>(x[0], x[1], z_), g3);
-    g = g3.head<2>();
-    return p;
-  }
-  Box<2> bounds() const override {
-    Box<2> b;
-    b.lo = field_.bounds().lo.head<2>();
-    b.hi = field_.bounds().hi.head<2>();
-    return b;
-  }
-  double resolution() const override { return field_.resolution(); }
-
- private:
-  const OccupancyField<3>& field_;
-  double z_;
-};
-
 void run(const RenderCmdOptions& o) {
   const io::MapFile mf = io::loadMap(resolveInput(o.map, o.common));
-  std::unique_ptr<Slice> slice;
+  std::unique_ptr<io::HorizontalSlice> slice;
   const OccupancyField<2>* field = mf.map2.get();
   if (mf.dimension == 3) {
-    slice = std::make_unique<Slice>(*mf.map3, o.z);
+    slice = std::make_unique<io::HorizontalSlice>(*mf.map3, o.z);
     field = slice.get();
   }
   Box<2> window = field->bounds();

@@ -6,6 +6,7 @@
 #include "sfgmp/io/atomic_file.hpp"
 #include "sfgmp/io/paths.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -45,31 +46,80 @@ std::vector<double> gridDistances(const Grid& g, int source, bool cornerCutting)
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   dist[static_cast<std::size_t>(source)] = 0;
   open.push({0.0, source});
-  const double diag = std::sqrt(2.0) * g.cell;
+  const double step[4] = {0, g.cell, std::sqrt(2.0) * g.cell, std::sqrt(3.0) * g.cell};
+  const int dzMax = g.nz > 1 ? 1 : 0;
+  auto isFree = [&](int x, int y, int z) {
+    return g.free[static_cast<std::size_t>((z * g.ny + y) * g.nx + x)] != 0;
+  };
   while (!open.empty()) {
     const auto [d, c] = open.top();
     open.pop();
     if (d > dist[static_cast<std::size_t>(c)]) continue;
-    const int cx = c % g.nx, cy = c / g.nx;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int x = cx + dx, y = cy + dy;
-        if (x < 0 || y < 0 || x >= g.nx || y >= g.ny) continue;
-        const int n = y * g.nx + x;
-        if (!g.free[static_cast<std::size_t>(n)]) continue;
-        if (!cornerCutting && dx != 0 && dy != 0 &&
-            (!g.free[static_cast<std::size_t>(cy * g.nx + x)] ||
-             !g.free[static_cast<std::size_t>(y * g.nx + cx)]))
-          continue;
-        const double nd = d + (dx != 0 && dy != 0 ? diag : g.cell);
-        if (nd < dist[static_cast<std::size_t>(n)]) {
-          dist[static_cast<std::size_t>(n)] = nd;
-          open.push({nd, n});
+    const int cx = c % g.nx, cy = (c / g.nx) % g.ny, cz = c / (g.nx * g.ny);
+    for (int dz = -dzMax; dz <= dzMax; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int axes = (dx != 0) + (dy != 0) + (dz != 0);
+          if (axes == 0) continue;
+          const int x = cx + dx, y = cy + dy, z = cz + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= g.nx || y >= g.ny || z >= g.nz) continue;
+          if (!isFree(x, y, z)) continue;
+          // Without corner cutting a diagonal step needs every cell it grazes free: those
+          // reached by taking only some of its axes.
+          bool grazesObstacle = false;
+          if (!cornerCutting && axes > 1)
+            for (int mask = 1; mask < 7 && !grazesObstacle; ++mask) {
+              const int sx = (mask & 1) ? dx : 0, sy = (mask & 2) ? dy : 0, sz = (mask & 4) ? dz : 0;
+              const int sub = (sx != 0) + (sy != 0) + (sz != 0);
+              if (sub == 0 || sub == axes) continue;  // no move, or the step itself
+              grazesObstacle = !isFree(cx + sx, cy + sy, cz + sz);
+            }
+          if (grazesObstacle) continue;
+          const int n = (z * g.ny + y) * g.nx + x;
+          const double nd = d + step[axes];
+          if (nd < dist[static_cast<std::size_t>(n)]) {
+            dist[static_cast<std::size_t>(n)] = nd;
+            open.push({nd, n});
+          }
         }
-      }
   }
   return dist;
+}
+
+int pickSpread(const std::vector<PairChoice>& pool,
+               const std::function<double(const PairChoice&)>& firstScore,
+               const std::function<double(int, int)>& distance, int count, std::vector<char>& used,
+               std::vector<PairChoice>& chosen) {
+  int picked = 0;
+  while (picked < count) {
+    const PairChoice* best = nullptr;
+    double bestScore = -1;
+    for (const auto& c : pool) {
+      if (used[static_cast<std::size_t>(c.a)] || used[static_cast<std::size_t>(c.b)]) continue;
+      double score;
+      if (picked == 0) {
+        score = firstScore(c);
+      } else {
+        double da = INFINITY, db = INFINITY;
+        for (const auto& e : chosen)
+          for (int end : {e.a, e.b}) {
+            da = std::min(da, distance(c.a, end));
+            db = std::min(db, distance(c.b, end));
+          }
+        score = std::min(da, db);
+      }
+      if (!best || score > bestScore + 1e-12 ||
+          (std::abs(score - bestScore) <= 1e-12 && c.geodesic > best->geodesic)) {
+        best = &c;
+        bestScore = score;
+      }
+    }
+    if (!best) break;
+    used[static_cast<std::size_t>(best->a)] = used[static_cast<std::size_t>(best->b)] = 1;
+    chosen.push_back(*best);
+    ++picked;
+  }
+  return picked;
 }
 
 }  // namespace sfgmp::bench

@@ -25,16 +25,35 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
 /// \brief Writes `j` (indented) to `path` atomically; nothing when `path` is empty.
 void writeJson(const std::string& path, const nlohmann::json& j);
 
-/// \brief A grid of cells for shortest paths: row-major, nx x ny cells of `cell` metres.
+/// \brief A grid of cells for shortest paths: row-major, nx x ny (x nz) cells of `cell` metres.
 struct Grid {
   int nx = 0, ny = 0;       ///< cells per row, rows
+  int nz = 1;               ///< layers (1: a 2D grid)
   double cell = 0.1;        ///< cell edge (m)
-  std::vector<char> free;   ///< nx * ny flags, cell (i, j) at j * nx + i
+  std::vector<char> free;   ///< nx * ny * nz flags, cell (i, j, k) at (k * ny + j) * nx + i
 };
 
-/// \brief Dijkstra over the 8-connected free cells of `grid` from cell `source`: the path
-/// length (m) to every cell, infinity where unreachable. With `cornerCutting` false a diagonal
-/// step needs both cells beside it free.
+/// \brief Dijkstra over the 8-connected (2D) or 26-connected (3D) free cells of `grid` from
+/// cell `source`: the path length (m) to every cell, infinity where unreachable. With
+/// `cornerCutting` false a diagonal step needs every cell it grazes free (in 2D both cells
+/// beside it).
 std::vector<double> gridDistances(const Grid& grid, int source, bool cornerCutting);
+
+/// \brief A candidate start-goal pair of the pair pickers.
+struct PairChoice {
+  int a, b;         ///< candidate indices
+  double geodesic;  ///< grid path length (m)
+  double straight;  ///< straight-line distance (m)
+};
+
+/// \brief Appends up to `count` pairs of `pool` to `chosen`, greedily spread out: the first
+/// maximises `firstScore(pair)`, each next one the smaller of its two endpoints' distances
+/// (`distance(i, j)` between candidates i and j) to all endpoints chosen so far; ties go to the
+/// longer pair, then to the earlier one in `pool`. A candidate is used at most once (`used`,
+/// one flag per candidate, is updated). Returns how many pairs were added.
+int pickSpread(const std::vector<PairChoice>& pool,
+               const std::function<double(const PairChoice&)>& firstScore,
+               const std::function<double(int, int)>& distance, int count, std::vector<char>& used,
+               std::vector<PairChoice>& chosen);
 
 }  // namespace sfgmp::bench

@@ -67,11 +67,7 @@ struct Grid : sfgmp::bench::Grid {
   }
 };
 
-struct PairChoice {
-  int a, b;         // candidate indices
-  double geodesic;  // grid path length (m)
-  double straight;  // straight-line distance (m)
-};
+using sfgmp::bench::PairChoice;
 
 void pick(const Args& args) {
   {
@@ -143,39 +139,15 @@ void pick(const Args& args) {
           if (std::isfinite(L) && L >= bin.lo && L < bin.hi && S >= 4.0)
             pool.push_back({static_cast<int>(i), static_cast<int>(j), L, S});
         }
-      int picked = 0;
-      bool first = true;
-      while (picked < args.perBin) {
-        const PairChoice* best = nullptr;
-        double bestScore = -1;
-        for (const auto& c : pool) {
-          if (used[static_cast<std::size_t>(c.a)] || used[static_cast<std::size_t>(c.b)])
-            continue;
-          double score;
-          if (chosen.empty() || first) {
-            score = bin.aimAt21 ? -std::abs(c.geodesic - 21.0) : c.geodesic;
-          } else {
-            double da = INFINITY, db = INFINITY;
-            for (const auto& e : chosen)
-              for (int end : {e.a, e.b}) {
-                const Vec<2>& q = candidates[static_cast<std::size_t>(end)].pose;
-                da = std::min(da, (candidates[static_cast<std::size_t>(c.a)].pose - q).norm());
-                db = std::min(db, (candidates[static_cast<std::size_t>(c.b)].pose - q).norm());
-              }
-            score = std::min(da, db);
-          }
-          if (!best || score > bestScore + 1e-12 ||
-              (std::abs(score - bestScore) <= 1e-12 && c.geodesic > best->geodesic)) {
-            best = &c;
-            bestScore = score;
-          }
-        }
-        if (!best) break;
-        used[static_cast<std::size_t>(best->a)] = used[static_cast<std::size_t>(best->b)] = 1;
-        chosen.push_back(*best);
-        first = false;
-        ++picked;
-      }
+      const int picked = bench::pickSpread(
+          pool,
+          [&](const PairChoice& c) { return bin.aimAt21 ? -std::abs(c.geodesic - 21.0) : c.geodesic; },
+          [&](int i, int j) {
+            return (candidates[static_cast<std::size_t>(i)].pose -
+                    candidates[static_cast<std::size_t>(j)].pose)
+                .norm();
+          },
+          args.perBin, used, chosen);
       if (picked < args.perBin)
         std::fprintf(stderr, "pick_pairs: only %d pair(s) in the [%g, %g) m bin\n", picked,
                      bin.lo, bin.hi);

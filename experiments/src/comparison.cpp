@@ -393,8 +393,39 @@ std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparis
   const std::filesystem::path folder(dir);
   const std::string image = (folder / "map.png").string(), data = (folder / "figures.json").string();
   io::writePng(io::renderOccupancy(field, bounds, ro).image, image);
+  if (const auto* slice = dynamic_cast<const io::HorizontalSlice*>(&field)) j["slice_z"] = slice->z();
   io::writeFileAtomic(data, j.dump() + "\n");
   return {image, data};
+}
+
+std::vector<std::string> writeComparisonFigureData(const Comparison<3>& comparison,
+                                                   const OccupancyField<3>& field,
+                                                   const std::string& dir,
+                                                   const FigureOptions& options) {
+  double z = options.sliceZ;
+  if (std::isnan(z)) z = comparison.pairs.empty() ? 0.5 * (field.bounds().lo[2] + field.bounds().hi[2])
+                                                  : comparison.pairs.front().pair.start[2];
+  // The projection onto x, y of everything the 2D figure data holds.
+  Comparison<2> flat;
+  flat.planners = comparison.planners;
+  flat.summary = comparison.summary;
+  flat.repetitions = comparison.repetitions;
+  flat.budget = comparison.budget;
+  for (const auto& pr : comparison.pairs) {
+    PairResult<2> p;
+    p.pair.start = pr.pair.start.head<2>();
+    p.pair.goal = pr.pair.goal.head<2>();
+    p.stats = pr.stats;
+    for (const auto& [name, runs] : pr.runs)
+      for (const auto& run : runs) {
+        RunRecord<2> r;
+        r.path = run.path.leftCols<2>();
+        r.maxOccupancyTrace = run.maxOccupancyTrace;
+        p.runs[name].push_back(std::move(r));
+      }
+    flat.pairs.push_back(std::move(p));
+  }
+  return writeComparisonFigureData(flat, io::HorizontalSlice(field, z), dir, options);
 }
 
 template struct ComparisonOptions<2>;

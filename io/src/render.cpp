@@ -367,4 +367,24 @@ void writePng(const Image& image, const std::string& path) {
   writeFileAtomic(path, bytes.data(), bytes.size());
 }
 
+HorizontalSlice::HorizontalSlice(const OccupancyField<3>& field, double z) : field_(field), z_(z) {
+  if (!std::isfinite(z)) throw InvalidArgument("HorizontalSlice: the height must be finite");
+}
+
+double HorizontalSlice::occupancy(const Point& x) const {
+  return field_.occupancy(Vec<3>(x[0], x[1], z_));
+}
+
+double HorizontalSlice::occupancy(const Point& x, Point& gradient) const {
+  Vec<3> g;
+  const double p = field_.occupancy(Vec<3>(x[0], x[1], z_), g);
+  gradient = g.head<2>();
+  return p;
+}
+
+Box<2> HorizontalSlice::bounds() const {
+  const Box<3> b = field_.bounds();
+  return {b.lo.head<2>(), b.hi.head<2>()};
+}
+
 }  // namespace sfgmp::io

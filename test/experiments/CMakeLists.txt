@@ -6,6 +6,8 @@ sfgmp_add_gtest(test_experiments SOURCES test_planners.cpp test_simulation.cpp
 if(NOT TARGET sfgmp_ompl)
   return()
 endif()
+# 3D planning on a Hilbert map of a room (a ball robot, SFGMP and RRT*).
+sfgmp_add_gtest(test_experiments_plan_3d SOURCES test_plan_3d.cpp LIBS sfgmp_experiments)
 find_package(nlohmann_json 3 REQUIRED)
 sfgmp_add_gtest(test_experiments_comparison SOURCES test_comparison.cpp
   LIBS sfgmp_experiments sfgmp_io sfgmp_core nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -164,6 +165,8 @@ struct FigureOptions {
   double pixelSize = 0.05;    ///< m per pixel of the map image
   bool allPairs = true;       ///< data for every pair; false: only the first pair (the paper's
                               ///< Fig. 6 shows one)
+  /// 3D: height of the horizontal slice shown (m); NaN: the first pair's start height.
+  double sliceZ = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// \brief Writes what the Fig. 6 figures are drawn from into `dir` (created if missing):
@@ -174,9 +177,17 @@ struct FigureOptions {
 /// occupancy after each iteration (SFGMP, RKHS; empty for OMPL)], "runs", "max_occupancy_mean",
 /// "max_occupancy_std", "length_mean", "length_std" (null when no complete path)}}}]}.
 /// sfgmp.plot.comparison_figures(dir) draws pair_<i>_<planner>.png (Fig. 6a-c) and
-/// pair_<i>_convergence.png (Fig. 6d) from them. Returns the files written. 2D only.
+/// pair_<i>_convergence.png (Fig. 6d) from them. Returns the files written.
 std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparison,
                                                    const OccupancyField<2>& field,
+                                                   const std::string& dir,
+                                                   const FigureOptions& options = {});
+
+/// \brief The same for a 3D comparison: `map.png` is the horizontal slice of the field at
+/// options.sliceZ, start, goal and paths are projected onto it (x, y), and figures.json also
+/// holds "slice_z" (m), so sfgmp.plot.comparison_figures draws it unchanged.
+std::vector<std::string> writeComparisonFigureData(const Comparison<3>& comparison,
+                                                   const OccupancyField<3>& field,
                                                    const std::string& dir,
                                                    const FigureOptions& options = {});
 

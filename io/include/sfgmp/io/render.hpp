@@ -57,6 +57,25 @@ struct MapImage {
 MapImage renderOccupancy(const OccupancyField<2>& field, const Box<2>& window,
                          const RenderOptions& options = {});
 
+/// \brief The horizontal slice z = const of a 3D field as a 2D field, for pictures of 3D maps:
+/// p(x, y) = field(x, y, z), the gradient's x, y components, the field's x, y bounds.
+class HorizontalSlice final : public OccupancyField<2> {
+ public:
+  /// \brief `field` (kept by reference: it must outlive this) at height z (m).
+  HorizontalSlice(const OccupancyField<3>& field, double z);
+  double occupancy(const Point& x) const override;
+  double occupancy(const Point& x, Point& gradient) const override;
+  using OccupancyField<2>::occupancyBatch;
+  Box<2> bounds() const override;
+  double resolution() const override { return field_.resolution(); }
+  /// \brief The slice's height (m).
+  double z() const { return z_; }
+
+ private:
+  const OccupancyField<3>& field_;
+  double z_;
+};
+
 /// \brief Draws a polyline (N x 2 world points) of the given colour and width (pixels).
 void drawPolyline(MapImage& map, const PointSet<2>& path, Rgb colour, double width = 2.0,
                   double alpha = 1.0);
