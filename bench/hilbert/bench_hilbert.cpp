@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -56,6 +57,7 @@ double queriesPerSecond(const HilbertMap<2>& map, const PointSet<2>& x, int thre
 struct Args {
   std::string dataDir, out, jsonPath;
   int reps = 3;
+  std::vector<std::string> features = {"sparse", "fourier", "nystrom"};
 };
 
 void benchmark(const Args& args) {
@@ -87,20 +89,23 @@ void benchmark(const Args& args) {
 
   // --- Hilbert maps, each feature type with its defaults --------------------------------------
   std::unique_ptr<HilbertMap<2>> sparseMap;
-  for (FeatureKind kind : {FeatureKind::Sparse, FeatureKind::Fourier, FeatureKind::Nystrom}) {
+  for (const std::string& name : args.features) {
+    const FeatureKind kind = featureKindFromString(name);
     const HilbertMapOptions o = HilbertMapOptions::defaultsFor(kind);
-    std::vector<double> times;
+    std::vector<double> times, cpuTimes;
     std::unique_ptr<HilbertMap<2>> map;
-    const int runs = kind == FeatureKind::Sparse ? reps : 1;
-    for (int r = 0; r < runs; ++r) {
+    for (int r = 0; r < reps; ++r) {
       const auto t0 = Clock::now();
+      const std::clock_t c0 = std::clock();  // CPU time of all threads: steadier under load
       map = std::make_unique<HilbertMap<2>>(HilbertMap<2>::fit(train, o));
+      cpuTimes.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
       times.push_back(seconds(t0));
     }
     Eigen::VectorXd p(test.size());
     map->occupancyBatch(test.points, p);
     const auto r = classificationReport(p, test.labels);
-    j["sfgmp"][toString(kind)] = {{"fit_seconds", median(times)}, {"auc", r.auc},
+    j["sfgmp"][toString(kind)] = {{"fit_seconds", median(times)},
+                                  {"fit_cpu_seconds", median(cpuTimes)}, {"auc", r.auc},
                                   {"accuracy", r.accuracy}, {"nll", r.nll},
                                   {"n_features", map->features().size()},
                                   {"gamma", o.gamma}, {"epochs", o.epochs}};
@@ -109,7 +114,19 @@ void benchmark(const Args& args) {
     if (kind == FeatureKind::Sparse) sparseMap = std::move(map);
   }
 
-  // Query throughput on the held-out points (realistic positions), repeated to ~1M queries.
+  // Query throughput on the held-out points (realistic positions), repeated to ~1M queries; the
+  // sparse map's only, beside MRPT's grid.
+  if (!sparseMap) {
+    std::printf("\nHilbert maps on Intel-Lab, held-out scan blocks (B = 10, every 10th), %ld test "
+                "points\n\n| model | fit (s) | AUC | accuracy | NLL |\n|---|---:|---:|---:|---:|\n",
+                static_cast<long>(test.size()));
+    for (auto& [k, v] : j["sfgmp"].items())
+      std::printf("| sfgmp %s (%d features) | %.3f | %.4f | %.4f | %.4f |\n", k.c_str(),
+                  v["n_features"].get<int>(), v["fit_seconds"].get<double>(),
+                  v["auc"].get<double>(), v["accuracy"].get<double>(), v["nll"].get<double>());
+    bench::writeJson(args.jsonPath, j);
+    return;
+  }
   PointSet<2> queries(std::max<Eigen::Index>(test.size(), 1000000), 2);
   for (Eigen::Index i = 0; i < queries.rows(); ++i) queries.row(i) = test.points.row(i % test.size());
   j["queries"]["sfgmp_sparse_1_thread"] = queriesPerSecond(*sparseMap, queries, 1, 5);
@@ -179,7 +196,13 @@ int main(int argc, char** argv) {
                "bench_hilbert"};
   bench::addDataDir(app, args.dataDir);
   app.add_option("--out", args.out, "Also write the split as train.csv / test.csv here");
-  app.add_option("--reps", args.reps, "Timed fits of the sparse map (the median is reported)")
+  app.add_option("--features", args.features,
+                 "Feature kinds to fit (sparse, fourier, nystrom); queries and MRPT's grid run "
+                 "with sparse")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sparse", "fourier", "nystrom"}));
+  app.add_option("--reps", args.reps, "Timed fits of each map (the median is reported)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_option("--json", args.jsonPath, "Write every figure as JSON to this file");
