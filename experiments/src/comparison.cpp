@@ -338,12 +338,7 @@ std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparis
                                                    const OccupancyField<2>& field,
                                                    const std::string& dir,
                                                    const FigureOptions& options) {
-  if (options.overlayRuns < 1)
-    throw InvalidArgument("FigureOptions::overlayRuns = " + std::to_string(options.overlayRuns) +
-                          " must be >= 1");
-  if (!(options.pixelSize > 0 && std::isfinite(options.pixelSize)))
-    throw InvalidArgument("FigureOptions::pixelSize = " + std::to_string(options.pixelSize) +
-                          " must be finite and > 0");
+  options.validate();
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the folder " + dir + ": " + ec.message());
@@ -402,9 +397,9 @@ std::vector<std::string> writeComparisonFigureData(const Comparison<3>& comparis
                                                    const OccupancyField<3>& field,
                                                    const std::string& dir,
                                                    const FigureOptions& options) {
-  double z = options.sliceZ;
-  if (std::isnan(z)) z = comparison.pairs.empty() ? 0.5 * (field.bounds().lo[2] + field.bounds().hi[2])
-                                                  : comparison.pairs.front().pair.start[2];
+  const double z = comparison.pairs.empty()
+                       ? 0.5 * (field.bounds().lo[2] + field.bounds().hi[2])
+                       : comparison.pairs.front().pair.start[2];
   // The projection onto x, y of everything the 2D figure data holds.
   Comparison<2> flat;
   flat.planners = comparison.planners;
