@@ -13,33 +13,13 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #ifndef SFGMP_VERSION
 #define SFGMP_VERSION "unknown"
 #endif
 
 namespace {
-
-// The first word of the command line that is neither an option of the main app nor an
-// option's value, when it is not a command's name; empty otherwise. CLI11 alone would answer
-// "A subcommand is required" for `sfgmp bogus`, and print the main help for `sfgmp bogus --help`.
-std::string unknownCommand(CLI::App& app, int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string word = argv[i];
-    if (word == "--") return {};
-    if (word.size() > 1 && word[0] == '-') {
-      const auto eq = word.find('=');
-      const CLI::Option* option = app.get_option_no_throw(word.substr(0, eq));
-      if (option != nullptr && eq == std::string::npos && option->get_items_expected_min() > 0)
-        ++i;  // the option's value
-      continue;
-    }
-    for (const CLI::App* command : app.get_subcommands({}))
-      if (command->check_name(word)) return {};
-    return word;
-  }
-  return {};
-}
 
 // SIGINT / SIGTERM: remove the temporary files of the outputs being written (the command's
 // outputs are renamed into place together at its end, see main), say so, and exit 128 + signal.
@@ -88,26 +68,29 @@ int main(int argc, char** argv) {
          "allocating (e.g. 6G, 512M, 1.5GiB, 50%; default $SFGMP_MAX_MEMORY, else half the RAM)")
       ->type_name("SIZE");
   for (auto& command : sfgmp::cli::commands()) command.setup(app);
-  if (const std::string word = unknownCommand(app, argc, argv); !word.empty()) {
-    std::string names;
-    for (const auto& command : sfgmp::cli::commands())
-      names += (names.empty() ? "" : ", ") + command.name;
-    std::cerr << "sfgmp: unknown command '" << word << "' (commands: " << names
-              << "; see sfgmp --help)\n";
-    return sfgmp::cli::kUsage;
-  }
   try {
     sfgmp::memoryBudget();  // a malformed SFGMP_MAX_MEMORY is a usage error, reported first
   } catch (const sfgmp::InvalidArgument& e) {
     std::cerr << "sfgmp: " << e.what() << "\n";
     return sfgmp::cli::kUsage;
   }
+  // Mistakes CLI11 would misname (an unknown command or option, `sfgmp help CMD`) first.
+  std::vector<std::string> args;
+  try {
+    args = sfgmp::cli::checkCommandLine(app, argc, argv);
+  } catch (const sfgmp::cli::UsageError& e) {
+    std::cerr << "sfgmp: " << e.what() << "\n";
+    sfgmp::cli::printFailureJson(argc, argv, "usage_error", e.what());
+    return sfgmp::cli::kUsage;
+  }
+  std::vector<char*> words;
+  for (std::string& a : args) words.push_back(a.data());
   installSignalHandlers();
   // Every file the command writes is renamed into place together when it ends; a failure or a
   // signal before then leaves every output as it was.
   sfgmp::io::OutputGroup outputs;
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(words.size()), words.data());
     outputs.commit();
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -119,6 +102,7 @@ int main(int argc, char** argv) {
     // Validation errors raised inside a callback are usage errors too.
     std::cerr << "sfgmp: " << e.what() << "\n";
     if (e.get_exit_code() == 0) return sfgmp::cli::kOk;
+    sfgmp::cli::printFailureJson(argc, argv, "usage_error", e.what());
     return sfgmp::cli::kUsage;
   } catch (const sfgmp::cli::Exit& e) {
     try {
@@ -130,6 +114,7 @@ int main(int argc, char** argv) {
     return e.code;
   } catch (const std::exception& e) {
     std::cerr << "sfgmp: error: " << e.what() << "\n";
+    sfgmp::cli::printFailureJson(argc, argv, "error", e.what());
     return sfgmp::cli::kError;
   }
   return sfgmp::cli::kOk;

@@ -31,12 +31,13 @@ namespace sfgmp::mrpt {
 ///   types are not inserted (insertObservation returns false).
 /// - The likelihood of a 2D scan is sfgmp::ScanLikelihoodModel's (a likelihood field from the
 ///   occupancy and its gradient at the returns, free-space evidence along the beams, MRPT's
-///   robust mixture against outliers; likelihoodOptions.model), its terms cached over the map as
-///   COccupancyGridMap2D caches its likelihood field, the cache dropped whenever the map or the
-///   options change. The beams of the last observation are kept while the same object is
-///   evaluated at many poses (a particle filter's update); as with MRPT's own per-observation
-///   caches, an observation changed in place is new when its ranges, geometry or timestamp
-///   change (its validity flags alone are not looked at). Other observations have none.
+///   robust mixture against outliers; likelihoodOptions, a ScanLikelihoodOptions), its terms
+///   cached over the map as COccupancyGridMap2D caches its likelihood field, the cache dropped
+///   whenever the map or the options change. The beams of the last observation are kept while
+///   the same object is evaluated at many poses (a particle filter's update); as with MRPT's own
+///   per-observation caches, an observation changed in place is new when its ranges, geometry or
+///   timestamp change (its validity flags alone are not looked at). Other observations have
+///   none.
 /// - getAsSimplePointsMap is the occupied region's boundary as points (sfgmp::occupiedBoundary:
 ///   where p crosses the occupied threshold next to known free space), built when first asked
 ///   for and kept while the map stays the same; determineMatching2D, compute3DMatchingRatio and
@@ -82,8 +83,10 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
   /// \brief Options used by insertObservation.
   TInsertionOptions insertionOptions;
 
-  /// \brief Options of the observation likelihood and of the matching functions.
-  class TLikelihoodOptions : public mrpt::config::CLoadableOptions {
+  /// \brief Options of the observation likelihood (the sfgmp::ScanLikelihoodOptions it derives
+  /// from, the keys of MRPT's grid likelihood options where there is one) and of the matching
+  /// functions. Fields: OptionTable<CHilbertMap::TLikelihoodOptions>.
+  class TLikelihoodOptions : public mrpt::config::CLoadableOptions, public ScanLikelihoodOptions {
    public:
     /// \brief Reads the fields present in `section`; throws InvalidArgument on bad values.
     void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
@@ -95,13 +98,11 @@ class CHilbertMap : public mrpt::maps::CMetricMap {
     void dumpToTextStream(std::ostream& out) const override;
     /// \brief Throws InvalidArgument naming the first field out of range.
     void validate() const;
+    /// \brief The sensor model's options (this, as the base).
+    const ScanLikelihoodOptions& model() const { return *this; }
 
-    /// The sensor model of computeObservationLikelihood (sfgmp::ScanLikelihoodOptions).
-    ScanLikelihoodOptions model;
-    /// The boundary of getAsSimplePointsMap and matching (.ini keys occupiedThreshold and
-    /// searchStep: its occupiedThreshold and step).
     BoundaryOptions boundary;
-    double searchRadius = 0.5;  ///< squareDistanceToClosestCorrespondence gives at most its square (m)
+    double searchRadius = 0.5;
   };
   /// \brief Options used by computeObservationLikelihood and the matching functions.
   TLikelihoodOptions likelihoodOptions;
@@ -252,6 +253,23 @@ struct OptionTable<mrpt::CHilbertMap::TInsertionOptions> {
     v(field("horizontalTolerance", &O::horizontalTolerance, "rad",
             "scans tilted more than this from the horizontal plane are ignored")
           .inRightOpenRange(0, 1.5707963267948966));
+  }
+};
+
+/// \brief The fields of CHilbertMap::TLikelihoodOptions (`likelihoodOpts` in the .ini): the
+/// sensor model's, then the boundary points' (keys boundary.step, ...) and the matching radius.
+template <>
+struct OptionTable<mrpt::CHilbertMap::TLikelihoodOptions> {
+  static constexpr const char* name = "CHilbertMap::TLikelihoodOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::CHilbertMap::TLikelihoodOptions;
+    OptionTable<ScanLikelihoodOptions>::visit(v);
+    v(field("boundary", &O::boundary, "",
+            "the occupied boundary of getAsSimplePointsMap and the matching functions"));
+    v(field("searchRadius", &O::searchRadius, "m",
+            "squareDistanceToClosestCorrespondence gives at most its square")
+          .positive());
   }
 };
 

@@ -80,11 +80,14 @@ struct OmplOptions {
 /// OptionTable<CoarsePathOptions<D>>). SFGMP keeps the homotopy class of its initial path, so
 /// more attempts make a detour (and a long SFGMP path) less likely, at the cost of one
 /// RRT-Connect run each (bench/planning/README.md has the measurements behind the default).
+/// The attempts end on an iteration cap, not on the clock (timeBudget 0 = none), so the path
+/// depends on the seed only, never on the machine's speed or load.
 template <int D>
 struct CoarsePathOptions {
   int attempts = 16;
   double goodEnough = 1.1;
-  double timeBudget = 0.1;
+  long maxIterations = 10000;
+  double timeBudget = 0.0;
   double validThreshold = 0.5;
   double motionSpacing = 0.0;
   double range = 0.0;
@@ -159,7 +162,15 @@ struct OptionTable<ompl::CoarsePathOptions<D>> {
             "stop the attempts early once a collision-free path is at most this times the "
             "straight-line distance; 0: always run every attempt")
           .nonNegative());
-    v(field("timeBudget", &O::timeBudget, "s", "cap on all attempts together").positive());
+    v(field("maxIterations", &O::maxIterations, "",
+            "each attempt stops after this many termination checks (one per RRT-Connect "
+            "iteration) without a path, and an attempt that ends without reaching the goal "
+            "ends the attempts; 0: no cap")
+          .nonNegative());
+    v(field("timeBudget", &O::timeBudget, "s",
+            "wall-clock cap on all attempts together; 0: none (with a cap the path depends on "
+            "the machine's speed and load, without one on the seed only)")
+          .nonNegative());
     v(field("validThreshold", &O::validThreshold, "", "P_valid of the coarse planner")
           .inLeftOpenRange(0, 1));
     v(field("motionSpacing", &O::motionSpacing, "m",
@@ -233,7 +244,7 @@ class OmplPlanner {
 /// shortcutPath rounds); the shortest is returned (the runs stop early at a `goodEnough` one).
 /// The status follows OmplPlanner::solve; the path is the simplified polyline (start and goal
 /// included); iterations sums the tree sizes.
-/// Deterministic for a seed whenever every attempt finishes within the budget.
+/// Deterministic for a seed unless options.timeBudget (a wall-clock cap) is set and reached.
 template <int D>
 PlannerResult<D> coarsePath(const OccupancyField<D>& field, const Vec<D>& start,
                             const Vec<D>& goal, const CoarsePathOptions<D>& options = {});
