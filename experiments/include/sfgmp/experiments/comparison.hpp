@@ -220,9 +220,18 @@ inline void FigureOptions::validate() const { validateFields(*this); }
 /// occupancy after each iteration (SFGMP, RKHS; empty for OMPL)], "runs", "max_occupancy_mean",
 /// "max_occupancy_std", "length_mean", "length_std" (null when no complete path)}}}]}.
 /// sfgmp.plot.comparison_figures(dir) draws pair_<i>_<planner>.png (Fig. 6a-c) and
-/// pair_<i>_convergence.png (Fig. 6d) from them. Returns the files written. 2D only.
+/// pair_<i>_convergence.png (Fig. 6d) from them. Returns the files written.
 std::vector<std::string> writeComparisonFigureData(const Comparison<2>& comparison,
                                                    const OccupancyField<2>& field,
+                                                   const std::string& dir,
+                                                   const FigureOptions& options = {});
+
+/// \brief The same for a 3D comparison: `map.png` is the horizontal slice of the field at the
+/// first pair's start height (the middle of the bounds without pairs), start, goal and paths
+/// are projected onto it (x, y), and figures.json also holds "slice_z" (m), so
+/// sfgmp.plot.comparison_figures draws it unchanged.
+std::vector<std::string> writeComparisonFigureData(const Comparison<3>& comparison,
+                                                   const OccupancyField<3>& field,
                                                    const std::string& dir,
                                                    const FigureOptions& options = {});
 
