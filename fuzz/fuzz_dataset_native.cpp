@@ -1,6 +1,6 @@
 /// \file fuzz_dataset_native.cpp
 /// \brief Native datasets (.hds, io::loadDataset) in 2D and 3D; a file that loads is canonical:
-/// saved again, it is the same bytes.
+/// saved again, it is the same bytes (an older format version: a fixed point of the current one).
 
 #include "fuzz_support.hpp"
 
@@ -15,7 +15,14 @@ void readBack(const std::string& path, const std::string& input) {
     const LabelledPoints<D> data = io::loadDataset<D>(path);
     const std::string again = fuzz::scratchPath(".again.hds");
     io::saveDataset(data, again);
-    fuzz::require(io::readFile(again) == input, "a loaded .hds saves to the same bytes");
+    const std::string saved = io::readFile(again);
+    if (fuzz::sameFormatVersion(saved, input)) {
+      fuzz::require(saved == input, "a loaded .hds saves to the same bytes");
+    } else {  // an older version: loaded and saved again, the current version is a fixed point
+      const std::string twice = fuzz::scratchPath(".twice.hds");
+      io::saveDataset(io::loadDataset<D>(again), twice);
+      fuzz::require(io::readFile(twice) == saved, "an older .hds re-saves to a fixed point");
+    }
   });
 }
 

@@ -1,7 +1,7 @@
 /// \file fuzz_map.cpp
 /// \brief Hilbert map files (.hmap bytes, io::decodeMap: what io::loadMap and the MRPT archive
 /// read); a map that decodes answers queries with probabilities in [0, 1] and finite gradients,
-/// and encodes to the same bytes.
+/// and encodes to the same bytes (an older format version: to a fixed point of the current one).
 
 #include "fuzz_support.hpp"
 
@@ -19,7 +19,14 @@ void check(const HilbertMap<D>& map, const std::string& input) {
     fuzz::require(p >= 0 && p <= 1, "occupancy in [0, 1]");
     fuzz::require(g.allFinite(), "finite occupancy gradient");
   }
-  fuzz::require(io::encodeMap(map) == input, "a decoded .hmap encodes to the same bytes");
+  const std::string again = io::encodeMap(map);
+  if (fuzz::sameFormatVersion(again, input)) {
+    fuzz::require(again == input, "a decoded .hmap encodes to the same bytes");
+  } else {  // an older version: decoded and encoded again, the current version is a fixed point
+    const io::MapFile file = io::decodeMap(again, "fuzz.again.hmap");
+    const std::string twice = D == 2 ? io::encodeMap(*file.map2) : io::encodeMap(*file.map3);
+    fuzz::require(twice == again, "an older .hmap re-encodes to a fixed point");
+  }
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

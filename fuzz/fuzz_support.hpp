@@ -90,6 +90,13 @@ inline void require(bool ok, const char* what) {
   }
 }
 
+/// \brief True when `a` and `b` start with the same magic and format version (the first 12
+/// bytes of .hmap and .hds files): a file written in the current version must re-encode to
+/// itself; an older version's must re-encode to the current one, which then is a fixed point.
+inline bool sameFormatVersion(const std::string& a, const std::string& b) {
+  return a.size() >= 12 && b.size() >= 12 && a.compare(0, 12, b, 0, 12) == 0;
+}
+
 /// \brief What scans read from a log must satisfy: an angle per range; then they become
 /// training points (the beams sampled as for fitting) without error.
 inline void useScans(const std::vector<LaserScan>& scans) {
