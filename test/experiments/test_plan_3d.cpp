@@ -29,7 +29,7 @@ TEST_P(Plan3D, BallRobotGoesAroundTheBoxInTheRoom) {
   const FootprintField<3> robot(map, discBody<3>(radius, map.resolution()));
   experiments::PlannerOptions<3> o;
   o.sfgmp.seed = 3;
-  o.sfgmpInit = experiments::SfgmpInit::Coarse;
+  o.sfgmp.init = Initialisation::Coarse;
   o.coarse.seed = o.ompl.seed = 3;
   o.ompl.timeBudget = 0.5;
   const auto outcome = experiments::plan<3>(experiments::plannerFromName(GetParam()), robot,
