@@ -28,6 +28,9 @@ SHELL = [
     (r"observations2map map\.ini|out_sfgmp__mrpt__CHilbertMap_00\.hmap",
      ("skip", "needs the .ini of test/mrpt/observations2map_path.sh, which ctest runs: exactly "
               "this path")),
+    (r"^(sfgmp|python3 -m sfgmp\.plot) .*(geb079|cmp3d/)",
+     ("skip", "the 3D example (minutes on a full OctoMap): test/apps/test_cli_3d.py runs the same "
+              "convert / fit / export / plan / compare flow on a cut OctoMap")),
     (r"^python3 bench/", "help"),
     (r"^build/bench/", "help"),
     (r"^sfgmp simulate ", [("--seeds 10", "--seeds 1")]),
