@@ -75,9 +75,12 @@ for p in "${pids[@]}"; do wait "$p"; done
 OOM_SUPP=scripts/sanitizers/fuzz_oom.supp
 known_oom() {
   local name="$1" input="$2" frame
-  frame=$("$BUILD_DIR/fuzz/fuzz_$name" -malloc_limit_mb=256 -rss_limit_mb=2048 "$input" 2>&1 |
+  # fast_unwind_on_malloc=0: the frame-pointer unwinder stops in the uninstrumented library that
+  # allocated (e.g. after a std::deque frame of MRPT's), short of the frame that names the cause.
+  frame=$(ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
+    "$BUILD_DIR/fuzz/fuzz_$name" -malloc_limit_mb=256 -rss_limit_mb=2048 "$input" 2>&1 |
     sed -n 's/^ *#[0-9]* 0x[0-9a-f]* in //p' |
-    grep -v -E '^(__sanitizer|__asan|__lsan|__interceptor|fuzzer::|operator new|malloc|calloc|realloc|std::|void std::|__gnu_cxx::)' |
+    grep -v -E '^(__sanitizer|__asan|__lsan|__interceptor|fuzzer::|operator new|malloc|calloc|realloc|aligned_alloc|posix_memalign|memalign|std::|void std::|__gnu_cxx::)' |
     head -1)
   [ -n "$frame" ] && grep -q -F -f <(grep -v -E '^[[:space:]]*(#|$)' "$OOM_SUPP") <<<"$frame"
 }

@@ -29,6 +29,7 @@
 #include "sfgmp/memory_budget.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
@@ -250,6 +251,29 @@ std::unique_ptr<SparseFeatures<D>> readDenseGrid(ByteReader& r, Eigen::VectorXd&
   return f;
 }
 
+// A Fourier map's occupancy sums w_j sqrt(2 / M) cos(omega_j . x + b_j), its gradient
+// w_j sqrt(2 / M) sin(omega_j . x + b_j) omega_j: finite frequencies, phases and weights can still
+// overflow there (cos(inf) is NaN), so the file must bound them: every argument finite over the
+// map's bounds, sum |w_j| and sum |w_j| |omega_j|_1 finite (then no query inside the bounds is
+// NaN or infinite; sqrt(2 / M) <= 2 is the margin). A map trained from data is far from these.
+template <int D>
+void checkFourierRange(ByteReader& r, const RandomFourierFeatures<D>& f,
+                       const Eigen::VectorXd& w, const Box<D>& bounds) {
+  const Vec<D> reach = bounds.lo.cwiseAbs().cwiseMax(bounds.hi.cwiseAbs());
+  double value = 0, slope = 0;
+  for (int j = 0; j < f.size(); ++j) {
+    const double omega = f.omega().row(j).cwiseAbs().sum();
+    const double arg = std::abs(f.phase()[j]) + f.omega().row(j).cwiseAbs().dot(reach.transpose());
+    if (!std::isfinite(omega) || !std::isfinite(arg))
+      r.fail("fourier component " + std::to_string(j) + ": its argument omega . x + b " +
+             "overflows over the map bounds");
+    value += std::abs(w[j]);
+    slope += std::abs(w[j]) * omega;
+  }
+  if (!std::isfinite(2 * value) || !std::isfinite(2 * slope))
+    r.fail("the fourier weights make the occupancy or its gradient overflow");
+}
+
 template <int D>
 std::unique_ptr<HilbertMap<D>> decodeBody(ByteReader& r, FeatureKind kind,
                                           std::uint32_t version) {
@@ -315,6 +339,9 @@ std::unique_ptr<HilbertMap<D>> decodeBody(ByteReader& r, FeatureKind kind,
   }
   if (r.remaining() != 0)
     r.fail(std::to_string(r.remaining()) + " unexpected bytes after the weights");
+  if (kind == FeatureKind::Fourier)
+    checkFourierRange(r, dynamic_cast<const RandomFourierFeatures<D>&>(*features), weights,
+                      bounds);
 
   auto map = std::make_unique<HilbertMap<D>>(std::move(features), options, bounds);
   map->setWeights(weights);

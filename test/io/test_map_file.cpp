@@ -251,6 +251,52 @@ TEST(MapFile, GarbageSizesWithValidChecksumAreRejected) {
   EXPECT_NE(loadError(path).find("features"), std::string::npos) << loadError(path);
 }
 
+// Finite frequencies and weights that still overflow the occupancy over the map's bounds
+// (cos(inf) is NaN: fuzz_map found a Fourier map answering NaN) are rejected when loading.
+TEST(MapFile, FourierMapsWhoseQueriesWouldOverflowAreRejected) {
+  test::TempDir dir;
+  const std::string path = dir.file("m.hmap");
+  const HilbertMap<2> map = fitted<2>(FeatureKind::Fourier);
+  ASSERT_GT(map.bounds().hi[0], 1.1);  // the ball world spans [-2, 2]^2
+  saveMap(map, path);
+  const std::string bytes = test::readBytes(path);
+  const std::size_t omegaAt = 24 + 96 + 32 + 8 + 8 + 8;  // after the u64 M (48)
+  const std::size_t weightsAt = omegaAt + 48 * 2 * 8 + 48 * 8 + 8;
+  auto put = [](std::string& b, std::size_t at, double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i)
+      b[at + static_cast<std::size_t>(i)] = static_cast<char>((bits >> (8 * i)) & 0xff);
+  };
+  {  // omega_0 = (1.7e308, .): omega . x overflows at x_0 > 1.1
+    std::string b = bytes;
+    put(b, omegaAt, 1.7e308);
+    test::fixChecksum(b);
+    test::writeBytes(path, b);
+    const std::string msg = loadError(path);
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find("fourier component 0"), std::string::npos) << msg;
+  }
+  {  // w_0 = w_1 = 1e308: their sum overflows
+    std::string b = bytes;
+    put(b, weightsAt, 1e308);
+    put(b, weightsAt + 8, 1e308);
+    test::fixChecksum(b);
+    test::writeBytes(path, b);
+    const std::string msg = loadError(path);
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find("overflow"), std::string::npos) << msg;
+  }
+  {  // the unchanged bytes load, and answer in [0, 1]
+    test::writeBytes(path, bytes);
+    const MapFile file = loadMap(path);
+    ASSERT_TRUE(file.map2);
+    const double p = file.map2->occupancy(Vec<2>(0.3, -0.4));
+    EXPECT_GE(p, 0.0);
+    EXPECT_LE(p, 1.0);
+  }
+}
+
 // Little-endian bytes, written independently of io's encoder.
 struct Bytes {
   std::string b;
