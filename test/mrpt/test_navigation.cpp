@@ -78,9 +78,11 @@ mrpt::math::TPose2D pose(const Vec<2>& p, double phi = 0) { return {p.x(), p.y()
 // footprint at every recorded pose is at most the reported maximum (which also covers the
 // poses between steps), and collisions are counted exactly when that maximum reaches the
 // threshold.
-void expectHonest(const SfgmpNavigation& nav, const NavigationResult& r) {
+// `fromRow`: the first pose measured on the navigator's current map (a run whose map changed
+// measured the poses before the change on the map of their time).
+void expectHonest(const SfgmpNavigation& nav, const NavigationResult& r, Eigen::Index fromRow = 0) {
   double recomputed = 0;
-  for (Eigen::Index i = 0; i < r.trajectory.rows(); ++i)
+  for (Eigen::Index i = fromRow; i < r.trajectory.rows(); ++i)
     recomputed = std::max(recomputed, nav.footprintOccupancy(
                                           {r.trajectory(i, 0), r.trajectory(i, 1), r.trajectory(i, 2)}));
   EXPECT_LE(recomputed, r.maxOccupancy + 1e-12);
@@ -165,6 +167,26 @@ TEST(SfgmpNavigation, ReachesTheGoalThroughTheDoorWithoutCollision) {
   EXPECT_EQ(again.trajectory, r.trajectory);
 }
 
+TEST(SfgmpNavigation, FacingAwayFromThePathTurnsOnTheSpotFirst) {
+  // Started facing the wall behind it (the path leaves the other way), the robot first turns
+  // on the spot until it faces the first waypoint, then drives to the goal without collision.
+  const auto cfg = config();
+  SfgmpNavigation nav(roomMap(), cfg);
+  const sfgmp::World<2> w = room();
+  const NavigationResult r = nav.run(pose(w.start, 3.14159265358979), w.goal);
+  EXPECT_TRUE(r.reached) << r.outcome;
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_GT(r.turnSteps, 0);
+  ASSERT_GT(r.trajectory.rows(), r.turnSteps);
+  // During the turn the robot's position does not change; its heading ends within the turn
+  // tolerance of the bearing of the path ahead (the goal lies straight ahead through the door).
+  for (Eigen::Index i = 1; i <= r.turnSteps; ++i)
+    EXPECT_LT((r.trajectory.row(i).head<2>() - r.trajectory.row(0).head<2>()).norm(), 1e-9) << i;
+  const double heading = r.trajectory(r.turnSteps, 2);
+  EXPECT_LT(std::abs(std::remainder(heading, 2 * 3.14159265358979)), 0.6);
+  expectHonest(nav, r);
+}
+
 TEST(SfgmpNavigation, WalledInGoalIsReportedNotReached) {
   const auto cfg = config();
   NavigationOptions o;
@@ -213,11 +235,13 @@ TEST(SfgmpNavigation, ReplansWhenTheMapChanges) {
   SfgmpNavigation nav(roomMap(), cfg);
   const sfgmp::World<2> w = room();
   bool switched = false;
+  double switchedAt = 0;
   const NavigationResult r =
       nav.run(pose(w.start), w.goal, {}, [&](SfgmpNavigation& n, double t) {
         if (!switched && t >= 2.0) {
           n.setMap(newMap);
           switched = true;
+          switchedAt = t;
         }
       });
   ASSERT_TRUE(switched);
@@ -226,12 +250,16 @@ TEST(SfgmpNavigation, ReplansWhenTheMapChanges) {
   EXPECT_GE(r.plans.size(), 2u);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GT(clearance(changed, r), 0.05);  // clear of the new obstacle and the walls
-  expectHonest(nav, r);
+  // Poses after the change were measured on the new map (row k is at k time steps).
+  expectHonest(nav, r,
+               static_cast<Eigen::Index>(std::ceil(switchedAt / nav.options().timeStep)) + 1);
 }
 
 TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {
   // Every key of MRPT's own file (mrpt-common) holds the same value in ours, with PTG0 and PTG1
-  // swapped (see the note in navigation.ini); ours only adds the [CSfgmpPathPlanner] section.
+  // swapped and the reference distance (NAV_MAX_REF_DIST: ref_distance and the PTGs'
+  // refDistance) 4 m instead of 10 m (see the notes in navigation.ini); ours only adds the
+  // [CSfgmpPathPlanner] section.
   const auto ourKey = [](std::string k) {
     if (k.rfind("PTG0_", 0) == 0)
       k[3] = '1';
@@ -252,8 +280,15 @@ TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {
   for (const auto& s : sections) {
     theirs.getAllKeys(s, keys);
     for (const auto& k : keys) {
-      EXPECT_EQ(ours.read_string(s, ourKey(k), "<missing>"), theirs.read_string(s, k, ""))
-          << s << "/" << k;
+      const bool refDistance = k == "ref_distance" || (k.rfind("PTG", 0) == 0 &&
+                                                         k.find("_refDistance") != std::string::npos);
+      if (refDistance) {
+        EXPECT_EQ(theirs.read_double(s, k, 0), 10.0) << s << "/" << k;
+        EXPECT_EQ(ours.read_double(s, ourKey(k), 0), 4.0) << s << "/" << k;
+      } else {
+        EXPECT_EQ(ours.read_string(s, ourKey(k), "<missing>"), theirs.read_string(s, k, ""))
+            << s << "/" << k;
+      }
       ++compared;
     }
   }

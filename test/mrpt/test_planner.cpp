@@ -14,6 +14,7 @@
 #include <mrpt/nav/planners/PlannerSimple2D.h>
 
 #include <functional>
+#include <sstream>
 
 #include <cmath>
 #include <deque>
@@ -261,6 +262,128 @@ TEST(CSfgmpPathPlanner, OptionsFromIni) {
   }
   mrpt::config::CConfigFileMemory worse(std::string("[P]\nuseHeadings = maybe\n"));
   EXPECT_THROW(o.loadFromConfigFile(worse, "P"), sfgmp::InvalidArgument);
+}
+
+TEST(CSfgmpPathPlanner, InitialisationFromIni) {
+  // SfgmpOptions::init is a key of the planner's section like every other SFGMP field: the
+  // default is auto, it is read, saved, dumped, and the report-only names are refused.
+  CSfgmpPathPlanner::TOptions o;
+  EXPECT_EQ(o.init, sfgmp::Initialisation::Auto);
+  mrpt::config::CConfigFileMemory cfg(std::string("[P]\ninit = global\n"));
+  o.loadFromConfigFile(cfg, "P");
+  EXPECT_EQ(o.init, sfgmp::Initialisation::Global);
+  EXPECT_EQ(CSfgmpPathPlanner(o).sfgmpOptions(pose(Vec<2>(0, 0)), pose(Vec<2>(1, 0))).init,
+            sfgmp::Initialisation::Global);
+  mrpt::config::CConfigFileMemory saved;
+  o.saveToConfigFile(saved, "S");
+  EXPECT_EQ(saved.read_string("S", "init", ""), "global");
+  std::ostringstream dump;
+  o.dumpToTextStream(dump);
+  EXPECT_NE(dump.str().find("init"), std::string::npos);
+  for (const char* bad : {"warm", "given", "sideways"}) {
+    mrpt::config::CConfigFileMemory b(std::string("[P]\ninit = ") + bad + "\n");
+    try {
+      CSfgmpPathPlanner::TOptions x;
+      x.loadFromConfigFile(b, "P");
+      ADD_FAILURE() << "init = " << bad << " was accepted";
+    } catch (const sfgmp::InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("init"), std::string::npos) << e.what();
+    }
+  }
+}
+
+namespace {
+
+// The planner's result on the fixture's query (found, or the calling test fails).
+sfgmp::SfgmpResult<2> fixturePlan(const CSfgmpPathPlanner& planner) {
+  const auto& f = fixture();
+  std::deque<mrpt::math::TPoint2D> path;
+  bool notFound = true;
+  sfgmp::SfgmpResult<2> r;
+  planner.computePath(f.map->occupancyField(), pose(f.world.start), pose(f.world.goal), path,
+                      notFound, -1, &r);
+  EXPECT_FALSE(notFound) << sfgmp::toString(r.status);
+  return r;
+}
+
+}  // namespace
+
+TEST(CSfgmpPathPlanner, AutoInitialisationUsesTheGlobalStageWhenTheLineIsBlocked) {
+  // The straight line crosses the disc: auto starts from the global stage's corridors. A
+  // free line (both ends on the same side of the disc) is refined from the line itself.
+  const auto& f = fixture();
+  const CSfgmpPathPlanner planner;
+  std::deque<mrpt::math::TPoint2D> path;
+  bool notFound = true;
+  sfgmp::SfgmpResult<2> r = fixturePlan(planner);
+  EXPECT_EQ(r.init.requested, sfgmp::Initialisation::Auto);
+  EXPECT_EQ(r.init.used, sfgmp::Initialisation::Global);
+  EXPECT_GE(r.init.starts.size(), 1u);
+  planner.computePath(f.map->occupancyField(), pose(Vec<2>(1, 5)), pose(Vec<2>(9, 5.2)), path,
+                      notFound, -1, &r);
+  ASSERT_FALSE(notFound);
+  EXPECT_EQ(r.init.used, sfgmp::Initialisation::Straight);
+}
+
+TEST(CSfgmpPathPlanner, ReplanIsWarmStartedFromThePreviousResult) {
+  const auto& f = fixture();
+  const CSfgmpPathPlanner planner;
+  std::deque<mrpt::math::TPoint2D> path;
+  bool notFound = true;
+  const sfgmp::SfgmpResult<2> first = fixturePlan(planner);
+  ASSERT_GE(first.path.rows(), 2);
+  // From a point a third of the way along the first path: the rest of it is the prior.
+  const Eigen::Index k = first.path.rows() / 3;
+  const Vec<2> along = first.path.row(k).transpose();
+  std::deque<mrpt::math::TPoint2D> again;
+  sfgmp::SfgmpResult<2> r;
+  planner.replan(f.map->occupancyField(), pose(along), pose(f.world.goal), first, again, notFound,
+                 &r);
+  ASSERT_FALSE(notFound) << sfgmp::toString(r.status);
+  EXPECT_EQ(r.init.requested, sfgmp::Initialisation::Warm);
+  EXPECT_EQ(r.init.used, sfgmp::Initialisation::Warm);  // the rest of the path is still free
+  EXPECT_EQ(again.back().x, f.world.goal.x());
+  EXPECT_GT(clearance(f.world, along, again), planner.options.robotRadius - 0.1);
+  // The replanned path keeps to the side of the disc the first one took.
+  const auto side = [&](const sfgmp::PointSet<2>& p) {
+    double m = 0;
+    for (Eigen::Index i = 0; i < p.rows(); ++i)
+      if (std::abs(p(i, 0) - 5.0) < 0.5) m += p(i, 1) - 2.6;
+    return m > 0;
+  };
+  EXPECT_EQ(side(r.path), side(first.path));
+  // No previous path: misuse.
+  EXPECT_THROW(planner.replan(f.map->occupancyField(), pose(along), pose(f.world.goal),
+                              sfgmp::SfgmpResult<2>{}, again, notFound),
+               sfgmp::InvalidArgument);
+}
+
+TEST(CSfgmpPathPlanner, ReplanAroundANewObstacleGoesThroughTheGlobalStage) {
+  // The map changes under the previous path (a second disc on it): the rest of that path is
+  // blocked, so the global stage's corridors are refined beside it and the new path clears both
+  // discs.
+  const auto& f = fixture();
+  const CSfgmpPathPlanner planner;
+  std::deque<mrpt::math::TPoint2D> path;
+  bool notFound = true;
+  const sfgmp::SfgmpResult<2> first = fixturePlan(planner);
+  ASSERT_GE(first.path.rows(), 2);
+  // The first path's point nearest x = 7 gets a disc of 0.5 m on it.
+  Eigen::Index k = 0;
+  (first.path.col(0).array() - 7.0).abs().minCoeff(&k);
+  sfgmp::World<2> changed = f.world;
+  changed.discs.push_back({Vec<2>(first.path.row(k).transpose()), 0.5});
+  const auto map = fitMap(changed);
+  const Vec<2> from = first.path.row(first.path.rows() / 5).transpose();
+  sfgmp::SfgmpResult<2> r;
+  planner.replan(map->occupancyField(), pose(from), pose(f.world.goal), first, path, notFound,
+                 &r);
+  ASSERT_FALSE(notFound) << sfgmp::toString(r.status) << " " << r.init.message;
+  EXPECT_EQ(r.init.requested, sfgmp::Initialisation::Warm);
+  // The blocked rest first, then the corridors (either may win: the best refinement is kept).
+  EXPECT_GE(r.init.starts.size(), 2u);
+  EXPECT_GE(r.init.starts.front().startMaxOccupancy, 0.5);
+  EXPECT_GT(clearance(changed, from, path), planner.options.robotRadius - 0.1);
 }
 
 // ---------- PlannerSimple2D's conventions, against PlannerSimple2D on a grid ----------

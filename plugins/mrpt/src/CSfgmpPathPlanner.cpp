@@ -86,26 +86,39 @@ std::vector<Vec<2>> CSfgmpPathPlanner::footprint(double resolution) const {
   return discBody<2>(options.robotRadius, 0.5 * resolution);
 }
 
+double CSfgmpPathPlanner::latticeSpacing(double resolution) const {
+  if (options.globalStage.cellSize > 0 || options.robotRadius <= 0)
+    return options.globalStage.cellSize;
+  // The lattice rounds every body point to a node offset, so its rim lies up to h / sqrt(2)
+  // outside the disc: at the core's default h = resolution / 2 (5 cm on a 0.1 m map) the
+  // lattice's robot is up to 3.5 cm wider than the footprint SFGMP's path is checked with, which
+  // closed two Intel-Lab doors that a 0.35 m disc passes (bench/navigation). A quarter of the
+  // resolution halves that (1.8 cm) for 4 times the nodes, built once per map.
+  if (!(std::isfinite(resolution) && resolution > 0)) return 0.0;
+  return 0.25 * resolution;
+}
+
 void CSfgmpPathPlanner::computePath(const OccupancyField<2>& field,
                                     const mrpt::poses::CPose2D& origin,
                                     const mrpt::poses::CPose2D& target,
                                     std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
                                     float maxSearchPathLength, SfgmpResult<2>* result) const {
-  plan(field, origin, target, nullptr, path, notFound, maxSearchPathLength, result);
+  plan(field, origin, target, nullptr, std::nullopt, path, notFound, maxSearchPathLength, result);
 }
 
 void CSfgmpPathPlanner::replan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
-                               const mrpt::poses::CPose2D& target, const PointSet<2>& previous,
+                               const mrpt::poses::CPose2D& target, const SfgmpResult<2>& previous,
                                std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
-                               SfgmpResult<2>* result) const {
-  if (previous.rows() < 2 || !previous.allFinite())
-    throw InvalidArgument("CSfgmpPathPlanner::replan: the previous path needs at least 2 finite "
-                          "vertices, got " + std::to_string(previous.rows()));
-  plan(field, origin, target, &previous, path, notFound, -1, result);
+                               SfgmpResult<2>* result, const std::optional<Box<2>>& changed) const {
+  if (previous.path.rows() < 2)
+    throw InvalidArgument("CSfgmpPathPlanner::replan: the previous result has no path (status " +
+                          toString(previous.status) + ")");
+  plan(field, origin, target, &previous, changed, path, notFound, -1, result);
 }
 
 void CSfgmpPathPlanner::plan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
-                             const mrpt::poses::CPose2D& target, const PointSet<2>* initial,
+                             const mrpt::poses::CPose2D& target, const SfgmpResult<2>* previous,
+                             const std::optional<Box<2>>& changed,
                              std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
                              float maxSearchPathLength, SfgmpResult<2>* result) const {
   path.clear();
@@ -128,9 +141,11 @@ void CSfgmpPathPlanner::plan(const OccupancyField<2>& field, const mrpt::poses::
   const FootprintField<2> body(field, footprint(field.resolution()));
   const OccupancyField<2>& planField =
       body.body().size() == 1 ? field : static_cast<const OccupancyField<2>&>(body);
-  const SfgmpOptions<2> so = sfgmpOptions(origin, target);
+  SfgmpOptions<2> so = sfgmpOptions(origin, target);
+  so.globalStage.cellSize = latticeSpacing(field.resolution());
   SfgmpPlanner<2> planner(planField, so);
-  SfgmpResult<2> r = initial ? planner.solve(start, goal, *initial) : planner.solve(start, goal);
+  SfgmpResult<2> r = previous ? planner.replan(*previous, start, goal, changed)
+                             : planner.solve(start, goal);
 
   const bool usable = options.requireCollisionFree ? r.status == PlannerStatus::ExactSolution
                                                    : hasPath(r.status);

@@ -118,17 +118,6 @@ class SimulatedClock {
   return out;
 }
 
-// The rest of `path` (N x 2) from its point nearest to `from` on, with `from` prepended.
-PointSet<2> restOfPath(const PointSet<2>& path, const Vec<2>& from) {
-  Eigen::Index nearest = 0;
-  (path.rowwise() - from.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
-  const Eigen::Index rest = path.rows() - nearest;
-  PointSet<2> out(rest + 1, 2);
-  out.row(0) = from.transpose();
-  out.bottomRows(rest) = path.bottomRows(rest);
-  return out;
-}
-
 // Points of `dense` more than `step` apart from the previous kept one (the first from the
 // first row), then `goal`.
 std::deque<::mrpt::math::TPoint2D> waypointsAlong(const PointSet<2>& dense, const Vec<2>& goal,
@@ -174,6 +163,9 @@ void NavigationOptions::validate() const {
     throw InvalidArgument("NavigationOptions::laserAperture must lie in (0, 2 pi], got " +
                           std::to_string(laserAperture));
   positive(laserRange, "laserRange");
+  if (!(turnTolerance > 0) || std::isnan(turnTolerance))
+    throw InvalidArgument("NavigationOptions::turnTolerance must be positive, got " +
+                          std::to_string(turnTolerance));
   if (!(laserThreshold > 0 && laserThreshold < 1))
     throw InvalidArgument("NavigationOptions::laserThreshold must lie in (0, 1), got " +
                           std::to_string(laserThreshold));
@@ -246,7 +238,9 @@ SfgmpNavigation::SfgmpNavigation(const OccupancyField<2>& map,
   const int n = options_.laserBeams;
   beamDirections_.resize(n, 2);
   for (int i = 0; i < n; ++i) {
-    const double a = -0.5 * options_.laserAperture + options_.laserAperture * i / (n - 1);
+    // A full turn has no ends: n beams 2 pi / n apart; otherwise both ends of the aperture.
+    const bool full = options_.laserAperture >= 2 * kPi - 1e-9;
+    const double a = -0.5 * options_.laserAperture + options_.laserAperture * i / (full ? n : n - 1);
     beamDirections_.row(i) << std::cos(a), std::sin(a);
   }
 }
@@ -320,45 +314,7 @@ NavigationResult SfgmpNavigation::run(const ::mrpt::math::TPose2D& start, const 
   std::vector<Vec<3>> trajectory{Vec<3>(start.x, start.y, start.phi)};
   const OccupancyField<2>* plannedOn = map_;
   bool havePlan = false;
-
-  // Plans from the robot's pose (warm-started from the rest of the previous path when there is
-  // one, from scratch when that fails) and sends the waypoints to the navigator.
-  const auto planAndSend = [&](const ::mrpt::math::TPose2D& from) {
-    const mrpt::poses::CPose2D origin(from.x, from.y, from.phi);
-    std::deque<::mrpt::math::TPoint2D> path;
-    bool notFound = true;
-    SfgmpResult<2> r;
-    const auto t0 = std::chrono::steady_clock::now();
-    if (havePlan && !out.plans.empty() && out.plans.back().rows() >= 2)
-      planner_.replan(*map_, origin, goalPose, restOfPath(out.plans.back(), position(from)), path,
-                      notFound, &r);
-    if (notFound) planner_.computePath(*map_, origin, goalPose, path, notFound, -1, &r);
-    out.planSeconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r.path.rows() >= 2) out.plans.push_back(r.path);
-    if (notFound) {
-      // No collision-free plan: the robot still follows SFGMP's best path (or the straight
-      // line) and the reactive navigator avoids what it senses; waypoints within the PTGs'
-      // reach, minStepInReturnedPath apart, as for a found path.
-      PointSet<2> line(2, 2);
-      line.row(0) << from.x, from.y;
-      line.row(1) = goal.transpose();
-      path = waypointsAlong(r.path.rows() >= 2 ? r.path : line, goal,
-                            planner_.options.minStepInReturnedPath);
-    }
-    plannedOn = map_;
-    havePlan = true;
-    nav.navigateWaypoints(planner_.toWaypointSequence(path));
-    return !notFound;
-  };
-
-  out.planFound = planAndSend(start);
-  double timeout = options_.timeout;
-  if (timeout <= 0) {
-    const double planned = out.plans.empty() ? (goal - position(start)).norm()
-                                             : pathLength<2>(out.plans.front());
-    timeout = 60.0 + 5.0 * planned;
-  }
+  SfgmpResult<2> last;  // the latest plan with a path: the warm start of the next
 
   // Collision measurement between consecutive poses, sampled at most half the map's resolution
   // apart in translation (and 2 degrees in rotation).
@@ -382,6 +338,102 @@ NavigationResult SfgmpNavigation::run(const ::mrpt::math::TPose2D& start, const 
   inCollision = out.maxOccupancy >= options_.collisionThreshold;
   if (inCollision) out.collisions = 1;
 
+  // One simulated step of timeStep with whatever command the robot holds, measured and
+  // recorded; returns the simulated time.
+  const auto advance = [&]() {
+    const ::mrpt::math::TPose2D before = sim.getCurrentGTPose();
+    sim.simulateOneTimeStep(options_.timeStep);
+    SimulatedClock::set(sim.getTime());
+    const ::mrpt::math::TPose2D now = sim.getCurrentGTPose();
+    measure(before, now);
+    trajectory.emplace_back(now.x, now.y, now.phi);
+    out.pathLength += std::hypot(now.x - before.x, now.y - before.y);
+    const double t = sim.getTime();
+    if (onStep) onStep(*this, t);
+    return t;
+  };
+
+  // Turns the robot on the spot until it faces `target` within turnTolerance, at the PTGs'
+  // top angular speed. MRPT 2.5.8's motion decider compiles its score formulas on the first
+  // navigation step with the variables of PTG 0's candidate; a waypoint beside or behind a
+  // robot at rest lies outside every PTG's domain, PTG 0's candidate then has none, and every
+  // step throws "Undefined symbol: 'target_d_norm'" (the robot never moves). Facing the first
+  // waypoint puts it on PTG 0's straight path. Only from a pose whose planning disc (the one
+  // circumscribing the robot, which a turn on the spot sweeps) is free.
+  const double turnRate = impl.nav.getPTG(0)->getMaxAngVel();
+  const auto turnTowards = [&](const ::mrpt::math::TPoint2D& target) {
+    const int maxSteps =
+        static_cast<int>(std::ceil(kPi / std::max(1e-6, turnRate * options_.timeStep))) + 10;
+    for (int k = 0; k < maxSteps; ++k) {
+      const ::mrpt::math::TPose2D p = sim.getCurrentGTPose();
+      const double error = std::remainder(std::atan2(target.y - p.y, target.x - p.x) - p.phi,
+                                          2 * kPi);
+      if (std::abs(error) <= options_.turnTolerance) break;
+      const double w = std::clamp(error / options_.timeStep, -turnRate, turnRate);
+      sim.movementCommand(0.0, w);
+      advance();
+      ++out.turnSteps;
+    }
+    sim.movementCommand(0.0, 0.0);
+  };
+
+  // Plans from the robot's pose and sends the waypoints to the navigator: the first plan from
+  // scratch (the planner's init, auto by default), every later one warm-started from the latest
+  // result with a path (SfgmpPlanner::replan: the rest of that GP path, with the global stage's
+  // corridors beside it when it is blocked or its refinement collides). With a collision-free
+  // plan the robot first faces its first waypoint (turnTowards).
+  const auto planAndSend = [&](const ::mrpt::math::TPose2D& from) {
+    const mrpt::poses::CPose2D origin(from.x, from.y, from.phi);
+    std::deque<::mrpt::math::TPoint2D> path;
+    bool notFound = true;
+    SfgmpResult<2> r;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (pathSource_) {
+      notFound = !pathSource_(from, goal, path);
+      if (notFound) path.clear();
+      // The plan as a polyline from the robot's position (what `plans` holds).
+      r.path.resize(static_cast<Eigen::Index>(path.size()) + 1, 2);
+      r.path.row(0) << from.x, from.y;
+      for (std::size_t i = 0; i < path.size(); ++i)
+        r.path.row(static_cast<Eigen::Index>(i) + 1) << path[i].x, path[i].y;
+      if (path.empty()) r.path.resize(0, 2);
+    } else if (havePlan && last.path.rows() >= 2) {
+      planner_.replan(*map_, origin, goalPose, last, path, notFound, &r);
+    } else {
+      planner_.computePath(*map_, origin, goalPose, path, notFound, -1, &r);
+    }
+    out.planSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r.path.rows() >= 2) {
+      out.plans.push_back(r.path);
+      last = r;
+    }
+    if (notFound) {
+      // No collision-free plan: the robot still follows SFGMP's best path (or the straight
+      // line) and the reactive navigator avoids what it senses; waypoints within the PTGs'
+      // reach, minStepInReturnedPath apart, as for a found path.
+      PointSet<2> line(2, 2);
+      line.row(0) << from.x, from.y;
+      line.row(1) = goal.transpose();
+      path = waypointsAlong(r.path.rows() >= 2 ? r.path : line, goal,
+                            planner_.options.minStepInReturnedPath);
+    } else if (options_.turnTolerance < kPi && !path.empty()) {
+      turnTowards(path.front());
+    }
+    plannedOn = map_;
+    havePlan = true;
+    nav.navigateWaypoints(planner_.toWaypointSequence(path));
+    return !notFound;
+  };
+
+  out.planFound = planAndSend(start);
+  double timeout = options_.timeout;
+  if (timeout <= 0) {
+    const double planned = out.plans.empty() ? (goal - position(start)).norm()
+                                             : pathLength<2>(out.plans.front());
+    timeout = 60.0 + 5.0 * planned;
+  }
+
   int waypoint = -1;
   double waypointBest = std::numeric_limits<double>::infinity(), lastProgress = 0;
   const auto replanOrEnd = [&](const char* outcome) {
@@ -400,16 +452,8 @@ NavigationResult SfgmpNavigation::run(const ::mrpt::math::TPose2D& start, const 
 
   while (true) {
     nav.navigationStep();
-    const ::mrpt::math::TPose2D before = sim.getCurrentGTPose();
-    sim.simulateOneTimeStep(options_.timeStep);
-    SimulatedClock::set(sim.getTime());
+    const double t = advance();
     const ::mrpt::math::TPose2D now = sim.getCurrentGTPose();
-    measure(before, now);
-    trajectory.emplace_back(now.x, now.y, now.phi);
-    out.pathLength += std::hypot(now.x - before.x, now.y - before.y);
-    const double t = sim.getTime();
-    if (onStep) onStep(*this, t);
-
     const double toGoal = (position(now) - goal).norm();
     const auto state = nav.getCurrentState();
     if (state == ::mrpt::nav::CAbstractNavigator::IDLE) {

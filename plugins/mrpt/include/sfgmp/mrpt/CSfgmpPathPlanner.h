@@ -35,6 +35,10 @@ namespace sfgmp::mrpt {
 ///   that are more than minStepInReturnedPath from the point kept before them (the origin for
 ///   the first), closer only where the straight step would not be free, and ends with the
 ///   target itself; a target within minStepInReturnedPath of the origin gives just the target;
+/// - the initial path is SfgmpOptions::init (`init` in the `.ini`): by default auto, the
+///   straight line when it is collision-free for the footprint, else the global stage's
+///   corridors (sfgmp::GlobalPlanner on a lattice of the footprint field), each refined by SFGMP
+///   and the best kept; replan() goes through sfgmp::SfgmpPlanner::replan (warm start);
 /// - no path is `notFound` with `path` empty, never an exception: no collision-free path,
 ///   origin or target occupied (for the footprint) or outside the map's bounds, or a path
 ///   longer than maxSearchPathLength. Misuse still throws (a non-finite origin or target).
@@ -85,6 +89,13 @@ class CSfgmpPathPlanner {
   SfgmpOptions<2> sfgmpOptions(const mrpt::poses::CPose2D& origin,
                                const mrpt::poses::CPose2D& target) const;
 
+  /// \brief The global stage's lattice spacing on a field of `resolution` (m):
+  /// globalStage.cellSize when set (> 0); else, for a disc robot, resolution / 4 (the lattice
+  /// rounds the disc's rim points to node offsets, up to h / sqrt(2) outside the disc: at the
+  /// core's default resolution / 2 that narrowed doors the exact footprint passes); else 0 (the
+  /// core's default).
+  double latticeSpacing(double resolution) const;
+
   /// \brief The robot's body points for a field of `resolution` (m): {0} for a point robot,
   /// else the disc's centre and rim (bodyPoints, or enough for resolution / 2 apart).
   std::vector<Vec<2>> footprint(double resolution) const;
@@ -105,14 +116,18 @@ class CSfgmpPathPlanner {
                    const mrpt::poses::CPose2D& target, std::deque<mrpt::math::TPoint2D>& path,
                    bool& notFound, float maxSearchPathLength, SfgmpResult<2>* result) const;
 
-  /// \brief computePath warm-started from `previous` (N x 2, N >= 2, e.g. the rest of an
-  /// earlier path from the robot's position on): SFGMP's prior mean is that polyline, its ends
-  /// moved to origin and target by the boundary conditions, instead of the default
-  /// initialisation. Same conventions and outcome as computePath.
+  /// \brief computePath warm-started from an earlier result (sfgmp::SfgmpPlanner::replan): the
+  /// rest of `previous`'s GP path from its point nearest the origin is SFGMP's prior mean on the
+  /// field as it is now; where that prior is blocked or its refinement ends in collision, the
+  /// init option's global corridors (init auto or global) are refined as well and the best is
+  /// kept. `changed`, when given, bounds where the field changed since the previous plan: the
+  /// global stage's lattice is then updated there only. Same conventions and outcome as
+  /// computePath. Throws InvalidArgument when `previous` has no path.
   void replan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
-              const mrpt::poses::CPose2D& target, const PointSet<2>& previous,
+              const mrpt::poses::CPose2D& target, const SfgmpResult<2>& previous,
               std::deque<mrpt::math::TPoint2D>& path, bool& notFound,
-              SfgmpResult<2>* result = nullptr) const;
+              SfgmpResult<2>* result = nullptr,
+              const std::optional<Box<2>>& changed = std::nullopt) const;
 
   /// \brief The path as waypoints for CWaypointsNavigator::navigateWaypoints: every point (the
   /// path holds no origin), each with waypointAllowedDistance and waypointSpeedRatio;
@@ -124,9 +139,9 @@ class CSfgmpPathPlanner {
 
  private:
   void plan(const OccupancyField<2>& field, const mrpt::poses::CPose2D& origin,
-            const mrpt::poses::CPose2D& target, const PointSet<2>* initial,
-            std::deque<mrpt::math::TPoint2D>& path, bool& notFound, float maxSearchPathLength,
-            SfgmpResult<2>* result) const;
+            const mrpt::poses::CPose2D& target, const SfgmpResult<2>* previous,
+            const std::optional<Box<2>>& changed, std::deque<mrpt::math::TPoint2D>& path,
+            bool& notFound, float maxSearchPathLength, SfgmpResult<2>* result) const;
 };
 
 }  // namespace sfgmp::mrpt

@@ -17,6 +17,7 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/math/TPose2D.h>
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -43,11 +44,18 @@ struct NavigationOptions {
   int maxReplans = 10;         ///< replans allowed before the run ends without the goal
   /// A point of the robot's footprint with occupancy at or above this is in collision.
   double collisionThreshold = 0.5;
-  int laserBeams = 271;                  ///< simulated laser: beams, evenly over the aperture
-  double laserAperture = 4.71238898038;  ///< simulated laser field of view (rad; 270 degrees)
+  int laserBeams = 360;  ///< simulated laser: beams, evenly over the aperture
+  /// Simulated laser field of view (rad): a full turn by default. With a 270 degree laser the
+  /// navigator sees nothing behind the robot, takes a waypoint there as reachable through
+  /// unseen walls (CWaypointsNavigator skips ahead to it) and backs into them (MRPT's shipped
+  /// PTG 2 drives backwards).
+  double laserAperture = 6.283185307179586;
   double laserRange = 10.0;              ///< simulated laser range (m)
   double laserThreshold = 0.5;           ///< a beam returns where occupancy first reaches this
   double laserHeight = 0.4;  ///< z of the laser points (m; within the navigator's obstacle band)
+  /// Before following a collision-free plan (the first and every replan) the robot turns on the
+  /// spot until it faces the plan's first waypoint within this (rad; pi or more: no turn).
+  double turnTolerance = 0.17453292519943295;  // 10 degrees
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
@@ -62,14 +70,17 @@ struct NavigationResult {
   double pathLength = 0;     ///< length driven (m)
   int replans = 0;           ///< SFGMP replans after the first plan
   bool planFound = false;    ///< the first plan was collision-free (else the goal is sent alone)
+  int turnSteps = 0;         ///< simulated steps spent turning on the spot (in simSeconds)
   /// "reached"; "timeout" (the time budget ran out); with no replan left: "navigation_error"
   /// (the navigator gave up), "stopped" (it ended away from the goal), "stalled" (no progress
   /// for stallSeconds).
   std::string outcome;
   /// Driven poses (x, y in m, heading in rad), one row per step, the start first.
   PointSet<3> trajectory;
-  std::vector<PointSet<2>> plans;     ///< SFGMP's dense path of every plan, in order
-  double planSeconds = 0;             ///< wall time spent in SFGMP (s)
+  /// SFGMP's dense path of every plan, in order (with a PathSource: the robot's position, then
+  /// the waypoints)
+  std::vector<PointSet<2>> plans;
+  double planSeconds = 0;  ///< wall time spent in SFGMP (or the PathSource) (s)
 };
 
 /// \brief One simulated robot, its MRPT navigator and SFGMP, on an occupancy map.
@@ -105,6 +116,15 @@ class SfgmpNavigation {
   /// step; SFGMP replans then). `map` must outlive its use.
   void setMap(const OccupancyField<2>& map);
 
+  /// \brief A global planner in place of SFGMP, e.g. a baseline: given the robot's pose and the
+  /// goal it fills `path` with waypoints in PlannerSimple2D's convention (no origin, the goal
+  /// last) and returns whether the path was found. It is called where SFGMP would be (the first
+  /// plan, every replan); the rest of the run (turn, navigator, laser, measurement) is the same.
+  using PathSource = std::function<bool(const ::mrpt::math::TPose2D& from, const Vec<2>& goal,
+                                        std::deque<::mrpt::math::TPoint2D>& path)>;
+  /// \brief Installs a PathSource (empty: SFGMP, the default).
+  void setPathSource(PathSource source) { pathSource_ = std::move(source); }
+
   /// \brief The footprint collisions are measured with (robot frame, m): the navigator's robot
   /// shape, its boundary sampled at most half the map's resolution apart, and its centre.
   const std::vector<Vec<2>>& footprint() const { return footprint_; }
@@ -127,6 +147,7 @@ class SfgmpNavigation {
   const OccupancyField<2>* map_;
   NavigationOptions options_;
   CSfgmpPathPlanner planner_;
+  PathSource pathSource_;
   std::vector<Vec<2>> footprint_;
   PointSet<2> beamDirections_;  // unit vectors in the robot frame
 };
