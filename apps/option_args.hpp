@@ -43,6 +43,8 @@ class OptionArgs {
       else if constexpr (std::is_same_v<M, std::string>) type = "TEXT";
       else if constexpr (sfgmp::detail::VecTraits<M>::value ||
                          sfgmp::detail::OptionalVecTraits<M>::value) type = "X,Y[,Z]";
+      else if constexpr (sfgmp::detail::BoxTraits<M>::value ||
+                         sfgmp::detail::OptionalBoxTraits<M>::value) type = "LO;HI";
       else if constexpr (!std::is_floating_point_v<M>) type = "LIST";
       e.option = cmd.add_option(e.flag, e.text, help)
                      ->group(group)

@@ -99,8 +99,8 @@ bool parseBool(const std::string& text, const std::string& what) {
   throw InvalidArgument(what + " = '" + text + "': expected true or false");
 }
 
-std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
-  std::vector<double> out;
+std::vector<std::string> parseWordList(const std::string& text, const std::string& what) {
+  std::vector<std::string> out;
   if (trimmed(text).empty()) return out;
   std::size_t pos = 0;
   while (true) {
@@ -108,16 +108,24 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     const std::string item =
         trimmed(text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
     if (item.empty()) throw InvalidArgument(what + " = '" + text + "': empty item in the list");
+    out.push_back(item);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return out;
+}
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  for (const std::string& item : parseWordList(text, what)) {
     std::size_t i = 0;
-    while (i < item.size()) {
+    while (i < item.size()) {  // "1 2, 3": numbers within an item are separated by spaces
       std::size_t j = i;
       while (j < item.size() && !std::isspace(static_cast<unsigned char>(item[j]))) ++j;
       out.push_back(parseNumber(item.substr(i, j - i), what));
       while (j < item.size() && std::isspace(static_cast<unsigned char>(item[j]))) ++j;
       i = j;
     }
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
   }
   return out;
 }

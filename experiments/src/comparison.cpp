@@ -87,12 +87,11 @@ void ComparisonOptions<D>::validate() const {
     plannerFromName(p);  // throws for an unknown name
     if (!seen.insert(p).second) throw InvalidArgument("planner '" + p + "' listed twice");
   }
-  if (repetitions < 1)
-    throw InvalidArgument("ComparisonOptions::repetitions = " + std::to_string(repetitions) +
-                          " must be >= 1");
-  if (!(std::isfinite(budget) && budget > 0))
-    throw InvalidArgument("ComparisonOptions::budget = " + std::to_string(budget) +
-                          " must be finite and > 0");
+  // The table's ranges (nested ones included), then what the nested structs check across
+  // their fields.
+  ComparisonOptions<D> table = *this;
+  table.ompl.timeBudget = budget;  // replaced per run: the budget is what runs
+  validateFields(table);
   coarse.validate();
   sfgmp.validate();
   rkhs.validate();

@@ -148,23 +148,8 @@ py::dict statsDict(const ex::PlannerStats& s) {
 template <int D>
 void bindComparisonDim(py::module_& m) {
   using Options = ex::ComparisonOptions<D>;
-  OptionsBinder<Options>(m, dimName("ComparisonOptions", D),
-                         "Everything that configures run_comparison (the paper's Table I).")
-      .field("planners", &Options::planners,
-             "planners in report order: 'sfgmp', 'rrtstar', 'prmstar', 'rkhs', 'rrtconnect'")
-      .field("repetitions", &Options::repetitions, "runs per planner and pair")
-      .field("budget", &Options::budget, "time budget of RRT*, PRM* and RRT-Connect (s)")
-      .field("seed", &Options::seed,
-             "base seed: repetition r of pair i uses mixSeed(seed + 7919 i + r)")
-      .field("coarse", &Options::coarse,
-             "options of the coarse initial path when sfgmp.init is 'coarse' (CoarsePathOptionsND)")
-      .field("sfgmp", &Options::sfgmp,
-             "SFGMP's options (its seed is replaced per run; sfgmp.init chooses the initial path)")
-      .field("rkhs", &Options::rkhs, "the RKHS planner's options")
-      .field("ompl", &Options::ompl,
-             "the OMPL planners' options (time_budget and seed are replaced per run)")
-      .field("metrics", &Options::metrics, "how every path is measured (PathMetricsOptions)")
-      .finish();
+  bindOptions<Options>(m, dimName("ComparisonOptions", D),
+                       "Everything that configures run_comparison (the paper's Table I).");
 
   using Run = ex::RunRecord<D>;
   py::class_<Run>(m, dimName("RunRecord", D).c_str(), "One run of one planner on one pair.")

@@ -5,6 +5,7 @@
 
 #include "bind_common.hpp"
 #include "bind_modules.hpp"
+#include "bind_options.hpp"
 
 #ifdef SFGMP_HAVE_OCTOMAP
 #include "sfgmp/octomap/import.hpp"
@@ -16,25 +17,13 @@ namespace sfgmp::python {
 
 void bindOctomap(py::module_& m) {
   using O = octomap::OctomapImportOptions;
-  OptionsBinder<O>(m, "OctomapImportOptions",
-                   R"doc(How an OctoMap tree becomes labelled points (octomap_to_points).
+  bindOptions<O>(m, "OctomapImportOptions",
+                 R"doc(How an OctoMap tree becomes labelled points (octomap_to_points).
 
 Occupied leaves give occupied points, free leaves free points, unknown space none. With
 subdivide_pruned a pruned leaf gives one candidate per voxel of the full resolution; each
 candidate is kept with probability occupied_fraction / free_fraction (seeded), then at most
-max_points are kept (a seeded uniform subsample).)doc")
-      .field("subdivide_pruned", &O::subdividePruned,
-             "sample pruned leaves per voxel (volume-proportional)")
-      .field("occupied_fraction", &O::occupiedFraction,
-             "probability of keeping each occupied candidate, in [0, 1]")
-      .field("free_fraction", &O::freeFraction,
-             "probability of keeping each free candidate, in [0, 1]")
-      .field("max_points", &O::maxPoints, "cap on the number of points; 0: no cap")
-      .field("crop", &O::crop, "keep only candidates inside this box (Box3D, m); None: all")
-      .field("seed", &O::seed, "seeds every random choice")
-      .field("max_candidates", &O::maxCandidates,
-             "refuse trees that expand beyond this many voxels")
-      .finish();
+max_points are kept (a seeded uniform subsample).)doc");
 
   py::class_<octomap::OctomapInfo>(m, "OctomapInfo", "Summary of an OctoMap tree file.")
       .def_readonly("tree_type", &octomap::OctomapInfo::treeType, "'OcTree' or 'ColorOcTree'")
@@ -54,19 +43,10 @@ max_points are kept (a seeded uniform subsample).)doc")
       });
 
   using S = octomap::ScanGraphImportOptions;
-  OptionsBinder<S>(m, "ScanGraphImportOptions",
-                   "How a raw OctoMap scan graph becomes labelled points (scan_graph_to_points): "
-                   "an occupied point per end point, max(1, floor(d * free_per_metre)) free "
-                   "points along its ray, as scans_to_points does in 2D.")
-      .field("max_range", &S::maxRange,
-             "drop end points farther than this from the sensor (m); 0: none")
-      .field("free_per_metre", &S::freePerMetre,
-             "free samples per metre of ray (1/m); at least one per ray")
-      .field("free_margin", &S::freeMargin,
-             "keep free samples at least this far before the end point (m)")
-      .field("crop", &S::crop, "keep only points inside this box (Box3D, m); None: all")
-      .field("seed", &S::seed, "seeds the free-point sampler")
-      .finish();
+  bindOptions<S>(m, "ScanGraphImportOptions",
+                 "How a raw OctoMap scan graph becomes labelled points (scan_graph_to_points): "
+                 "an occupied point per end point, max(1, floor(d * free_per_metre)) free "
+                 "points along its ray, as scans_to_points does in 2D.");
 
   constexpr const char* errors = R"doc(
 Raises

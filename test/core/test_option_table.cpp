@@ -10,11 +10,24 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 
 namespace sfgmp {
 namespace {
+
+// The message of the InvalidArgument `call` throws ("no error" when it throws none).
+template <class F>
+std::string message(F&& call) {
+  try {
+    call();
+  } catch (const InvalidArgument& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
 
 template <class M>
 M roundTrip(const M& value) {
@@ -72,14 +85,6 @@ TEST(OptionTable, MalformedTextNamesInputAndExpectation) {
   int i = 0;
   Vec<2> p;
   FeatureKind f{};
-  auto message = [](auto&& call) {
-    try {
-      call();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(message([&] { fromText("abc", d, "--gamma"); }), "--gamma = 'abc': expected a number");
   EXPECT_EQ(message([&] { fromText("nan", d, "--gamma"); }), "--gamma = 'nan': expected a number");
   EXPECT_EQ(message([&] { fromText("2.5", i, "--epochs"); }),
@@ -201,6 +206,68 @@ TEST(OptionTable, NamesForTheFaces) {
   EXPECT_EQ(info.rangeText(), ">= 2 or 0 (automatic)");
   EXPECT_TRUE(info.accepts(0));
   EXPECT_FALSE(info.accepts(1));
+}
+
+// A struct with the leaf types the plugins' tables use: an optional box, a list of names.
+struct CropOptions {
+  std::optional<Box<3>> crop;
+  std::vector<std::string> names = {"a", "b"};
+};
+
+}  // namespace
+
+template <>
+struct OptionTable<CropOptions> {
+  static constexpr const char* name = "CropOptions";
+  template <class V>
+  static void visit(V&& v) {
+    v(field("crop", &CropOptions::crop, "m", "keep only points inside this box; none: all"));
+    v(field("names", &CropOptions::names, "", "names, in order"));
+  }
+};
+
+namespace {
+
+TEST(OptionTable, OptionalBoxesAndNameListsRoundTripAndValidate) {
+  std::optional<Box<3>> none, some = Box<3>{Vec<3>(-1, -2, 0.1), Vec<3>(3, 4, 1.0 / 3.0)};
+  EXPECT_EQ(toText(none), "none");
+  EXPECT_FALSE(roundTrip(none).has_value());
+  const auto back = roundTrip(some);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->lo, some->lo);
+  EXPECT_EQ(back->hi, some->hi);
+  std::optional<Box<3>> parsed = some;
+  fromText("None", parsed, "crop");
+  EXPECT_FALSE(parsed.has_value());
+  fromText("0 0 0; 1 1 1", parsed, "crop");
+  ASSERT_TRUE(parsed.has_value());
+  EXPECT_EQ(parsed->hi, Vec<3>(1, 1, 1));
+  EXPECT_EQ(message([&] { fromText("0,0,0", parsed, "--crop"); }),
+            "--crop = '0,0,0': expected lo;hi corners");
+
+  const std::vector<std::string> names = {"sfgmp", "rrtstar", "prmstar"};
+  EXPECT_EQ(toText(names), "sfgmp,rrtstar,prmstar");
+  EXPECT_EQ(roundTrip(names), names);
+  std::vector<std::string> words;
+  fromText(" a , b ", words, "w");
+  EXPECT_EQ(words, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(message([&] { fromText("a,,b", words, "--planners"); }),
+            "--planners = 'a,,b': empty item in the list");
+
+  CropOptions o;
+  EXPECT_NO_THROW(validateFields(o));  // unset: nothing to check
+  o.crop = Box<3>{Vec<3>(0, 0, 0), Vec<3>(1, -1, 1)};
+  EXPECT_EQ(message([&] { validateFields(o); }),
+            "CropOptions::crop must be a box with lo <= hi, got 0,0,0;1,-1,1");
+  o.crop = Box<3>{Vec<3>(0, 0, 0), Vec<3>(1, std::nan(""), 1)};
+  EXPECT_EQ(message([&] { validateFields(o); }), "CropOptions::crop is not finite");
+  o.crop = Box<3>{Vec<3>(0, 0, 0), Vec<3>(0, 2, 2)};  // flat boxes are boxes
+  EXPECT_NO_THROW(validateFields(o));
+  const std::string text = fieldsToText(o);
+  EXPECT_EQ(text, "crop = 0,0,0;0,2,2\nnames = a,b\n");
+  CropOptions again;
+  fieldsFromText(text, again, "header");
+  EXPECT_EQ(fieldsToText(again), text);
 }
 
 }  // namespace

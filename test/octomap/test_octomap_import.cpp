@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -219,6 +220,41 @@ TEST(OctomapImport, TruncatedAndGarbageTreesAreRejected) {
   test::writeBytes(dir.file("size.bt"), bytes);
   EXPECT_NE(errorOf([&] { octomapToPoints(dir.file("size.bt")); }).find("nodes"),
             std::string::npos);
+}
+
+TEST(OctomapImport, OptionsAreCheckedByTheirTables) {
+  OctomapImportOptions o;
+  EXPECT_NO_THROW(o.validate());
+  o.freeFraction = 1.5;
+  EXPECT_EQ(errorOf([&] { o.validate(); }),
+            "OctomapImportOptions::freeFraction must be in [0, 1], got 1.5");
+  o = {};
+  o.maxCandidates = 0;
+  EXPECT_EQ(errorOf([&] { o.validate(); }),
+            "OctomapImportOptions::maxCandidates must be > 0, got 0");
+  o = {};
+  o.crop = Box<3>{Vec<3>(0, 0, 0), Vec<3>(-1, 1, 1)};
+  EXPECT_EQ(errorOf([&] { o.validate(); }),
+            "OctomapImportOptions::crop must be a box with lo <= hi, got 0,0,0;-1,1,1");
+  // The text form (headers, .ini) holds every field, the optional crop included.
+  o.crop = Box<3>{Vec<3>(0, -3, -0.3), Vec<3>(8, 3, 2.8)};
+  o.seed = 7;
+  OctomapImportOptions back;
+  fieldsFromText(fieldsToText(o), back, "test");
+  ASSERT_TRUE(back.crop.has_value());
+  EXPECT_EQ(back.crop->lo, o.crop->lo);
+  EXPECT_EQ(back.crop->hi, o.crop->hi);
+  EXPECT_EQ(back.seed, 7u);
+  EXPECT_EQ(fieldsToText(back), fieldsToText(o));
+
+  ScanGraphImportOptions s;
+  EXPECT_NO_THROW(s.validate());
+  s.freePerMetre = -1;
+  EXPECT_EQ(errorOf([&] { s.validate(); }),
+            "ScanGraphImportOptions::freePerMetre must be >= 0, got -1");
+  s = {};
+  s.crop = Box<3>{Vec<3>(0, 0, 0), Vec<3>(1, 1, std::nan(""))};
+  EXPECT_EQ(errorOf([&] { s.validate(); }), "ScanGraphImportOptions::crop is not finite");
 }
 
 TEST(ScanGraphImport, SphericalScanMatchesOctomapsReader) {

@@ -167,6 +167,12 @@ struct BoxTraits<Box<D>> : std::true_type {
   static constexpr int dim = D;
 };
 template <class M>
+struct OptionalBoxTraits : std::false_type {};
+template <int D>
+struct OptionalBoxTraits<std::optional<Box<D>>> : std::true_type {
+  static constexpr int dim = D;
+};
+template <class M>
 struct PointSetTraits : std::false_type {};
 template <int D>
 struct PointSetTraits<Eigen::Matrix<double, Eigen::Dynamic, D, Eigen::RowMajor>> : std::true_type {
@@ -190,6 +196,8 @@ bool parseBool(const std::string& text, const std::string& what);
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);
 /// Splits "a;b;c" on semicolons.
 std::vector<std::string> splitRows(const std::string& text);
+/// Splits "a, b,c" on commas into trimmed words (empty items rejected; "" gives none).
+std::vector<std::string> parseWordList(const std::string& text, const std::string& what);
 /// "x,y,z" of the numbers.
 std::string joinNumbers(const double* v, int n);
 /// Throws InvalidArgument "<what> = '<text>': expected one of a, b, c".
@@ -228,8 +236,9 @@ std::vector<std::string> enumChoices() {
 }
 
 /// \brief True for the member types a table leaf can have (numbers, bool, string, enums with
-/// EnumNames, Vec<D>, D x D matrices, point lists, optional points, boxes, int lists, point
-/// sets); a member whose type has its own OptionTable is a nested table, not a leaf.
+/// EnumNames, Vec<D>, D x D matrices, point lists, optional points, boxes, optional boxes, int
+/// lists, string lists, point sets); a member whose type has its own OptionTable is a nested
+/// table, not a leaf.
 template <class M>
 constexpr bool isLeafType() {
   return std::is_same_v<M, bool> || std::is_same_v<M, int> || std::is_same_v<M, long> ||
@@ -238,13 +247,14 @@ constexpr bool isLeafType() {
          std::is_same_v<M, double> || std::is_same_v<M, std::string> || std::is_enum_v<M> ||
          detail::VecTraits<M>::value || detail::SquareTraits<M>::value ||
          detail::PointListTraits<M>::value || detail::OptionalVecTraits<M>::value ||
-         detail::BoxTraits<M>::value || detail::PointSetTraits<M>::value ||
-         std::is_same_v<M, std::vector<int>>;
+         detail::BoxTraits<M>::value || detail::OptionalBoxTraits<M>::value ||
+         detail::PointSetTraits<M>::value || std::is_same_v<M, std::vector<int>> ||
+         std::is_same_v<M, std::vector<std::string>>;
 }
 
 /// \brief The text form of a leaf value: numbers exactly ("%.17g"), bools true/false, enums by
 /// name, points "x,y[,z]", matrices and point lists row by row "a,b;c,d", an empty optional
-/// "none", a box "lo_x,lo_y;hi_x,hi_y".
+/// "none", a box "lo_x,lo_y;hi_x,hi_y", lists "a,b,c".
 template <class M>
 std::string toText(const M& value) {
   using namespace detail;
@@ -286,9 +296,15 @@ std::string toText(const M& value) {
   } else if constexpr (BoxTraits<M>::value) {
     constexpr int D = BoxTraits<M>::dim;
     return joinNumbers(value.lo.data(), D) + ";" + joinNumbers(value.hi.data(), D);
+  } else if constexpr (OptionalBoxTraits<M>::value) {
+    return value ? toText(*value) : std::string("none");
   } else if constexpr (std::is_same_v<M, std::vector<int>>) {
     std::string s;
     for (std::size_t i = 0; i < value.size(); ++i) s += (i ? "," : "") + std::to_string(value[i]);
+    return s;
+  } else if constexpr (std::is_same_v<M, std::vector<std::string>>) {
+    std::string s;
+    for (std::size_t i = 0; i < value.size(); ++i) s += (i ? "," : "") + value[i];
     return s;
   } else {
     static_assert(isLeafType<M>(), "toText: unsupported option type");
@@ -369,6 +385,16 @@ void fromText(const std::string& text, M& out, const std::string& what) {
       throw InvalidArgument(what + " = '" + text + "': expected lo;hi corners");
     fixedPoint(rows[0], out.lo.data(), D);
     fixedPoint(rows[1], out.hi.data(), D);
+  } else if constexpr (OptionalBoxTraits<M>::value) {
+    if (text == "none" || text == "None" || text.empty()) {
+      out.reset();
+    } else {
+      Box<OptionalBoxTraits<M>::dim> box;
+      fromText(text, box, what);
+      out = box;
+    }
+  } else if constexpr (std::is_same_v<M, std::vector<std::string>>) {
+    out = parseWordList(text, what);
   } else if constexpr (std::is_same_v<M, std::vector<int>>) {
     std::vector<int> v;
     for (double d : parseNumberList(text, what)) {
@@ -396,8 +422,22 @@ bool allFinite(const M& v) {
     return !v || v->allFinite();
   } else if constexpr (BoxTraits<M>::value) {
     return v.lo.allFinite() && v.hi.allFinite();
+  } else if constexpr (OptionalBoxTraits<M>::value) {
+    return !v || allFinite(*v);
   } else {
     return true;
+  }
+}
+
+/// A box, or an optional box when it is set, whose lo is above its hi on some axis.
+template <class M>
+bool invertedBox(const M& v) {
+  if constexpr (BoxTraits<M>::value) {
+    return !(v.lo.array() <= v.hi.array()).all();
+  } else if constexpr (OptionalBoxTraits<M>::value) {
+    return v && invertedBox(*v);
+  } else {
+    return false;
   }
 }
 
@@ -421,8 +461,9 @@ void forEachLeaf(T& options, F&& f, const std::string& prefix = "") {
 }
 
 /// \brief Checks every field of `options` against its table: numbers in range (and finite
-/// unless allowed), points and matrices finite; nested tables recursively. Throws
-/// InvalidArgument "<owner>::<path> must be <range>, got <value>".
+/// unless allowed), points and matrices finite, boxes (optional ones when set) finite with
+/// lo <= hi; nested tables recursively. Throws InvalidArgument "<owner>::<path> must be
+/// <range>, got <value>".
 template <class T>
 void validateFields(const T& options, const std::string& owner = OptionTable<T>::name) {
   forEachLeaf(options, [&](const std::string& path, const FieldInfo& info, const auto& value) {
@@ -444,6 +485,9 @@ void validateFields(const T& options, const std::string& owner = OptionTable<T>:
                               std::to_string(static_cast<long long>(value)) + ")");
     } else if (!detail::allFinite(value)) {
       throw InvalidArgument(owner + "::" + path + " is not finite");
+    } else if (detail::invertedBox(value)) {
+      throw InvalidArgument(owner + "::" + path + " must be a box with lo <= hi, got " +
+                            toText(value));
     }
   });
 }

@@ -28,15 +28,7 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 OccupancyGridBaseline::OccupancyGridBaseline(const Box<2>& bounds,
                                              const GridBaselineOptions& options)
     : options_(options) {
-  if (!(options.resolution > 0) || !std::isfinite(options.resolution))
-    throw InvalidArgument("OccupancyGridBaseline: resolution must be > 0, got " +
-                          std::to_string(options.resolution));
-  if (!(options.rangeLimit > 0) || !std::isfinite(options.rangeLimit))
-    throw InvalidArgument("OccupancyGridBaseline: rangeLimit must be > 0, got " +
-                          std::to_string(options.rangeLimit));
-  if (!(options.updateCertainty > 0.5 && options.updateCertainty < 1))
-    throw InvalidArgument("OccupancyGridBaseline: updateCertainty must lie in (0.5, 1), got " +
-                          std::to_string(options.updateCertainty));
+  options.validate();
   if (!bounds.lo.allFinite() || !bounds.hi.allFinite() ||
       !(bounds.hi.array() > bounds.lo.array()).all())
     throw InvalidArgument("OccupancyGridBaseline: empty or non-finite bounds");

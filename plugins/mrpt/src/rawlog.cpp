@@ -260,6 +260,7 @@ class RawlogScanReader {
 
 std::vector<LaserScan> readRawlogScans(const std::string& path,
                                        const RawlogImportOptions& options) {
+  options.validate();
   const std::vector<uint8_t> bytes = decompressFile(path, "rawlog");
   std::vector<LaserScan> scans;
   RawlogScanReader reader(options, scans);
@@ -336,6 +337,7 @@ void writeSimplemap(const std::vector<LaserScan>& scans, const std::string& path
 
 std::vector<LaserScan> readSimplemapScans(const std::string& path,
                                           const ScanImportOptions& options) {
+  options.validate();
   const std::string name = "simplemap " + path;
   const std::vector<uint8_t> bytes = decompressFile(path, "simplemap");
   std::vector<LaserScan> scans;

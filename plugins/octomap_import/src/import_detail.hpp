@@ -1,7 +1,7 @@
 #pragma once
 /// \file import_detail.hpp
 /// \brief What the OctoMap importer's sources share (private): errors naming the file, the
-/// validated tree reader and the crop check of both option structs.
+/// validated tree reader.
 
 #include "sfgmp/types.hpp"
 
@@ -9,7 +9,6 @@
 #include <octomap/OcTree.h>
 
 #include <memory>
-#include <optional>
 #include <string>
 
 namespace sfgmp::octomap::detail {
@@ -28,9 +27,5 @@ struct LoadedTree {
 /// depth, node count against the header) and the memory budget, so that liboctomap never sees a
 /// truncated or corrupt file; throws std::runtime_error naming the path and the problem.
 LoadedTree loadTree(const std::string& path);
-
-/// \brief Throws InvalidArgument "OWNER.crop must be ..." unless `crop` is empty or a finite box
-/// with lo <= hi.
-void checkCrop(const std::optional<Box<3>>& crop, const char* owner);
 
 }  // namespace sfgmp::octomap::detail

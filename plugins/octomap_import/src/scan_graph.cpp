@@ -33,19 +33,6 @@ void readVector(io::ByteReader& r, double* out, int n, const char* what) {
 
 }  // namespace
 
-void ScanGraphImportOptions::validate() const {
-  if (!(maxRange >= 0) || !std::isfinite(maxRange))
-    throw InvalidArgument("ScanGraphImportOptions.maxRange must be >= 0, got " +
-                          std::to_string(maxRange));
-  if (!(freePerMetre >= 0) || !std::isfinite(freePerMetre))
-    throw InvalidArgument("ScanGraphImportOptions.freePerMetre must be >= 0, got " +
-                          std::to_string(freePerMetre));
-  if (!(freeMargin >= 0) || !std::isfinite(freeMargin))
-    throw InvalidArgument("ScanGraphImportOptions.freeMargin must be >= 0, got " +
-                          std::to_string(freeMargin));
-  detail::checkCrop(crop, "ScanGraphImportOptions");
-}
-
 LabelledPoints<3> scanGraphToPoints(const std::string& path,
                                     const ScanGraphImportOptions& options) {
   options.validate();

@@ -21,12 +21,6 @@ void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error(path + ": " + what);
 }
 
-void checkCrop(const std::optional<Box<3>>& crop, const char* owner) {
-  if (crop && (!crop->lo.allFinite() || !crop->hi.allFinite() ||
-               !(crop->lo.array() <= crop->hi.array()).all()))
-    throw InvalidArgument(std::string(owner) + ".crop must be a finite box with lo <= hi");
-}
-
 namespace {
 
 constexpr int kTreeDepth = 16;  // OctoMap's fixed maximum depth

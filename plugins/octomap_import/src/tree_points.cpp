@@ -155,24 +155,7 @@ OctomapInfo treeInfo(const Tree& tree) {
   return info;
 }
 
-void checkFraction(double f, const char* name) {
-  if (!(f >= 0 && f <= 1))
-    throw InvalidArgument(std::string(name) + " must lie in [0, 1], got " + std::to_string(f));
-}
-
 }  // namespace
-
-void OctomapImportOptions::validate() const {
-  checkFraction(occupiedFraction, "OctomapImportOptions.occupiedFraction");
-  checkFraction(freeFraction, "OctomapImportOptions.freeFraction");
-  if (maxPoints < 0)
-    throw InvalidArgument("OctomapImportOptions.maxPoints must be >= 0, got " +
-                          std::to_string(maxPoints));
-  if (maxCandidates <= 0)
-    throw InvalidArgument("OctomapImportOptions.maxCandidates must be > 0, got " +
-                          std::to_string(maxCandidates));
-  detail::checkCrop(crop, "OctomapImportOptions");
-}
 
 LabelledPoints<3> octomapToPoints(const std::string& path, const OctomapImportOptions& options) {
   options.validate();

@@ -38,27 +38,60 @@
 
 namespace sfgmp::experiments {
 
-/// \brief Everything that configures a comparison.
+/// \brief Everything that configures a comparison (fields:
+/// OptionTable<experiments::ComparisonOptions<D>>).
 template <int D>
 struct ComparisonOptions {
-  /// Planners, in report order (names from plannerNames(), no duplicates).
   std::vector<std::string> planners = {"sfgmp", "rrtstar", "prmstar"};
-  int repetitions = 10;      ///< runs per planner and pair
-  double budget = 1.0;       ///< time budget of RRT*, PRM* and RRT-Connect (s)
-  std::uint64_t seed = 1;    ///< base seed (see the file comment)
-  /// SFGMP's coarse RRT-Connect path, when sfgmp.init is coarse (the line when it fails).
+  int repetitions = 10;
+  double budget = 1.0;
+  std::uint64_t seed = 1;
   ::sfgmp::ompl::CoarsePathOptions<D> coarse;
-  /// SFGMP's options (its seed is replaced per run); sfgmp.init chooses its prior mean (auto,
-  /// the default: the straight line when collision-free, else the global stage's corridors).
   SfgmpOptions<D> sfgmp;
-  RkhsOptions<D> rkhs;       ///< the RKHS planner's options
-  /// The OMPL planners' options (timeBudget, seed replaced per run).
+  RkhsOptions<D> rkhs;
   ::sfgmp::ompl::OmplOptions<D> ompl;
-  PathMetricsOptions metrics;  ///< how every path is measured
+  PathMetricsOptions metrics;
 
-  /// \brief Throws InvalidArgument naming the first option out of range.
+  /// \brief Throws InvalidArgument naming the first option out of range, an unknown or
+  /// repeated planner.
   void validate() const;
 };
+
+}  // namespace sfgmp::experiments
+
+namespace sfgmp {
+
+/// \brief The fields of experiments::ComparisonOptions<D>.
+template <int D>
+struct OptionTable<experiments::ComparisonOptions<D>> {
+  static constexpr const char* name = "ComparisonOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = experiments::ComparisonOptions<D>;
+    v(field("planners", &O::planners, "",
+            "planners in report order (sfgmp, rkhs, rrtstar, prmstar, rrtconnect; no "
+            "duplicates)"));
+    v(field("repetitions", &O::repetitions, "", "runs per planner and pair").atLeast(1));
+    v(field("budget", &O::budget, "s", "time budget of RRT*, PRM* and RRT-Connect").positive());
+    v(field("seed", &O::seed, "",
+            "base seed: repetition r of pair i uses mixSeed(seed + 7919 i + r)"));
+    v(field("coarse", &O::coarse, "",
+            "SFGMP's coarse RRT-Connect path, when sfgmp.init is coarse (the line when it "
+            "fails)"));
+    v(field("sfgmp", &O::sfgmp, "",
+            "SFGMP's options (its seed is replaced per run); sfgmp.init chooses its prior mean "
+            "(auto, the default: the straight line when collision-free, else the global "
+            "stage's corridors)"));
+    v(field("rkhs", &O::rkhs, "", "the RKHS planner's options"));
+    v(field("ompl", &O::ompl, "",
+            "the OMPL planners' options (timeBudget and seed are replaced per run)"));
+    v(field("metrics", &O::metrics, "", "how every path is measured"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::experiments {
 
 /// \brief One run of one planner on one pair.
 template <int D>

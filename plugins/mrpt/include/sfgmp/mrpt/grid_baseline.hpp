@@ -5,6 +5,7 @@
 
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/mrpt/mrpt_namespace.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
@@ -25,21 +26,56 @@ namespace sfgmp::mrpt {
 /// valid range before it in beam order (rangeLimit before the first valid beam), and no cell is
 /// marked occupied. A return beyond rangeLimit is truncated there: the cells up to rangeLimit
 /// become free, none occupied.
+///
+/// exactBeamAngles: MRPT 2.5's COccupancyGridMap2D traces beam i of an N-beam scan at
+/// -aperture/2 + i aperture/N, whereas CObservation2DRangeScan::getScanAngle (and every other
+/// MRPT consumer) puts it at -aperture/2 + i aperture/(N - 1); for a 180-beam, 179-degree scan
+/// the last beams land 1 degree off (17 cm at 10 m). When true, each scan handed to the grid
+/// has its aperture and sensor yaw adjusted so that the traced rays are the scan's true beams;
+/// false feeds MRPT the scan as getScanAngle describes it, MRPT's quirk included.
+///
+/// Fields: OptionTable<mrpt::GridBaselineOptions> below.
 struct GridBaselineOptions {
-  double resolution = 0.05;  ///< cell size (m)
-  double rangeLimit = 40.0;  ///< insertionOptions.maxDistanceInsertion (m)
-  /// insertionOptions.considerInvalidRangesAsFreeSpace (MRPT default: true)
+  double resolution = 0.05;
+  double rangeLimit = 40.0;
   bool invalidRangesAsFree = true;
-  /// insertionOptions.maxOccupancyUpdateCertainty (MRPT default: 0.65)
   double updateCertainty = 0.65;
-  /// MRPT 2.5's COccupancyGridMap2D traces beam i of an N-beam scan at
-  /// -aperture/2 + i aperture/N, whereas CObservation2DRangeScan::getScanAngle (and every other
-  /// MRPT consumer) puts it at -aperture/2 + i aperture/(N - 1); for a 180-beam, 179-degree scan
-  /// the last beams land 1 degree off (17 cm at 10 m). When true, each scan handed to the grid
-  /// has its aperture and sensor yaw adjusted so that the traced rays are the scan's true beams;
-  /// false feeds MRPT the scan as getScanAngle describes it, MRPT's quirk included.
   bool exactBeamAngles = true;
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
 };
+
+}  // namespace sfgmp::mrpt
+
+namespace sfgmp {
+
+/// \brief The fields of mrpt::GridBaselineOptions.
+template <>
+struct OptionTable<mrpt::GridBaselineOptions> {
+  static constexpr const char* name = "GridBaselineOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::GridBaselineOptions;
+    v(field("resolution", &O::resolution, "m", "cell size").positive());
+    v(field("rangeLimit", &O::rangeLimit, "m", "insertionOptions.maxDistanceInsertion")
+          .positive());
+    v(field("invalidRangesAsFree", &O::invalidRangesAsFree, "",
+            "insertionOptions.considerInvalidRangesAsFreeSpace (MRPT default: true)"));
+    v(field("updateCertainty", &O::updateCertainty, "",
+            "insertionOptions.maxOccupancyUpdateCertainty (MRPT default: 0.65)")
+          .inOpenRange(0.5, 1));
+    v(field("exactBeamAngles", &O::exactBeamAngles, "",
+            "trace each scan's true beam angles (true) or MRPT's i aperture / N layout (false); "
+            "see the struct comment"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::mrpt {
+
+inline void GridBaselineOptions::validate() const { validateFields(*this); }
 
 /// \brief An MRPT occupancy grid built from sfgmp laser scans, queried like a Hilbert map.
 class OccupancyGridBaseline {

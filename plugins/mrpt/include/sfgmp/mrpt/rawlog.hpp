@@ -7,6 +7,7 @@
 
 #include <mrpt/obs/CActionRobotMovement2D.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,24 @@ enum class PoseSource : int {
   Odometry = 1,   ///< CObservationOdometry only
   RobotPose = 2,  ///< CObservationRobotPose only (its mean)
 };
+
+}  // namespace sfgmp::mrpt
+
+namespace sfgmp {
+
+/// \brief The names of mrpt::PoseSource (options, `.ini`, CLI).
+template <>
+struct EnumNames<mrpt::PoseSource> {
+  static constexpr std::array<std::pair<mrpt::PoseSource, const char*>, 3> values{{
+      {mrpt::PoseSource::Latest, "latest"},
+      {mrpt::PoseSource::Odometry, "odometry"},
+      {mrpt::PoseSource::RobotPose, "robot_pose"},
+  }};
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::mrpt {
 
 /// \brief How readRawlogScans interprets a rawlog.
 ///
@@ -31,15 +50,51 @@ enum class PoseSource : int {
 ///  - observations-only (a stream of CObservation): the robot pose is that of the latest pose
 ///    observation (see PoseSource); scans before the first one use the initial pose, or are
 ///    skipped when requirePose.
+///
+/// Fields: OptionTable<mrpt::RawlogImportOptions> below.
 struct RawlogImportOptions {
-  double initialX = 0;      ///< starting robot pose x (m)
-  double initialY = 0;      ///< starting robot pose y (m)
-  double initialPhi = 0;    ///< starting robot heading (rad)
-  std::string sensorLabel;  ///< only scans with this sensorLabel; empty: every 2D scan
-  PoseSource poseSource = PoseSource::Latest;  ///< observations-only logs: which pose to use
-  bool requirePose = false;  ///< observations-only logs: skip scans seen before any pose
-  ScanImportOptions scan;    ///< beam geometry and the horizontality test
+  double initialX = 0;
+  double initialY = 0;
+  double initialPhi = 0;
+  std::string sensorLabel;
+  PoseSource poseSource = PoseSource::Latest;
+  bool requirePose = false;
+  ScanImportOptions scan;
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
 };
+
+}  // namespace sfgmp::mrpt
+
+namespace sfgmp {
+
+/// \brief The fields of mrpt::RawlogImportOptions.
+template <>
+struct OptionTable<mrpt::RawlogImportOptions> {
+  static constexpr const char* name = "RawlogImportOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::RawlogImportOptions;
+    v(field("initialX", &O::initialX, "m", "starting robot pose x"));
+    v(field("initialY", &O::initialY, "m", "starting robot pose y"));
+    v(field("initialPhi", &O::initialPhi, "rad", "starting robot heading"));
+    v(field("sensorLabel", &O::sensorLabel, "",
+            "only scans with this sensorLabel; empty: every 2D scan"));
+    v(field("poseSource", &O::poseSource, "",
+            "observations-only logs: which pose observations give the robot pose (latest: "
+            "odometry or robot pose, whichever came last)"));
+    v(field("requirePose", &O::requirePose, "",
+            "observations-only logs: skip scans seen before any pose"));
+    v(field("scan", &O::scan, "", "beam geometry and the horizontality test"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::mrpt {
+
+inline void RawlogImportOptions::validate() const { validateFields(*this); }
 
 /// \brief The 2D laser scans of a rawlog (gzip-compressed or plain), in log order, each seen
 /// from the world (sensor pose = robot pose composed with the scan's sensorPose).

@@ -4,6 +4,7 @@
 
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/mrpt/mrpt_namespace.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose2D.h>
@@ -11,13 +12,39 @@
 
 namespace sfgmp::mrpt {
 
-/// \brief How MRPT scans are read into sfgmp::LaserScan (fromMrptScan).
+/// \brief How MRPT scans are read into sfgmp::LaserScan (fromMrptScan; fields:
+/// OptionTable<mrpt::ScanImportOptions>).
 struct ScanImportOptions {
-  /// A scan is used only when the sensor's z axis is within this angle of the world's (or of
-  /// its opposite, for a sensor mounted upside down) (rad); same role as MRPT's
-  /// COccupancyGridMap2D::TInsertionOptions::horizontalTolerance, but more lenient by default.
   double horizontalTolerance = 0.01;
+
+  /// \brief Throws InvalidArgument naming the first option out of range.
+  void validate() const;
 };
+
+}  // namespace sfgmp::mrpt
+
+namespace sfgmp {
+
+/// \brief The fields of mrpt::ScanImportOptions.
+template <>
+struct OptionTable<mrpt::ScanImportOptions> {
+  static constexpr const char* name = "ScanImportOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::ScanImportOptions;
+    v(field("horizontalTolerance", &O::horizontalTolerance, "rad",
+            "a scan is used only when the sensor's z axis is within this angle of the world's "
+            "(or of its opposite, for a sensor mounted upside down); same role as MRPT's "
+            "COccupancyGridMap2D insertion option horizontalTolerance, more lenient by default")
+          .nonNegative());
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::mrpt {
+
+inline void ScanImportOptions::validate() const { validateFields(*this); }
 
 /// \brief The scan seen from the world: `robotPose` composed with `scan.sensorPose`.
 ///

@@ -8,6 +8,7 @@
 /// truncated, corrupt or foreign file throws std::runtime_error naming the path and the problem.
 
 #include "sfgmp/dataset.hpp"
+#include "sfgmp/option_table.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -24,14 +25,15 @@ namespace sfgmp::octomap {
 /// candidate is kept with probability occupiedFraction / freeFraction (seeded Bernoulli draws;
 /// with fraction 1 no random numbers are used), then, when more than maxPoints remain, a seeded
 /// uniform subsample of exactly maxPoints is kept. Points come out in the tree's leaf order.
+/// Fields: OptionTable<octomap::OctomapImportOptions> below.
 struct OctomapImportOptions {
-  bool subdividePruned = true;    ///< sample pruned leaves per voxel (volume-proportional)
-  double occupiedFraction = 1.0;  ///< probability of keeping each occupied candidate, in [0, 1]
-  double freeFraction = 1.0;      ///< probability of keeping each free candidate, in [0, 1]
-  std::int64_t maxPoints = 0;     ///< cap on the number of points; 0: no cap
-  std::optional<Box<3>> crop;     ///< keep only candidates inside this box (m)
-  std::uint64_t seed = 0;         ///< seeds every random choice
-  std::int64_t maxCandidates = 200'000'000;  ///< refuse trees that expand beyond this many voxels
+  bool subdividePruned = true;
+  double occupiedFraction = 1.0;
+  double freeFraction = 1.0;
+  std::int64_t maxPoints = 0;
+  std::optional<Box<3>> crop;
+  std::uint64_t seed = 0;
+  std::int64_t maxCandidates = 200'000'000;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
@@ -63,16 +65,73 @@ OctomapInfo octomapInfo(const std::string& path);
 /// end point at range d <= maxRange (0: no limit) is an occupied point; free points are drawn
 /// along its ray at s + r u, r ~ U(0, d - freeMargin), their number max(1, floor(d * freePerMetre))
 /// (the same scheme as sfgmp::scansToPoints). Points farther than maxRange are dropped.
+/// Fields: OptionTable<octomap::ScanGraphImportOptions> below.
 struct ScanGraphImportOptions {
-  double maxRange = 0.0;       ///< drop end points farther than this from the sensor (m); 0: none
-  double freePerMetre = 0.5;   ///< free samples per metre of ray (1/m); at least one per ray
-  double freeMargin = 0.0;     ///< keep free samples at least this far before the end point (m)
-  std::optional<Box<3>> crop;  ///< keep only points inside this box (m)
-  std::uint64_t seed = 0;      ///< seeds the free-point sampler
+  double maxRange = 0.0;
+  double freePerMetre = 0.5;
+  double freeMargin = 0.0;
+  std::optional<Box<3>> crop;
+  std::uint64_t seed = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 };
+
+}  // namespace sfgmp::octomap
+
+namespace sfgmp {
+
+/// \brief The fields of octomap::OctomapImportOptions.
+template <>
+struct OptionTable<octomap::OctomapImportOptions> {
+  static constexpr const char* name = "OctomapImportOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = octomap::OctomapImportOptions;
+    v(field("subdividePruned", &O::subdividePruned, "",
+            "sample pruned leaves per voxel (volume-proportional)"));
+    v(field("occupiedFraction", &O::occupiedFraction, "",
+            "probability of keeping each occupied candidate")
+          .inRange(0, 1));
+    v(field("freeFraction", &O::freeFraction, "", "probability of keeping each free candidate")
+          .inRange(0, 1));
+    v(field("maxPoints", &O::maxPoints, "", "cap on the number of points; 0: no cap")
+          .nonNegative());
+    v(field("crop", &O::crop, "m", "keep only candidates inside this box; none: all"));
+    v(field("seed", &O::seed, "", "seeds every random choice"));
+    v(field("maxCandidates", &O::maxCandidates, "",
+            "refuse trees that expand beyond this many voxels")
+          .positive());
+  }
+};
+
+/// \brief The fields of octomap::ScanGraphImportOptions.
+template <>
+struct OptionTable<octomap::ScanGraphImportOptions> {
+  static constexpr const char* name = "ScanGraphImportOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = octomap::ScanGraphImportOptions;
+    v(field("maxRange", &O::maxRange, "m",
+            "drop end points farther than this from the sensor; 0: none")
+          .nonNegative());
+    v(field("freePerMetre", &O::freePerMetre, "1/m",
+            "free samples per metre of ray; at least one per ray")
+          .nonNegative());
+    v(field("freeMargin", &O::freeMargin, "m",
+            "keep free samples at least this far before the end point")
+          .nonNegative());
+    v(field("crop", &O::crop, "m", "keep only points inside this box; none: all"));
+    v(field("seed", &O::seed, "", "seeds the free-point sampler"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::octomap {
+
+inline void OctomapImportOptions::validate() const { validateFields(*this); }
+inline void ScanGraphImportOptions::validate() const { validateFields(*this); }
 
 /// \brief Reads an OctoMap binary ScanGraph (e.g. spherical_scan.graph) and turns its scans into
 /// labelled points, see ScanGraphImportOptions.
