@@ -3,6 +3,7 @@
 /// robot along SFGMP's waypoints on a map (sfgmp::mrpt::SfgmpNavigation).
 
 #include "command.hpp"
+#include "option_args.hpp"
 
 #ifdef SFGMP_HAVE_MRPT
 #include "sfgmp/io/map_file.hpp"
@@ -24,6 +25,9 @@ namespace {
 struct NavigateOptions {
   CommonOptions common;
   std::string map, start, goal, config, png, navlog;
+#ifdef SFGMP_HAVE_MRPT
+  OptionArgs navigation;  // every NavigationOptions field
+#endif
 };
 
 #ifdef SFGMP_HAVE_MRPT
@@ -71,6 +75,8 @@ void writeFigure(const OccupancyField<2>& map, const mrpt::NavigationResult& r,
 void run(const NavigateOptions& o) {
   const auto s = coordinates(o.start, "--start", 2, 3);
   const auto g = coordinates(o.goal, "--goal", 2, 2);
+  mrpt::NavigationOptions options;
+  o.navigation.apply(options);  // a bad value: exit 2, naming the flag
   const HilbertMap<2> map = io::loadMapAs<2>(resolveInput(o.map, o.common));
   std::unique_ptr<::mrpt::config::CConfigFileBase> config;
   if (o.config.empty()) {
@@ -83,7 +89,7 @@ void run(const NavigateOptions& o) {
   const Vec<2> goal(g[0], g[1]);
   mrpt::NavigationResult r;
   try {
-    mrpt::SfgmpNavigation nav(map, *config);
+    mrpt::SfgmpNavigation nav(map, *config, options);
     r = nav.run(start, goal, o.navlog);
   } catch (const InvalidArgument& e) {
     throw std::runtime_error(e.what());  // start / goal outside the map, bad configuration
@@ -141,6 +147,7 @@ const Register reg("navigate", [](CLI::App& app) {
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
 #ifdef SFGMP_HAVE_MRPT
+  o->navigation.add<mrpt::NavigationOptions>(*cmd, "Simulation options (NavigationOptions)");
   cmd->callback([o] { run(*o); });
 #else
   cmd->callback([] {

@@ -148,37 +148,6 @@ std::deque<::mrpt::math::TPoint2D> waypointsAlong(const PointSet<2>& dense, cons
 
 }  // namespace
 
-void NavigationOptions::validate() const {
-  const auto positive = [](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw InvalidArgument(std::string("NavigationOptions::") + name + " must be positive, got " +
-                            std::to_string(v));
-  };
-  positive(timeStep, "timeStep");
-  if (!(timeout >= 0) || !std::isfinite(timeout))
-    throw InvalidArgument("NavigationOptions::timeout must be >= 0, got " +
-                          std::to_string(timeout));
-  positive(goalTolerance, "goalTolerance");
-  positive(stallSeconds, "stallSeconds");
-  positive(stallDistance, "stallDistance");
-  if (maxReplans < 0)
-    throw InvalidArgument("NavigationOptions::maxReplans must be >= 0, got " +
-                          std::to_string(maxReplans));
-  if (!(collisionThreshold > 0 && collisionThreshold < 1))
-    throw InvalidArgument("NavigationOptions::collisionThreshold must lie in (0, 1), got " +
-                          std::to_string(collisionThreshold));
-  if (laserBeams < 2)
-    throw InvalidArgument("NavigationOptions::laserBeams must be >= 2, got " +
-                          std::to_string(laserBeams));
-  if (!(laserAperture > 0 && laserAperture <= 2 * kPi))
-    throw InvalidArgument("NavigationOptions::laserAperture must lie in (0, 2 pi], got " +
-                          std::to_string(laserAperture));
-  positive(laserRange, "laserRange");
-  if (!(laserThreshold > 0 && laserThreshold < 1))
-    throw InvalidArgument("NavigationOptions::laserThreshold must lie in (0, 1), got " +
-                          std::to_string(laserThreshold));
-}
-
 // The simulated robot and its navigator, made afresh for every run so that a run does not
 // depend on the ones before it (the navigator keeps hysteresis, obstacle keyframes, ...).
 struct SfgmpNavigation::Impl {

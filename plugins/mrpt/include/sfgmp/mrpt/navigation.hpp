@@ -11,6 +11,7 @@
 #include "sfgmp/mrpt/CSfgmpPathPlanner.h"
 #include "sfgmp/mrpt/mrpt_namespace.hpp"
 #include "sfgmp/occupancy_field.hpp"
+#include "sfgmp/option_table.hpp"
 #include "sfgmp/raycast.hpp"
 
 #include <mrpt/config/CConfigFileBase.h>
@@ -30,28 +31,74 @@ namespace sfgmp::mrpt {
 std::string defaultNavigationConfig();
 
 /// \brief What the simulation measures and when SFGMP replans (the navigator's own parameters
-/// come from the MRPT configuration).
+/// come from the MRPT configuration). Fields: OptionTable<mrpt::NavigationOptions> below.
 struct NavigationOptions {
-  double timeStep = 0.1;  ///< simulated time per navigation step (s)
-  /// Simulated-time budget (s); 0: 60 s plus 5 s per metre of the first planned path.
+  double timeStep = 0.1;
   double timeout = 0.0;
-  double goalTolerance = 0.35;  ///< reached when the robot's centre is this close to the goal (m)
-  /// Replan when the robot has come no closer than stallDistance to its current waypoint for
-  /// this long (s).
+  double goalTolerance = 0.35;
   double stallSeconds = 10.0;
-  double stallDistance = 0.2;  ///< progress that resets the stall clock (m)
-  int maxReplans = 10;         ///< replans allowed before the run ends without the goal
-  /// A point of the robot's footprint with occupancy at or above this is in collision.
+  double stallDistance = 0.2;
+  int maxReplans = 10;
   double collisionThreshold = 0.5;
-  int laserBeams = 271;                  ///< simulated laser: beams, evenly over the aperture
-  double laserAperture = 4.71238898038;  ///< simulated laser field of view (rad; 270 degrees)
-  double laserRange = 10.0;              ///< simulated laser range (m)
-  double laserThreshold = 0.5;           ///< a beam returns where occupancy first reaches this
-  double laserHeight = 0.4;  ///< z of the laser points (m; within the navigator's obstacle band)
+  int laserBeams = 271;
+  double laserAperture = 4.71238898038;
+  double laserRange = 10.0;
+  double laserThreshold = 0.5;
+  double laserHeight = 0.4;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
 };
+
+}  // namespace sfgmp::mrpt
+
+namespace sfgmp {
+
+/// \brief The fields of mrpt::NavigationOptions.
+template <>
+struct OptionTable<mrpt::NavigationOptions> {
+  static constexpr const char* name = "NavigationOptions";
+  template <class V>
+  static void visit(V&& v) {
+    using O = mrpt::NavigationOptions;
+    v(field("timeStep", &O::timeStep, "s", "simulated time per navigation step").positive());
+    v(field("timeout", &O::timeout, "s",
+            "simulated-time budget; 0: 60 s plus 5 s per metre of the first planned path")
+          .nonNegative());
+    v(field("goalTolerance", &O::goalTolerance, "m",
+            "reached when the robot's centre is this close to the goal")
+          .positive());
+    v(field("stallSeconds", &O::stallSeconds, "s",
+            "replan when the robot has come no closer than stallDistance to its current "
+            "waypoint for this long")
+          .positive());
+    v(field("stallDistance", &O::stallDistance, "m", "progress that resets the stall clock")
+          .positive());
+    v(field("maxReplans", &O::maxReplans, "",
+            "replans allowed before the run ends without the goal")
+          .nonNegative());
+    v(field("collisionThreshold", &O::collisionThreshold, "",
+            "a point of the robot's footprint with occupancy at or above this is in collision")
+          .inOpenRange(0, 1));
+    v(field("laserBeams", &O::laserBeams, "", "simulated laser: beams, evenly over the aperture")
+          .atLeast(2));
+    v(field("laserAperture", &O::laserAperture, "rad",
+            "simulated laser field of view (the default: 270 degrees)")
+          .inLeftOpenRange(0, 2 * 3.14159265358979323846));
+    v(field("laserRange", &O::laserRange, "m", "simulated laser range").positive());
+    v(field("laserThreshold", &O::laserThreshold, "",
+            "a beam returns where occupancy first reaches this")
+          .inOpenRange(0, 1));
+    v(field("laserHeight", &O::laserHeight, "m",
+            "z of the laser points (within the navigator's obstacle band)"));
+  }
+};
+
+}  // namespace sfgmp
+
+namespace sfgmp::mrpt {
+
+inline void NavigationOptions::validate() const { validateFields(*this); }
 
 /// \brief How a run ended.
 struct NavigationResult {
