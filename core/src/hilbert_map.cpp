@@ -154,11 +154,8 @@ template <int D>
 std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& points,
                                                            const HilbertMapOptions& options) {
   options.validate();
-  if (points.rows() == 0) throw InvalidArgument("HilbertMap: no training points");
-  const Vec<D> origin = points.colwise().minCoeff().transpose().array() - options.margin;
-  Box<D> extent;
-  extent.lo = origin;
-  extent.hi = points.colwise().maxCoeff().transpose().array() + options.margin;
+  const Box<D> extent = boundsFor(points, options);  // throws for no points
+  const Vec<D> origin = extent.lo;
   checkMemoryFor(options, extent);
   switch (options.features) {
     case FeatureKind::Sparse: {
@@ -186,12 +183,25 @@ HilbertMap<D> HilbertMap<D>::fit(const LabelledPoints<D>& data, const HilbertMap
                                  const ProgressCallback& progress) {
   data.validate("training data");
   if (data.size() == 0) throw InvalidArgument("HilbertMap::fit: no training points");
-  Box<D> bounds = data.bounds();
-  bounds.lo.array() -= options.margin;
-  bounds.hi.array() += options.margin;
-  HilbertMap map(makeFeatures(data.points, options), options, bounds);
+  HilbertMap map = untrainedFor(data.points, options);
   map.train(data, options.epochs, progress);
   return map;
+}
+
+template <int D>
+Box<D> HilbertMap<D>::boundsFor(const PointSet<D>& points, const HilbertMapOptions& options) {
+  if (points.rows() == 0) throw InvalidArgument("HilbertMap: no training points");
+  Box<D> bounds;
+  bounds.lo = points.colwise().minCoeff().transpose().array() - options.margin;
+  bounds.hi = points.colwise().maxCoeff().transpose().array() + options.margin;
+  return bounds;
+}
+
+template <int D>
+HilbertMap<D> HilbertMap<D>::untrainedFor(const PointSet<D>& points,
+                                          const HilbertMapOptions& options) {
+  std::unique_ptr<FeatureMap<D>> features = makeFeatures(points, options);
+  return HilbertMap(std::move(features), options, boundsFor(points, options));
 }
 
 template <int D>

@@ -143,11 +143,7 @@ ValueError
         PointsIn<D> in(points, "X", false, /*allowEmpty=*/false);
         PointSet<D> copy = in.copy();
         py::gil_scoped_release release;
-        // The bounds HilbertMap::fit gives data spread like `points`: their box grown by margin.
-        Box<D> bounds;
-        bounds.lo = copy.colwise().minCoeff().transpose().array() - options.margin;
-        bounds.hi = copy.colwise().maxCoeff().transpose().array() + options.margin;
-        Base fresh(Base::makeFeatures(copy, options), options, bounds);
+        Base fresh = Base::untrainedFor(copy, options);
         const WriteLock lock(map);
         map.replace(std::move(fresh));
       },

@@ -143,7 +143,17 @@ class HilbertMap : public OccupancyField<D> {
   static std::unique_ptr<FeatureMap<D>> makeFeatures(const PointSet<D>& points,
                                                      const HilbertMapOptions& options);
 
-  /// \brief Builds features for `data` and trains for options.epochs epochs.
+  /// \brief The bounds of a map of data spread like `points` (non-empty): their bounding box
+  /// grown by options.margin on every side (m).
+  static Box<D> boundsFor(const PointSet<D>& points, const HilbertMapOptions& options);
+
+  /// \brief The untrained map (w = 0) that fit() trains for data spread like `points`:
+  /// makeFeatures(points, options) over boundsFor(points, options). Also the first batch's
+  /// map of a streaming fit (the first partialFit of an empty estimator). Throws
+  /// InvalidArgument for no points or options out of range.
+  static HilbertMap untrainedFor(const PointSet<D>& points, const HilbertMapOptions& options);
+
+  /// \brief untrainedFor(data.points) trained for options.epochs epochs.
   static HilbertMap fit(const LabelledPoints<D>& data, const HilbertMapOptions& options,
                         const ProgressCallback& progress = {});
 
