@@ -13,7 +13,10 @@ Conventions
 * Points are ``(N, D)`` float64 arrays; other dtypes and memory orders are converted with a
   copy. A wrong shape or a non-finite value raises ``ValueError`` naming the argument.
 * Options structs take their fields as keywords (``HilbertMapOptions(gamma=80.0)``), have the
-  C++ defaults, and print as ``Name(field=value, ...)``.
+  C++ defaults, and print as ``Name(field=value, ...)``. Every call and constructor that takes
+  an options struct also takes its fields as keywords, over `options` when both are given
+  (``fit_map(X, y, gamma=60)``, ``SfgmpPlanner2D(m, seed=1)``, ``log.to_dataset(seed=0)``); a
+  name that is no field raises ``TypeError`` naming it, the closest field and the valid ones.
 * A missing or unreadable file raises ``OSError`` (``FileNotFoundError`` ...); a file whose
   content is malformed raises :class:`FormatError`, a ``ValueError``.
 * A planner's failure is a status (``result.status``), not an exception.
@@ -38,6 +41,12 @@ from . import _core
 from ._core import *  # noqa: F401,F403  (the public API is the compiled module's)
 from ._core import FormatError, HAVE_OCTOMAP, HAVE_OMPL, NotFittedError, __version__
 from . import _estimator  # noqa: F401  (HilbertMap2D / 3D become scikit-learn estimators)
+from . import _keywords  # options by keyword on every call and planner constructor
+from ._keywords import (coarse_path, random_world, read_carmen_log,  # noqa: F401
+                        sample_training_data, scans_to_points, with_fields as _with_fields)
+
+if HAVE_OCTOMAP:
+    from ._keywords import octomap_to_points, scan_graph_to_points  # noqa: F401
 
 __all__ = [name for name in dir(_core) if not name.startswith("_")]
 __all__ += ["fit_map", "plan", "__version__"]
@@ -53,15 +62,6 @@ def _dimension(points, labels=None):
     if len(shape) != 2 or shape[1] not in (2, 3):
         raise ValueError(f"points must have shape (N, 2) or (N, 3), got shape {shape}")
     return shape[1]
-
-
-def _with_fields(cls, options, fields):
-    """`options` (or the defaults of `cls`) with `fields` set by keyword; a misspelt field
-    raises TypeError naming the closest one."""
-    if not fields:
-        return options
-    base = options.to_dict() if options is not None else {}
-    return cls(**{**base, **fields})
 
 
 def fit_map(points, labels=None, options=None, scan=None, **fields):
@@ -86,7 +86,7 @@ def fit_map(points, labels=None, options=None, scan=None, **fields):
     -------
     HilbertMap2D or HilbertMap3D
     """
-    options = _with_fields(_core.HilbertMapOptions, options, fields)
+    options = _with_fields("fit_map()", _core.HilbertMapOptions, options, fields)
     cls = _core.HilbertMap2D if _dimension(points) == 2 else _core.HilbertMap3D
     return cls.fit_new(points, labels, options, scan)
 
@@ -125,7 +125,7 @@ def plan(field, start, goal, options=None, *, planner=None, initial=None, callba
         planner = "sfgmp" if options is None else _core.planner_for_options(options)
     planner = _core.planner_name(str(planner).lower())  # ValueError unless a known, built planner
     kind = {"sfgmp": "SfgmpOptions", "rkhs": "RkhsOptions"}.get(planner, "OmplOptions")
-    options = _with_fields(getattr(_core, kind + suffix), options, fields)
+    options = _with_fields("plan()", getattr(_core, kind + suffix), options, fields)
     if planner == "sfgmp":
         sfgmp_planner = getattr(_core, "SfgmpPlanner" + suffix)(field, options)
         if initial is None and str(sfgmp_planner.options.init) == "coarse":

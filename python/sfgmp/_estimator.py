@@ -5,7 +5,8 @@ module adds the Python half of the protocol that scikit-learn inspects: an ``__i
 signature lists every ``HilbertMapOptions`` field as a keyword parameter, ``get_params`` /
 ``set_params`` that hand back the very objects they were given (``sklearn.base.clone`` checks
 identity), ``fit`` / ``partial_fit`` returning ``self``, ``predict_proba`` / ``predict`` /
-``decision_function`` / ``score`` and the estimator tags. The training and the queries are the
+``decision_function`` / ``score``, the estimator tags and pickling (a fitted map as its .hmap
+bytes, so joblib's worker processes receive it). The training and the queries are the
 C++ ones; scikit-learn itself is not needed (``__sklearn_tags__`` imports it only when
 scikit-learn asks).
 """
@@ -48,6 +49,15 @@ def _points(X, what="X"):
         raise ValueError(f"{what} must be a 2-D array (N, D) of points, got shape {shape}; "
                          "reshape one point x as [x]")
     return X
+
+
+def _restore(cls, params, data, state):
+    """Unpickles an estimator: ``cls(**params)``, then the fitted map from its .hmap bytes."""
+    estimator = cls(**params)
+    if data is not None:
+        estimator._load_bytes(data)
+    estimator.__dict__.update(state)
+    return estimator
 
 
 def _install(cls):
@@ -186,6 +196,13 @@ def _install(cls):
         new.__dict__.update(_copy.deepcopy(self.__dict__, memo))
         return new
 
+    def __reduce__(self):
+        """Pickles the parameters and, when fitted, the map as its .hmap file bytes (the same
+        features, weights, bounds and step count: identical predictions after a round trip)."""
+        state = {k: v for k, v in self.__dict__.items() if k != "_params"}
+        data = self._to_bytes() if self.fitted else None
+        return (_restore, (type(self), dict(_stored(self)), data, state))
+
     map_copy.__doc__ = "A deep copy of the map and its parameters."
     members = dict(__init__=__init__, get_params=get_params, set_params=set_params,
                    fit=fit, partial_fit=partial_fit, predict_proba=predict_proba,
@@ -193,6 +210,7 @@ def _install(cls):
                    __sklearn_tags__=__sklearn_tags__,
                    __sklearn_is_fitted__=__sklearn_is_fitted__, __repr__=__repr__,
                    copy=map_copy, __copy__=map_copy, __deepcopy__=__deepcopy__,
+                   __reduce__=__reduce__,
                    options_from_params=options_from_params)
     for key, value in members.items():
         if callable(value) and key != "__init__":

@@ -400,9 +400,13 @@ class OptionsBinder {
                  const auto key = py::cast<std::string>(item.first);
                  std::vector<std::string> names;
                  for (const auto& f : *fields) names.push_back(f.name);
-                 if (std::find(names.begin(), names.end(), key) == names.end())
+                 if (std::find(names.begin(), names.end(), key) == names.end()) {
+                   std::string valid;
+                   for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
                    throw py::type_error(name + "() got an unexpected keyword argument '" + key +
-                                        "'" + didYouMean(key, names));
+                                        "'" + didYouMean(key, names) + "; valid keywords: " +
+                                        valid);
+                 }
                  py::setattr(obj, key.c_str(), item.second);
                }
                return py::cast<T>(obj);

@@ -93,6 +93,9 @@ body_points : array_like, shape (K, D), optional
       py::arg("field"), py::arg("changed"),
       "Updates the lattice where the field changed (BoxND) instead of rebuilding it.");
   cls.def_property_readonly("info", &Planner::info, "Figures of the current lattice.");
+  cls.def_property_readonly(
+      "options", [](const Planner& p) { return GlobalPlannerOptions(p.options()); },
+      "The options (a copy).");
   cls.def(
       "homotopy_word",
       [](const Planner& p, ArrayLike polyline) {

@@ -59,6 +59,37 @@ OSError
         return withFile(p, FileAccess::Read, [&] { return Map(io::loadMapAs<D>(p)); });
       },
       py::arg("path"), loadDoc.c_str());
+  // Pickling (python/sfgmp/_estimator.py): a fitted map travels as its .hmap bytes.
+  cls.def(
+      "_to_bytes",
+      [](const Map& map) {
+        std::string bytes;
+        {
+          py::gil_scoped_release release;
+          const ReadLock lock(map);
+          bytes = io::encodeMap<D>(map);
+        }
+        return py::bytes(bytes);
+      },
+      "The bytes of the map's .hmap file (what save() writes).");
+  py::object formatError = m.attr("FormatError");
+  cls.def(
+      "_load_bytes",
+      [formatError](Map& map, const py::bytes& data) {
+        const std::string bytes = data;
+        try {
+          py::gil_scoped_release release;
+          HilbertMap<D> decoded = io::decodeMapAs<D>(bytes, "pickled HilbertMap");
+          const WriteLock lock(map);
+          map.replace(std::move(decoded));
+        } catch (const std::invalid_argument&) {
+          throw;
+        } catch (const std::runtime_error& e) {
+          PyErr_SetString(formatError.ptr(), e.what());
+          throw py::error_already_set();
+        }
+      },
+      py::arg("data"), "Becomes the map whose .hmap file bytes are `data` (unpickling).");
 }
 
 template <int D>
@@ -185,27 +216,8 @@ correctly with the defaults.)doc");
         return withFile(p, FileAccess::Read, [&] { return io::readCarmenLog(p, o); });
       },
       py::arg("path"), py::arg("lenient") = false, py::arg("options") = py::none(),
-      R"doc(Reads a CARMEN laser log (see CarmenOptions for the geometry rules).
-
-Parameters
-----------
-path : str or os.PathLike
-lenient : bool, default False
-    Skip and count malformed lines (CarmenLog.malformed_lines) instead of raising; also set by
-    options.lenient.
-options : CarmenOptions, optional
-
-Returns
--------
-CarmenLog
-
-Raises
-------
-OSError
-    When the file is missing or unreadable.
-sfgmp.FormatError
-    (a ValueError) On a malformed line (not lenient): the message is "FILE:LINE: what is wrong".
-)doc");
+      "The compiled half of sfgmp.read_carmen_log (python/sfgmp/_keywords.py), which documents "
+      "it and also takes the CarmenOptions fields by keyword.");
 }
 
 }  // namespace sfgmp::python

@@ -136,20 +136,8 @@ ValueError
         return ompl::coarsePath<D>(field, s, g, o);
       },
       py::arg("field"), py::arg("start"), py::arg("goal"), py::arg("options") = py::none(),
-      D == 2 ? R"doc(SFGMP's coarse initial path: RRT-Connect until its first solution (or the budget), then
-deterministic simplification. Pass result.path as SfgmpPlanner.solve(initial=...).
-
-Parameters
-----------
-field : OccupancyField2D or OccupancyField3D
-start, goal : array_like, shape (D,)
-options : CoarsePathOptions2D or CoarsePathOptions3D, optional
-
-Returns
--------
-PlannerResultND
-)doc"
-             : "The same for 3D fields.");
+      "The compiled half of sfgmp.coarse_path (python/sfgmp/_keywords.py), which documents "
+      "it and also takes the CoarsePathOptions fields by keyword.");
 
   // SfgmpPlanner's coarse initialisation (SfgmpOptions.init = 'coarse'), added to the class
   // bound in bind_sfgmp_planner.cpp.

@@ -91,24 +91,9 @@ void bindWorld(py::module_& m) {
                         "How Hilbert-map training data is drawn from a world "
                                       "(§IV-A).");
 
-  const char* randomDoc = R"doc(A random world: obstacles placed uniformly, rejection-sampled so that start and goal keep
-options.endpoint_clearance; deterministic for options.seed.
-
-Parameters
-----------
-options : WorldOptions2D or WorldOptions3D
-
-Returns
--------
-World2D or World3D
-
-Raises
-------
-ValueError
-    On options out of range.
-RuntimeError
-    When an obstacle cannot be placed in options.max_attempts.
-)doc";
+  const char* randomDoc =
+      "The compiled half of sfgmp.random_world (python/sfgmp/_keywords.py), which documents it "
+      "and also takes the WorldOptions fields by keyword.";
   m.def(
       "random_world",
       [](const WorldOptions<2>& o) {
@@ -124,19 +109,9 @@ RuntimeError
       },
       py::arg("options"), "The same for 3D worlds.");
 
-  const char* sampleDoc = R"doc(Training data as in §IV-A: occupied points (label 1) uniformly on obstacle boundaries, free
-points (label 0) uniformly in the bounds with signed distance > options.free_margin, none inside
-obstacles; scan ids -1.
-
-Parameters
-----------
-world : World2D or World3D
-options : WorldSamplingOptions, optional
-
-Returns
--------
-Dataset2D or Dataset3D
-)doc";
+  const char* sampleDoc =
+      "The compiled half of sfgmp.sample_training_data (python/sfgmp/_keywords.py), which "
+      "documents it and also takes the WorldSamplingOptions fields by keyword.";
   m.def(
       "sample_training_data",
       [](const World<2>& w, const std::optional<WorldSamplingOptions>& o) {

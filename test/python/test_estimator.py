@@ -6,6 +6,7 @@ predict_proba, accuracy counted by hand, and scikit-learn's own fold splitting.
 """
 
 import copy
+import pickle
 
 import numpy as np
 import pytest
@@ -202,3 +203,48 @@ def test_dataset_bounds_is_a_property_like_the_maps(ring):
     np.testing.assert_array_equal(data.bounds.lo, points.min(axis=0))
     m = sfgmp.fit_map(data, margin=0.0, gamma=20.0, spacing=0.2)
     np.testing.assert_allclose(m.bounds.lo, data.bounds.lo)
+
+
+@pytest.mark.parametrize("protocol", [2, pickle.HIGHEST_PROTOCOL])
+def test_pickle_round_trip_unfitted_and_fitted(ring, protocol):
+    points, labels, _ = ring
+    unfitted = sfgmp.HilbertMap2D(**PARAMS)
+    back = pickle.loads(pickle.dumps(unfitted, protocol))
+    assert type(back) is sfgmp.HilbertMap2D and not back.fitted
+    assert back.get_params() == unfitted.get_params()
+    assert repr(back) == repr(unfitted)
+
+    fitted = sfgmp.HilbertMap2D(**PARAMS).fit(points, labels)
+    back = pickle.loads(pickle.dumps(fitted, protocol))
+    assert back.fitted and back.get_params() == fitted.get_params()
+    np.testing.assert_array_equal(back.predict_proba(points), fitted.predict_proba(points))
+    np.testing.assert_array_equal(back.weights, fitted.weights)
+    np.testing.assert_array_equal(back.classes_, fitted.classes_)
+    assert back.steps == fitted.steps and back.n_features_in_ == 2
+    assert back.bounds.lo.tolist() == fitted.bounds.lo.tolist()
+    # Training continues the same after the round trip (same step count, same state).
+    fitted.partial_fit(points[:200], labels[:200])
+    back.partial_fit(points[:200], labels[:200])
+    np.testing.assert_array_equal(back.weights, fitted.weights)
+
+
+def test_pickle_of_factory_maps_and_3d():
+    rng = np.random.default_rng(4)
+    x = rng.uniform(-1.0, 1.0, (400, 3))
+    y = (np.linalg.norm(x, axis=1) < 0.6).astype(int)
+    m = sfgmp.HilbertMap3D.fit_new(x, y, sfgmp.HilbertMapOptions(gamma=4.0, spacing=0.25))
+    back = pickle.loads(pickle.dumps(m))
+    assert type(back) is sfgmp.HilbertMap3D
+    np.testing.assert_array_equal(back.occupancy(x), m.occupancy(x))
+    assert back.get_params() == m.get_params()
+    with pytest.raises(sfgmp.FormatError, match="pickled HilbertMap"):
+        sfgmp.HilbertMap3D()._load_bytes(b"SFGMPMAP not a map")
+
+
+def test_cross_val_score_in_worker_processes(ring):
+    points, labels, _ = ring
+    serial = cross_val_score(sfgmp.HilbertMap2D(**PARAMS), points, labels, cv=3)
+    parallel = cross_val_score(sfgmp.HilbertMap2D(**PARAMS), points, labels, cv=3, n_jobs=2)
+    np.testing.assert_array_equal(parallel, serial)
+    fitted = sfgmp.HilbertMap2D(**PARAMS).fit(points, labels)
+    assert clone(pickle.loads(pickle.dumps(fitted))).get_params() == fitted.get_params()
