@@ -59,7 +59,7 @@ def test_export_convert_fit_eval_plan_compare(run, room3d, tmp_path):
 
     start, goal = "0.6,1.3,0.8", "3.4,1.35,0.8"
     r = run("plan", d / "room.hmap", "--start", start, "--goal", goal, "--radius", "0.2",
-            "--init", "coarse", "--seed", "2", "--png", tmp_path / "path.png", "-o",
+            "--seed", "2", "--png", tmp_path / "path.png", "-o",
             tmp_path / "path.csv", "--json", "-q")
     assert r.code == 0, r.err + r.out
     p = r.json()
