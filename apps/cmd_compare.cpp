@@ -5,6 +5,7 @@
 #ifdef SFGMP_HAVE_OMPL
 
 #include "command.hpp"
+#include "option_args.hpp"
 
 #include "sfgmp/experiments/comparison.hpp"
 #include "sfgmp/footprint_field.hpp"
@@ -28,7 +29,17 @@ struct CompareOptions {
   double budget = 1.0;
   double radius = 0;
   std::uint64_t seed = 1;
+  // The nested planners' and metrics' fields of ComparisonOptions (--sfgmp.batch-size,
+  // --rkhs.step-size, --ompl.valid-threshold, --coarse.time-budget, --metrics.spacing, ...);
+  // the top-level fields are the flags above.
+  OptionArgs table;
 };
+
+// ComparisonOptions fields that are flags of their own (--planners, --reps, --budget, --seed,
+// --init) or replaced per run (the seeds, OMPL's budget).
+const std::set<std::string> kOwnFlags = {"planners",   "repetitions", "budget",
+                                         "seed",       "sfgmp.init",  "sfgmp.seed",
+                                         "coarse.seed", "ompl.seed",  "ompl.timeBudget"};
 
 template <int D>
 std::vector<StartGoal<D>> queries(const CompareOptions& o) {
@@ -61,11 +72,7 @@ void compare(const CompareOptions& o, const OccupancyField<D>& map) {
   options.budget = o.budget;
   options.seed = o.seed;
   options.sfgmp.init = initialisationFromString(o.init);
-  try {
-    options.validate();
-  } catch (const InvalidArgument& e) {
-    throw CLI::ValidationError("compare", e.what());
-  }
+  o.table.apply(options);  // then validates the whole: a bad value exits 2 naming its flag
 
   Progress progress("compare", !o.common.quiet);
   const experiments::Comparison<D> result = experiments::runComparison<D>(
@@ -160,6 +167,8 @@ const Register reg("compare", [](CLI::App& app) {
       ->check(oneOf({"all", "first", "none"}));
   cmd->add_flag("--json", o->common.json, "Print the comparison as one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
+  o->table.add<experiments::ComparisonOptions<2>>(
+      *cmd, "Planner options (ComparisonOptions; 3D maps take 3D points)", "", kOwnFlags);
   cmd->callback([o] { run(*o); });
 });
 

@@ -54,3 +54,8 @@ def test_navigate_bad_input(run_in, room_map):
     r = run_in(d, "navigate", hmap, "--start", "1,2", "--goal", "4.5,2", "--config",
                "/nonexistent.ini")
     assert r.code == 1 and "nonexistent.ini" in r.err
+    # NavigationOptions from its table: every field is an option, a bad value names its flag.
+    r = run_in(d, "navigate", hmap, "--start", "1,2", "--goal", "4.5,2", "--laser-beams", "1")
+    assert r.code == 2 and "--laser-beams" in r.err and "must be >= 2, got 1" in r.err, r.err
+    r = run_in(d, "navigate", "--help")
+    assert r.code == 0 and "--goal-tolerance" in r.out and "--stall-seconds" in r.out
