@@ -5,6 +5,7 @@
 /// map.
 
 #include "command.hpp"
+#include "option_args.hpp"
 
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/io/carmen.hpp"
@@ -37,6 +38,9 @@ struct ConvertOptions {
   bool rawlogFormatGiven = false;
   ScanSamplingOptions sampling;
   double maxPoints = 0;
+  // OctoMap inputs: the OctomapImportOptions fields as --tree.* (.bt, .ot) and the
+  // ScanGraphImportOptions fields as --graph.* (.graph), but those the flags above set.
+  OptionArgs imports;
   // Options given on the command line (not just defaulted): each must apply to the input.
   struct {
     bool blockSize = false, rangeLimit = false, freePerMetre = false, noReturnCutoff = false,
@@ -86,6 +90,11 @@ void rejectOptionsThatDoNotApply(const ConvertOptions& o, InputKind kind, const 
          "it skips malformed lines of CARMEN logs");
   reject(o.given.seed && kind == InputKind::PointFile && o.holdoutEvery <= 0, "--seed",
          "a point file is copied as it is unless --holdout-every draws a random hold-out");
+  const std::string tree = o.imports.firstGiven("tree."), graph = o.imports.firstGiven("graph.");
+  reject(!tree.empty() && kind != InputKind::OctomapTree, tree.c_str(),
+         "it is an option of OctoMap trees (.bt, .ot)");
+  reject(!graph.empty() && kind != InputKind::ScanGraph, graph.c_str(),
+         "it is an option of OctoMap scan graphs (.graph)");
 }
 
 bool isScanFile(const std::string& path) {
@@ -199,11 +208,13 @@ void run(const ConvertOptions& o) {
       so.maxRange = o.sampling.rangeLimit;
       so.freePerMetre = o.sampling.freePerMetre;
       so.seed = o.sampling.seed;
+      o.imports.apply(so, "graph.");
       points = octomap::scanGraphToPoints(input, so);
     } else {
       octomap::OctomapImportOptions io;
       io.seed = o.sampling.seed;
       io.maxPoints = static_cast<std::int64_t>(o.maxPoints);
+      o.imports.apply(io, "tree.");
       points = octomap::octomapToPoints(input, io);
     }
     report["n_scans"] = points.scan.size() ? points.scan.maxCoeff() + 1 : 0;
@@ -328,6 +339,14 @@ const Register reg("convert", [](CLI::App& app) {
                                 "Skip (and count) malformed log lines instead of failing (CARMEN)");
   cmd->add_flag("--json", o->common.json, "Print one JSON object on stdout");
   addCommonOptions(*cmd, o->common);
+#ifdef SFGMP_HAVE_OCTOMAP
+  o->imports.add<octomap::OctomapImportOptions>(
+      *cmd, "OctoMap tree options (.bt, .ot; OctomapImportOptions)", "tree.",
+      {"maxPoints", "seed"});
+  o->imports.add<octomap::ScanGraphImportOptions>(
+      *cmd, "Scan graph options (.graph; ScanGraphImportOptions)", "graph.",
+      {"maxRange", "freePerMetre", "seed"});
+#endif
   cmd->callback([=] {
     o->given = {blockSize->count() > 0, rangeLimit->count() > 0, freePerMetre->count() > 0,
                 noReturnCutoff->count() > 0, maxPoints->count() > 0, lenient->count() > 0,

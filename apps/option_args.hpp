@@ -79,6 +79,13 @@ class OptionArgs {
     }
   }
 
+  /// \brief The flag of the first option with prefix `prefix` the user gave; "" when none.
+  std::string firstGiven(const std::string& prefix) const {
+    for (const Entry& e : entries_)
+      if (e.prefix == prefix && e.option && e.option->count() > 0) return e.flag;
+    return {};
+  }
+
   /// \brief True when the user gave the option of leaf `path` (with its prefix).
   bool given(const std::string& path, const std::string& prefix = "") const {
     for (const Entry& e : entries_)

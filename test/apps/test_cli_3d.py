@@ -49,6 +49,19 @@ def test_export_convert_fit_eval_plan_compare(run, room3d, tmp_path):
     assert r.code == 0, r.err
     c = r.json()
     assert c["dimension"] == 3 and c["n_occupied"] > 0
+    # OctomapImportOptions from its table: --tree.crop (an optional box) keeps what is inside.
+    r = run("convert", tmp_path / "room.bt", "-o", tmp_path / "crop.csv", "--tree.crop",
+            "0,0,0;2,3,1", "--json", "-q")
+    assert r.code == 0, r.err
+    cropped = np.loadtxt(tmp_path / "crop.csv", delimiter=",", comments="#", skiprows=2)
+    assert 0 < len(cropped) < c["n_points"]
+    assert np.all((cropped[:, :3] >= 0) & (cropped[:, :3] <= [2, 3, 1]))
+    r = run("convert", tmp_path / "room.bt", "-o", tmp_path / "bad.csv", "--tree.crop",
+            "0,0,0;2,-3,1")
+    assert r.code == 2 and "--tree.crop" in r.err and "lo <= hi" in r.err, r.err
+    r = run("convert", tmp_path / "room.bt", "-o", tmp_path / "bad.csv", "--graph.free-margin",
+            "0.1")
+    assert r.code == 2 and "--graph.free-margin" in r.err and "does not apply" in r.err, r.err
     r = run("fit", tmp_path / "tree.hds", "-o", tmp_path / "tree.hmap", "--spacing", "0.2",
             "--gamma", "15", "--json", "-q")
     assert r.code == 0, r.err
