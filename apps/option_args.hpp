@@ -43,6 +43,8 @@ class OptionArgs {
       else if constexpr (std::is_same_v<M, std::string>) type = "TEXT";
       else if constexpr (sfgmp::detail::VecTraits<M>::value ||
                          sfgmp::detail::OptionalVecTraits<M>::value) type = "X,Y[,Z]";
+      else if constexpr (sfgmp::detail::BoxTraits<M>::value ||
+                         sfgmp::detail::OptionalBoxTraits<M>::value) type = "LO;HI";
       else if constexpr (!std::is_floating_point_v<M>) type = "LIST";
       e.option = cmd.add_option(e.flag, e.text, help)
                      ->group(group)
@@ -75,6 +77,13 @@ class OptionArgs {
         throw CLI::ValidationError(flagOf(error.what(), prefix), error.what());
       }
     }
+  }
+
+  /// \brief The flag of the first option with prefix `prefix` the user gave; "" when none.
+  std::string firstGiven(const std::string& prefix) const {
+    for (const Entry& e : entries_)
+      if (e.prefix == prefix && e.option && e.option->count() > 0) return e.flag;
+    return {};
   }
 
   /// \brief True when the user gave the option of leaf `path` (with its prefix).

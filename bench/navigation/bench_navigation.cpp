@@ -410,7 +410,8 @@ int main(int argc, char** argv) {
         theirsFreeOnMap += !nf2 && m2 < 0.5;
         oursSeconds += s1;
         theirsSeconds += s2;
-        std::printf("%-4zu %-4s | %5s %6.3f %6.3f %7.2f %6.2f | %5s %6.3f %6.3f %7.2f %6.2f | %s %s\n",
+        std::printf("%-4zu %-4s | %5s %6.3f %6.3f %7.2f %6.2f | %5s %6.3f %6.3f %7.2f %6.2f | "
+                    "%s %s\n",
                     i, connected[i] ? "yes" : "no", nf1 ? "no" : "yes", m1, g1, l1, s1,
                     nf2 ? "no" : "yes", m2, g2, l2, s2, sfgmp::toString(r1.status).c_str(),
                     r1.init.message.c_str());

@@ -280,8 +280,9 @@ TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {
   for (const auto& s : sections) {
     theirs.getAllKeys(s, keys);
     for (const auto& k : keys) {
-      const bool refDistance = k == "ref_distance" || (k.rfind("PTG", 0) == 0 &&
-                                                         k.find("_refDistance") != std::string::npos);
+      const bool refDistance =
+          k == "ref_distance" ||
+          (k.rfind("PTG", 0) == 0 && k.find("_refDistance") != std::string::npos);
       if (refDistance) {
         EXPECT_EQ(theirs.read_double(s, k, 0), 10.0) << s << "/" << k;
         EXPECT_EQ(ours.read_double(s, ourKey(k), 0), 4.0) << s << "/" << k;
