@@ -42,8 +42,12 @@ from ._core import *  # noqa: F401,F403  (the public API is the compiled module'
 from ._core import FormatError, HAVE_OCTOMAP, HAVE_OMPL, NotFittedError, __version__
 from . import _estimator  # noqa: F401  (HilbertMap2D / 3D become scikit-learn estimators)
 from . import _keywords  # options by keyword on every call and planner constructor
-from ._keywords import (coarse_path, random_world, read_carmen_log,  # noqa: F401
-                        sample_training_data, scans_to_points, with_fields as _with_fields)
+from ._keywords import (coarse_path, evaluate_path, random_world,  # noqa: F401
+                        read_carmen_log, render_occupancy, run_simulation_study, sample_training_data,
+                        scans_to_points, with_fields as _with_fields)
+
+if HAVE_OMPL:
+    from ._keywords import run_comparison  # noqa: F401
 
 if HAVE_OCTOMAP:
     from ._keywords import octomap_to_points, scan_graph_to_points  # noqa: F401

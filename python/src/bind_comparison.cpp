@@ -238,28 +238,8 @@ void bindComparisonDim(py::module_& m) {
       },
       py::arg("field"), py::arg("pairs"), py::arg("options") = py::none(),
       py::arg("progress") = py::none(),
-      D == 2 ? R"doc(Runs every planner options.repetitions times on every start-goal pair, sequentially.
-
-Parameters
-----------
-field : OccupancyField2D or OccupancyField3D
-pairs : array_like, shape (K, 2 D), or sequence of (start, goal)
-    Start then goal coordinates per row (read_pairs gives this).
-options : ComparisonOptions2D or ComparisonOptions3D, optional
-progress : callable, optional
-    Called as progress(fraction, message) as runs finish.
-
-Returns
--------
-Comparison2D or Comparison3D
-
-Raises
-------
-ValueError
-    When a start or goal is outside the field's bounds or not finite (an occupied one is a
-    failed run, not an error).
-)doc"
-             : "The same for 3D fields.");
+      "The compiled half of sfgmp.run_comparison (python/sfgmp/_keywords.py), which documents "
+      "it and also takes the ComparisonOptions fields by keyword.");
 }
 
 void bindComparisonAll(py::module_& m) {

@@ -196,30 +196,9 @@ void bindPathMetrics(py::module_& m) {
                ")";
       });
 
-  bindEvaluatePath<2>(m, R"doc(Measures a polyline path on a field: max occupancy over the densely sampled path, length,
-success, endpoint errors and (with `signed_distance`) minimum clearance.
-
-Parameters
-----------
-field : OccupancyField2D or OccupancyField3D
-path : array_like, shape (N, D), N >= 2
-    The polyline (m).
-start, goal : array_like, shape (D,), optional
-    Where the path should start and end (default: its own first and last rows).
-options : PathMetricsOptions, optional
-signed_distance : callable or object with a signed_distance method, optional
-    x (D,) -> signed distance to the nearest obstacle (m, negative inside). A WorldND is
-    evaluated natively; any other callable is called once per sample point.
-
-Returns
--------
-PathMetrics
-
-Raises
-------
-ValueError
-    On a path with fewer than 2 rows, non-finite coordinates or a non-positive spacing.
-)doc");
+  bindEvaluatePath<2>(m, "The compiled half of sfgmp.evaluate_path (python/sfgmp/_keywords.py), "
+                         "which documents it and also takes the PathMetricsOptions fields by "
+                         "keyword.");
   bindEvaluatePath<3>(m, "The same for 3D fields.");
 
   m.def(

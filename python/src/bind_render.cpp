@@ -120,19 +120,8 @@ void bindRender(py::module_& m) {
         return io::renderOccupancy(field, w, o);
       },
       py::arg("field"), py::arg("window") = py::none(), py::arg("options") = py::none(),
-      R"doc(Renders p(x) of a 2D field over `window` (default: field.bounds), queried in parallel.
-
-Parameters
-----------
-field : OccupancyField2D
-window : Box2D or (lo, hi), optional
-options : RenderOptions, optional
-
-Returns
--------
-MapImage
-    .image is the (H, W, 3) uint8 picture; draw paths and points on it, then save_png().
-)doc");
+      "The compiled half of sfgmp.render_occupancy (python/sfgmp/_keywords.py), which "
+      "documents it and also takes the RenderOptions fields by keyword.");
   m.def(
       "write_png",
       [](ArrayLike image, PathLike path) {

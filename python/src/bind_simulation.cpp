@@ -115,27 +115,8 @@ void bindSimulation(py::module_& m) {
         return report;
       },
       py::arg("options") = py::none(), py::arg("progress") = py::none(),
-      R"doc(Runs the whole §IV-A study (deterministic for given options): a random world, its Hilbert
-map, RKHS on the cost field (Fig. 1), RKHS on the map for each support size (Fig. 3) and SFGMP
-on the map over several seeds (Fig. 4).
-
-Parameters
-----------
-options : SimulationOptions, optional
-progress : callable, optional
-    Called as progress(fraction, message).
-
-Returns
--------
-SimulationReport
-
-Raises
-------
-ValueError
-    On bad options.
-RuntimeError
-    When the world cannot be generated.
-)doc");
+      "The compiled half of sfgmp.run_simulation_study (python/sfgmp/_keywords.py), which "
+      "documents it and also takes the SimulationOptions fields by keyword.");
 }
 
 }  // namespace sfgmp::python

@@ -139,9 +139,13 @@ def test_every_keyword_call_documents_its_fields():
              (sfgmp.read_carmen_log, sfgmp.CarmenOptions),
              (sfgmp.CarmenLog.to_dataset, sfgmp.ScanSamplingOptions),
              (sfgmp.RkhsPlanner3D.__init__, sfgmp.RkhsOptions3D),
-             (sfgmp.fit_map, sfgmp.HilbertMapOptions)]
+             (sfgmp.fit_map, sfgmp.HilbertMapOptions),
+             (sfgmp.render_occupancy, sfgmp.RenderOptions),
+             (sfgmp.run_simulation_study, sfgmp.SimulationOptions)]
     if sfgmp.HAVE_OMPL:
         calls.append((sfgmp.coarse_path, sfgmp.CoarsePathOptions2D))
+        calls.append((sfgmp.run_comparison, sfgmp.ComparisonOptions2D))
+        calls.append((sfgmp.Comparison2D.write_figure_data, sfgmp.FigureOptions))
     if sfgmp.HAVE_OCTOMAP:
         calls.append((sfgmp.octomap_to_points, sfgmp.OctomapImportOptions))
         calls.append((sfgmp.scan_graph_to_points, sfgmp.ScanGraphImportOptions))
@@ -159,3 +163,72 @@ def test_the_options_classes_name_every_valid_keyword():
         sfgmp.HilbertMapOptions(gama=1.0)
     assert_names_mistake(lambda: sfgmp.fit_map(np.zeros((2, 2)), [0, 1], gama=1.0), "fit_map()",
                          "gama", "gamma", sfgmp.HilbertMapOptions)
+
+
+def test_render_occupancy_by_keyword(ring_map):
+    window = ((0.0, 0.0), (6.0, 6.0))
+    a = sfgmp.render_occupancy(ring_map, window, pixel_size=0.1)
+    b = sfgmp.render_occupancy(ring_map, window, sfgmp.RenderOptions(pixel_size=0.1))
+    np.testing.assert_array_equal(a.image, b.image)
+    assert a.image.shape[:2] == (60, 60)
+    assert_names_mistake(lambda: sfgmp.render_occupancy(ring_map, window, pixel_sise=0.1),
+                         "render_occupancy()", "pixel_sise", "pixel_size", sfgmp.RenderOptions)
+
+
+@needs_ompl
+def test_run_comparison_and_its_figure_data_by_keyword(ring_map, tmp_path):
+    pairs = np.array([[1.0, 1.0, 5.0, 5.0]])
+    a = sfgmp.run_comparison(ring_map, pairs, planners=["sfgmp"], repetitions=1, seed=3)
+    b = sfgmp.run_comparison(ring_map, pairs, sfgmp.ComparisonOptions2D(
+        planners=["sfgmp"], repetitions=1, seed=3))
+    np.testing.assert_array_equal(a.pairs[0].runs["sfgmp"][0].path,
+                                  b.pairs[0].runs["sfgmp"][0].path)
+    assert_names_mistake(lambda: sfgmp.run_comparison(ring_map, pairs, repetition=1),
+                         "run_comparison()", "repetition", "repetitions",
+                         sfgmp.ComparisonOptions2D)
+    files = a.write_figure_data(ring_map, tmp_path / "fig", pixel_size=0.1)
+    assert sorted(f.rsplit("/", 1)[-1] for f in files) == ["figures.json", "map.png"]
+    assert_names_mistake(lambda: a.write_figure_data(ring_map, tmp_path / "x", pixel_sise=0.1),
+                         "Comparison2D.write_figure_data()", "pixel_sise", "pixel_size",
+                         sfgmp.FigureOptions)
+
+
+def test_run_simulation_study_names_a_mistake():
+    assert_names_mistake(lambda: sfgmp.run_simulation_study(seed=2), "run_simulation_study()",
+                         "seed", "seeds", sfgmp.SimulationOptions)
+
+
+def test_cost_fields_gp_paths_and_metrics_by_keyword(ring_map, fixture_world):
+    a = sfgmp.DistanceCostField2D(fixture_world, epsilon=0.3)
+    assert a.options == sfgmp.CostFieldOptions(epsilon=0.3)
+    assert_names_mistake(lambda: sfgmp.DistanceCostField2D(fixture_world, epsilom=0.3),
+                         "DistanceCostField2D()", "epsilom", "epsilon", sfgmp.CostFieldOptions)
+    p1 = sfgmp.GPPath2D([0.0, 0.0], [4.0, 1.0], max_terms=50)
+    p2 = sfgmp.GPPath2D([0.0, 0.0], [4.0, 1.0], sfgmp.GPPathOptions2D(max_terms=50))
+    t = np.linspace(0.0, 1.0, 11)
+    np.testing.assert_array_equal(p1(t), p2(t))
+    polyline = np.array([[0.0, 0.0], [2.0, 1.5], [4.0, 1.0]])
+    q1 = sfgmp.GPPath2D.from_polyline(polyline, max_terms=50, noise=1e-3)
+    q2 = sfgmp.GPPath2D.from_polyline(polyline, sfgmp.GPPathOptions2D(max_terms=50), 1e-3)
+    np.testing.assert_array_equal(q1(t), q2(t))
+    assert_names_mistake(lambda: sfgmp.GPPath2D.from_polyline(polyline, max_term=5),
+                         "GPPath2D.from_polyline()", "max_term", "max_terms",
+                         sfgmp.GPPathOptions2D)
+    path = np.array([[1.0, 1.0], [5.0, 1.0]])
+    m1 = sfgmp.evaluate_path(ring_map, path, spacing=0.05)
+    m2 = sfgmp.evaluate_path(ring_map, path, options=sfgmp.PathMetricsOptions(spacing=0.05))
+    for key, value in m1.to_dict().items():  # min_clearance is NaN without a geometry
+        np.testing.assert_equal(value, m2.to_dict()[key])
+    assert m1.samples == m2.samples and m1.samples >= 4.0 / 0.05
+    assert_names_mistake(lambda: sfgmp.evaluate_path(ring_map, path, spaceing=0.05),
+                         "evaluate_path()", "spaceing", "spacing", sfgmp.PathMetricsOptions)
+
+
+@needs_ompl
+def test_set_coarse_planner_by_keyword(ring_map):
+    p = sfgmp.SfgmpPlanner2D(ring_map, init="coarse", max_iterations=5, seed=1)
+    p.set_coarse_planner(seed=4)
+    assert p.solve([1.0, 1.0], [5.0, 5.0]).init.used == sfgmp.Initialisation.coarse
+    assert_names_mistake(lambda: p.set_coarse_planner(sede=4),
+                         "SfgmpPlanner2D.set_coarse_planner()", "sede", "seed",
+                         sfgmp.CoarsePathOptions2D)
