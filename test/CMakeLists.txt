@@ -8,13 +8,15 @@ set(SFGMP_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # sfgmp_add_gtest(NAME SOURCES a.cpp b.cpp LIBS target...)
 function(sfgmp_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  # fixtures/paths.cpp is the one source that knows the checkout's paths: the others compile to
+  # the same objects in every checkout, so a new clone's build finds them in the compiler cache.
+  add_executable(${name} ${ARG_SOURCES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/fixtures/paths.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main sfgmp_warnings)
-  # The one fixture module: #include "fixtures/worlds.hpp".
+  # The fixture modules: #include "fixtures/worlds.hpp", "fixtures/paths.hpp".
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
-  target_compile_definitions(${name} PRIVATE
-    SFGMP_TEST_DATA_DIR="${SFGMP_TEST_DATA_DIR}"
-    SFGMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_source_files_properties(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/fixtures/paths.cpp
+    TARGET_DIRECTORY ${name} PROPERTIES COMPILE_DEFINITIONS
+    "SFGMP_TEST_DATA_DIR=\"${SFGMP_TEST_DATA_DIR}\";SFGMP_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SFGMP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

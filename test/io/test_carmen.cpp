@@ -2,6 +2,7 @@
 /// \brief The CARMEN reader on synthetic logs with known geometry, malformed and truncated
 /// input, lenient mode, and the real Intel-Lab log.
 
+#include "fixtures/paths.hpp"
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "test_support.hpp"
@@ -307,7 +308,7 @@ TEST(Carmen, BeamGeometryThroughScansToPoints) {
 // in a closed 6 m x 4 m room, ranges computed exactly from the stated conventions: every return
 // must land on a wall, for both message types.
 TEST(Carmen, FixtureRoomLogReturnsLieOnTheWalls) {
-  const CarmenLog log = readCarmenLog(std::string(SFGMP_TEST_DATA_DIR) + "/carmen/room.log");
+  const CarmenLog log = readCarmenLog(sfgmp::test::dataDir() + "/carmen/room.log");
   ASSERT_EQ(log.scans.size(), 12u);
   EXPECT_EQ(log.malformedLines, 0);
   EXPECT_EQ(log.skippedLines, 5 + 6 + 1);  // comments, ODOM, NEFF

@@ -3,6 +3,7 @@
 /// poses and ranges (read back by MRPT itself as well as by us), and malformed files rejected
 /// with a message naming them.
 
+#include "fixtures/paths.hpp"
 #include "fixtures/worlds.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/mrpt/rawlog.hpp"
@@ -127,7 +128,7 @@ TEST_F(RawlogTest, WriteThenReadReproducesPosesAndRanges) {
 // CARMEN reader: the oracle for what MRPT must be given.
 std::vector<LaserScan> carmenRoomScans() {
   const auto log =
-      sfgmp::io::readCarmenLog(std::string(SFGMP_TEST_DATA_DIR) + "/carmen/room.log");
+      sfgmp::io::readCarmenLog(sfgmp::test::dataDir() + "/carmen/room.log");
   EXPECT_GE(log.scans.size(), 4u);
   return log.scans;
 }
