@@ -3,6 +3,8 @@
 
 #include "sfgmp/gp_path.hpp"
 
+#include "gp_kernel_sums.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -203,6 +205,14 @@ void GPPath<D>::addTerms(double t, int first, Point* value, Point* d1, Point* d2
   const bool slopes = slopeTerms_ > 0;
   const PathKernel& k = options_.kernel;
   const double l = k.lengthScale;
+  if (k.type == KernelType::SquaredExponential && !slopes) {
+    // The common case (value terms of the default kernel): the vectorised sums.
+    if (first < n)
+      detail::seTermSums(D, t, times_.data() + first, beta_.data() + D * first, n - first,
+                         1.0 / (l * l), k.variance, value ? value->data() : nullptr,
+                         d1 ? d1->data() : nullptr, d2 ? d2->data() : nullptr);
+    return;
+  }
   for (int j0 = first; j0 < n; j0 += C) {
     const int m = std::min(C, n - j0);
     Chunk r, g0, g1, g2, g3;
