@@ -22,7 +22,17 @@
 
 namespace sfgmp {
 
-void GlobalPlannerOptions::validate() const { validateFields(*this); }
+void GlobalPlannerOptions::validate() const {
+  validateFields(*this);
+  if (maxNodes > 0 && maxNodes < 16)
+    throw InvalidArgument("GlobalPlannerOptions::maxNodes must be 0 (automatic) or >= 16, got " +
+                          std::to_string(maxNodes));
+}
+
+std::int64_t GlobalPlannerOptions::resolvedMaxNodes(int dim) const {
+  if (maxNodes > 0) return maxNodes;
+  return dim == 3 ? std::int64_t(1) << 22 : std::int64_t(1) << 25;
+}
 
 namespace detail {
 
@@ -1093,17 +1103,18 @@ detail::LatticeKey<D> keyFor(const OccupancyField<D>& field, const GlobalPlanner
     h = (std::isfinite(res) && res > 0) ? 0.5 * res : 0.05;
   }
   // Coarsen until the lattice fits maxNodes.
+  const double maxNodes = static_cast<double>(o.resolvedMaxNodes(D));
   for (;;) {
     double nodes = 1;
     for (int k = 0; k < D; ++k) nodes *= std::floor(b.size()[k] / h + 1e-9) + 1;
-    if (nodes <= static_cast<double>(o.maxNodes)) break;
-    h *= std::pow(nodes / static_cast<double>(o.maxNodes), 1.0 / D) * 1.0001;
+    if (nodes <= maxNodes) break;
+    h *= std::pow(nodes / maxNodes, 1.0 / D) * 1.0001;
   }
   key.cellSize = h;
   key.threshold = o.validThreshold;
   key.fillRadius = o.footprintRadius;
   key.minObstacleSize = o.minObstacleSize;
-  key.maxNodes = o.maxNodes;
+  key.maxNodes = o.resolvedMaxNodes(D);
   const auto offset = [h](const Vec<D>& u) {
     std::array<int, D> off{};
     for (int k = 0; k < D; ++k) off[k] = static_cast<int>(std::lround(u[k] / h));

@@ -370,6 +370,33 @@ TEST(GlobalPlanner, BadOptionsAreNamed) {
   EXPECT_THROW(GlobalPlanner<2>({}, std::vector<Vec<2>>{}), InvalidArgument);
 }
 
+TEST(GlobalPlanner, TheNodeCapIsAutomaticPerDimension) {
+  // 0: 2^25 nodes in 2D, 2^22 in 3D (a 3D query's cost grows with the cube of 1 / cellSize).
+  GlobalPlannerOptions o;
+  EXPECT_EQ(o.maxNodes, 0);
+  EXPECT_EQ(o.resolvedMaxNodes(2), std::int64_t(1) << 25);
+  EXPECT_EQ(o.resolvedMaxNodes(3), std::int64_t(1) << 22);
+  o.maxNodes = 1000;
+  EXPECT_EQ(o.resolvedMaxNodes(3), 1000);
+  o.maxNodes = 5;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("maxNodes"), std::string::npos) << e.what();
+  }
+  // A 3D lattice that half the resolution would make too big is coarsened to the 3D cap:
+  // 40 x 16 x 4 m at h = 0.05 (half the field's 0.1 m) would be 801 x 321 x 81 = 20.8 M nodes.
+  World<3> w;
+  w.bounds = Box<3>{Vec<3>(0, 0, 0), Vec<3>(40, 16, 4)};
+  const GeometryField<3> field(w, 0.05, 0.1);
+  GlobalPlanner<3> gp{GlobalPlannerOptions{}};
+  gp.build(field);
+  EXPECT_LE(gp.info().nodes, std::int64_t(1) << 22);
+  EXPECT_GT(gp.info().nodes, std::int64_t(1) << 21);
+  EXPECT_GT(gp.info().cellSize, 0.05);
+}
+
 TEST(GlobalPlanner, OptionsRoundTripThroughTheirTextForm) {
   // The table is what the CLI, Python, the MRPT .ini and JSON see: every field, nested in
   // SfgmpOptions as globalStage.*, back to the same value.

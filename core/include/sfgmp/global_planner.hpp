@@ -73,11 +73,13 @@ struct GlobalPlannerOptions {
   double corridorSlack = 0.1;
   double minObstacleSize = 1.0;
   double alternativeRadius = 0.0;
-  std::int64_t maxNodes = std::int64_t(1) << 25;
+  std::int64_t maxNodes = 0;
   std::int64_t maxExpansions = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
+  /// \brief maxNodes, or its automatic value in dim (2 or 3) dimensions when it is 0.
+  std::int64_t resolvedMaxNodes(int dim) const;
 };
 
 /// \brief The fields of GlobalPlannerOptions: meaning, unit and range.
@@ -117,9 +119,11 @@ struct OptionTable<GlobalPlannerOptions> {
             "0: 1 m")
           .nonNegative());
     v(field("maxNodes", &O::maxNodes, "",
-            "upper bound on lattice nodes; a finer cellSize is coarsened to fit (about 13 B per "
-            "node)")
-          .inRange(16, 2147483647.0));
+            "upper bound on lattice nodes (0, or at least 16); a finer cellSize is coarsened to "
+            "fit (about 13 B per node); 0: 2^25 in 2D, 2^22 in 3D, where a query's cost grows "
+            "with the cube of 1 / cellSize (geb079, 41 x 17 x 5 m at 0.1 m resolution: 27.6 M "
+            "nodes at half the resolution, a one-minute query; 3.5 M at the resolution)")
+          .inRange(0, 2147483647.0));
     v(field("maxExpansions", &O::maxExpansions, "",
             "upper bound on search states expanded per query (the search ends with the "
             "corridors found so far); 0: 8 x the lattice's nodes")
