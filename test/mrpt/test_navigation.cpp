@@ -78,11 +78,25 @@ mrpt::math::TPose2D pose(const Vec<2>& p, double phi = 0) { return {p.x(), p.y()
 // footprint at every recorded pose is at most the reported maximum (which also covers the
 // poses between steps), and collisions are counted exactly when that maximum reaches the
 // threshold.
-void expectHonest(const SfgmpNavigation& nav, const NavigationResult& r) {
+// With `before` (a run whose map changed at `switchTime`), the poses driven until then were
+// measured on the earlier map and the later ones on nav's current map; the pose of the step
+// at the switch (row i is at about i time steps) on the lower of the two.
+void expectHonest(const SfgmpNavigation& nav, const NavigationResult& r,
+                  const SfgmpNavigation* before = nullptr, double switchTime = 0) {
   double recomputed = 0;
-  for (Eigen::Index i = 0; i < r.trajectory.rows(); ++i)
-    recomputed = std::max(recomputed, nav.footprintOccupancy(
-                                          {r.trajectory(i, 0), r.trajectory(i, 1), r.trajectory(i, 2)}));
+  const double dt = nav.options().timeStep;
+  for (Eigen::Index i = 0; i < r.trajectory.rows(); ++i) {
+    const ::mrpt::math::TPose2D p{r.trajectory(i, 0), r.trajectory(i, 1), r.trajectory(i, 2)};
+    double q = nav.footprintOccupancy(p);
+    if (before) {
+      const double t = static_cast<double>(i) * dt;
+      if (t < switchTime - 0.5 * dt)
+        q = before->footprintOccupancy(p);
+      else if (t <= switchTime + 0.5 * dt)
+        q = std::min(q, before->footprintOccupancy(p));
+    }
+    recomputed = std::max(recomputed, q);
+  }
   EXPECT_LE(recomputed, r.maxOccupancy + 1e-12);
   EXPECT_EQ(r.collisions > 0, r.maxOccupancy >= nav.options().collisionThreshold)
       << r.collisions << " collisions, max occupancy " << r.maxOccupancy;
@@ -213,11 +227,13 @@ TEST(SfgmpNavigation, ReplansWhenTheMapChanges) {
   SfgmpNavigation nav(roomMap(), cfg);
   const sfgmp::World<2> w = room();
   bool switched = false;
+  double switchTime = 0;
   const NavigationResult r =
       nav.run(pose(w.start), w.goal, {}, [&](SfgmpNavigation& n, double t) {
         if (!switched && t >= 2.0) {
           n.setMap(newMap);
           switched = true;
+          switchTime = t;
         }
       });
   ASSERT_TRUE(switched);
@@ -226,7 +242,8 @@ TEST(SfgmpNavigation, ReplansWhenTheMapChanges) {
   EXPECT_GE(r.plans.size(), 2u);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GT(clearance(changed, r), 0.05);  // clear of the new obstacle and the walls
-  expectHonest(nav, r);
+  const SfgmpNavigation before(roomMap(), cfg);
+  expectHonest(nav, r, &before, switchTime);
 }
 
 TEST(SfgmpNavigation, ShippedConfigurationIsMrptsReactive2dConfig) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -27,9 +28,18 @@ struct CliRun {
   std::string out;
 };
 
+// Per process: ctest runs this binary's tests as parallel processes, which must not share
+// their files.
+fs::path scratch() {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("sfgmp_plan_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
 CliRun cli(const std::string& args) {
-  const std::string cmd = std::string(SFGMP_CLI) + " " + args + " 2>" +
-                          (fs::path(::testing::TempDir()) / "sfgmp_cli_stderr.txt").string();
+  const std::string cmd =
+      std::string(SFGMP_CLI) + " " + args + " 2>" + (scratch() / "stderr.txt").string();
   CliRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -41,14 +51,14 @@ CliRun cli(const std::string& args) {
 }
 
 std::string lastStderr() {
-  std::ifstream in(fs::path(::testing::TempDir()) / "sfgmp_cli_stderr.txt");
+  std::ifstream in(scratch() / "stderr.txt");
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 class PlanCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::path(::testing::TempDir()) / "sfgmp_plan_cli";
+    dir_ = scratch();
     fs::create_directories(dir_);
     io::saveMap(test::fixtureMap(), (dir_ / "world.hmap").string());
   }
