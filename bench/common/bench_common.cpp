@@ -43,8 +43,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string loadAverageText() {
-  const std::vector<double> load = loadAverage();
+std::string loadAverageText(const std::vector<double>& load) {
   if (load.size() != 3) return "unknown";
   char text[64];
   std::snprintf(text, sizeof text, "%.2f %.2f %.2f", load[0], load[1], load[2]);

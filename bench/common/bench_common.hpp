@@ -34,8 +34,9 @@ double secondsSince(std::chrono::steady_clock::time_point t0);
 /// unavailable.
 std::vector<double> loadAverage();
 
-/// \brief loadAverage() as text ("1.2 3.4 5.6"; "unknown" when unavailable), for tables.
-std::string loadAverageText();
+/// \brief Load averages as text ("1.2 3.4 5.6"; "unknown" when unavailable), for tables; by
+/// default the current ones.
+std::string loadAverageText(const std::vector<double>& load = loadAverage());
 
 /// \brief The largest resident set of this process so far (bytes; getrusage).
 double peakResidentBytes();

@@ -255,8 +255,9 @@ void benchmark(const Args& args) {
 
   std::printf("\nSparse Hilbert maps at scale (%d threads available; load average %s at the start,"
               " %s at the end)\n\n",
-              omp_get_num_procs(), j["load_average_start"].get<std::string>().c_str(),
-              j["load_average_end"].get<std::string>().c_str());
+              omp_get_num_procs(),
+              bench::loadAverageText(j["load_average_start"].get<std::vector<double>>()).c_str(),
+              bench::loadAverageText(j["load_average_end"].get<std::vector<double>>()).c_str());
   std::printf("| map | train / test points | fit 1 thread (s) | fit N threads (s) | speed-up | "
               "AUC 1 thread | AUC N threads | max |w_N - w_1| | peak RSS |\n"
               "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
