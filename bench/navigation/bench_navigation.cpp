@@ -382,9 +382,9 @@ int main(int argc, char** argv) {
       std::printf("\nrobot radius %.3f m (disc footprint on both maps)\n", radius);
       std::printf("%-4s %-4s | %-34s | %-34s\n", "", "", "CSfgmpPathPlanner (Hilbert map)",
                   "PlannerSimple2D (MRPT grid, 5 cm)");
-      std::printf("%-4s %-4s | %5s %6s %6s %7s %6s | %5s %6s %6s %7s %6s\n", "pair", "conn",
+      std::printf("%-4s %-4s | %5s %6s %6s %7s %6s | %5s %6s %6s %7s %6s | %s\n", "pair", "conn",
                   "found", "p_map", "p_grid", "len(m)", "t(s)", "found", "p_map", "p_grid",
-                  "len(m)", "t(s)");
+                  "len(m)", "t(s)", "SFGMP's status and message");
       for (std::size_t i = 0; i < pairs.size(); ++i) {
         const Vec<2> a = pairs[i].start, b = pairs[i].goal;
         const mrpt::poses::CPose2D pa(a.x(), a.y(), 0), pb(b.x(), b.y(), 0);
