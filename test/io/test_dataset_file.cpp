@@ -16,6 +16,8 @@
 namespace sfgmp::io {
 namespace {
 
+using test::errorOf;
+
 template <int D>
 LabelledPoints<D> randomData(int n, unsigned seed) {
   std::mt19937 rng(seed);
@@ -51,15 +53,6 @@ void expectIdentical(const LabelledPoints<D>& a, const LabelledPoints<D>& b) {
     EXPECT_EQ(a.labels[i], b.labels[i]) << i;
     EXPECT_EQ(a.scan[i], b.scan[i]) << i;
   }
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 template <int D>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file test_support.hpp
 /// \brief Helpers shared by the io and octomap test suites: temporary folders, the dataset
-/// folder, byte-level file manipulation.
+/// folder, byte-level file manipulation, the message of an error.
 
 #include "sfgmp/io/paths.hpp"
 
@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,16 @@ inline std::string datasetFile(const std::string& relative) {
   if (dir.empty()) return {};
   const fs::path p = fs::path(dir) / relative;
   return fs::is_regular_file(p) ? p.string() : std::string();
+}
+
+/// \brief The what() of the exception `f` throws; "" when it throws none.
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
 }
 
 inline std::string readBytes(const std::string& path) {

@@ -19,14 +19,7 @@
 namespace sfgmp::octomap {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 // A small tree: an occupied 0.4 m cube (pruned into one big leaf) inside free space.
 ::octomap::OcTree syntheticTree() {
