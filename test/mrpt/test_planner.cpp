@@ -325,6 +325,35 @@ TEST(CSfgmpPathPlanner, AutoInitialisationUsesTheGlobalStageWhenTheLineIsBlocked
   EXPECT_EQ(r.init.used, sfgmp::Initialisation::Straight);
 }
 
+TEST(CSfgmpPathPlanner, GlobalLatticeIsFinerForADiscRobot) {
+  // The global stage rounds the disc's body points to lattice offsets (up to h / sqrt(2) outside
+  // the disc): for a disc robot the lattice is a quarter of the field's resolution unless the
+  // .ini sets globalStage.cellSize; a point robot keeps the core's default (0).
+  CSfgmpPathPlanner planner;
+  EXPECT_DOUBLE_EQ(planner.latticeSpacing(0.1), 0.025);
+  planner.options.globalStage.cellSize = 0.07;
+  EXPECT_DOUBLE_EQ(planner.latticeSpacing(0.1), 0.07);
+  planner.options.globalStage.cellSize = 0;
+  planner.options.robotRadius = 0;
+  EXPECT_DOUBLE_EQ(planner.latticeSpacing(0.1), 0.0);
+  // The lattice a disc robot's query used: with the goal walled in, the global stage says at
+  // which resolution it found no path.
+  sfgmp::World<2> w = walledRoom();
+  w.boxes.push_back({Vec<2>(9, 2.0), Vec<2>(0.8, 0.05)});
+  w.boxes.push_back({Vec<2>(9, 4.0), Vec<2>(0.8, 0.05)});
+  w.boxes.push_back({Vec<2>(8.2, 3.0), Vec<2>(0.05, 1.05)});
+  const auto map = fitMap(w);
+  ASSERT_DOUBLE_EQ(map->occupancyField().resolution(), 0.1);
+  const CSfgmpPathPlanner disc;
+  std::deque<mrpt::math::TPoint2D> path;
+  bool notFound = false;
+  sfgmp::SfgmpResult<2> r;
+  disc.computePath(map->occupancyField(), pose(w.start), pose(w.goal), path, notFound, -1, &r);
+  EXPECT_TRUE(notFound);
+  EXPECT_EQ(r.status, sfgmp::PlannerStatus::NoSolution);
+  EXPECT_NE(r.init.message.find("(0.025 m)"), std::string::npos) << r.init.message;
+}
+
 TEST(CSfgmpPathPlanner, ReplanIsWarmStartedFromThePreviousResult) {
   const auto& f = fixture();
   const CSfgmpPathPlanner planner;
