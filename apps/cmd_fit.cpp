@@ -110,8 +110,9 @@ const Register reg("fit", [](CLI::App& app) {
       ->required()
       ->check(outputFormat({".hmap"}));
   o->map.add<HilbertMapOptions>(*cmd, "Hilbert map options (HilbertMapOptions; sparse spacing defaults to max(0.1 m, the "
-                                      "data's resolution) and gamma to 0.6 / spacing^2, fourier / nystrom gamma to 2 and "
-                                      "components to 1000 / 300)");
+                                      "data's resolution) and gamma to 0.6 / spacing^2; fourier / nystrom to gamma 2, "
+                                      "1000 / 300 components, learning rate 5, decay steps 3e4, "
+                                      "5 epochs, random centres)");
   cmd->add_flag("--json", o->common.json,
                 "Print one JSON object (train_seconds, n_points, n_features, spacing, gamma, "
                 "map_bytes, observed_measure, bytes_per_observed, ...) on stdout");

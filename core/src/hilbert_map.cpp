@@ -58,6 +58,10 @@ HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind, double dataRe
   if (kind != FeatureKind::Sparse) {
     o.gamma = 2.0;
     o.components = kind == FeatureKind::Fourier ? 1000 : 300;
+    o.learningRate = 5.0;
+    o.decaySteps = 3.0e4;
+    o.epochs = 5;
+    o.centres = NystromCentres::Random;
   } else if (dataResolution > o.spacing) {
     o.spacing = dataResolution;
     o.gamma = defaultGammaFor(o.spacing);

@@ -71,10 +71,16 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int com
     }
     return c;
   }
-  // k-means on a seeded subsample: k-means++ seeding, then Lloyd iterations.
   Rng rng(seed);
   const Eigen::Index n = points.rows();
-  const Eigen::Index ns = std::min<Eigen::Index>(n, std::max(maxSamples, components));
+  if (method == NystromCentres::Random && n < components)
+    throw InvalidArgument("nystrom features: " + std::to_string(components) +
+                          " random centres requested from only " + std::to_string(n) + " points");
+  // Random centres are a seeded uniform sample of M points; k-means runs on a seeded subsample:
+  // k-means++ seeding, then Lloyd iterations.
+  const Eigen::Index ns = method == NystromCentres::Random
+                              ? static_cast<Eigen::Index>(components)
+                              : std::min<Eigen::Index>(n, std::max(maxSamples, components));
   PointSet<D> sample(ns, D);
   if (ns == n) {
     sample = points;
@@ -87,6 +93,7 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int com
       sample.row(i) = points.row(idx[static_cast<size_t>(i)]);
     }
   }
+  if (method == NystromCentres::Random) return sample;
   if (ns < components)
     throw InvalidArgument("nystrom features: " + std::to_string(components) +
                           " k-means centres requested from only " + std::to_string(ns) +

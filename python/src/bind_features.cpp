@@ -9,9 +9,7 @@
 namespace sfgmp::python {
 
 NystromCentres nystromCentresFromString(const std::string& s) {
-  if (s == "kmeans" || s == "k-means") return NystromCentres::KMeans;
-  if (s == "grid") return NystromCentres::Grid;
-  throw InvalidArgument("unknown Nystrom centre method '" + s + "' (expected kmeans or grid)");
+  return enumFromName<NystromCentres>(s, "Nystrom centre method");
 }
 
 namespace {

@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace sfgmp {
 namespace {
@@ -110,6 +112,30 @@ TEST(Features, NystromIsExactOnItsCentres) {
       const Vec<3> a = c.row(i).transpose(), b = c.row(j).transpose();
       EXPECT_NEAR(dense(f, a).dot(dense(f, b)), kernel<3>(a, b, 1.0), 1e-6);
     }
+}
+
+TEST(Features, NystromRandomCentresAreDistinctDataPointsDrawnWithTheSeed) {
+  Rng rng(8);
+  PointSet<2> pts(400, 2);
+  for (Eigen::Index i = 0; i < pts.rows(); ++i) pts.row(i) << rng.uniform(-3, 3), rng.uniform(-3, 3);
+  const PointSet<2> a = NystromFeatures<2>::chooseCentres(pts, 40, NystromCentres::Random, 5);
+  const PointSet<2> b = NystromFeatures<2>::chooseCentres(pts, 40, NystromCentres::Random, 5);
+  const PointSet<2> c = NystromFeatures<2>::chooseCentres(pts, 40, NystromCentres::Random, 6);
+  ASSERT_EQ(a.rows(), 40);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index k = 0; k < a.rows(); ++k) {
+    Eigen::Index found = -1;
+    for (Eigen::Index i = 0; i < pts.rows(); ++i)
+      if (pts.row(i) == a.row(k)) found = i;
+    ASSERT_GE(found, 0) << "centre " << k << " is not a data point";
+    rows.push_back(found);
+  }
+  std::sort(rows.begin(), rows.end());
+  EXPECT_EQ(std::adjacent_find(rows.begin(), rows.end()), rows.end()) << "a point drawn twice";
+  EXPECT_THROW(NystromFeatures<2>::chooseCentres(pts, 401, NystromCentres::Random, 5),
+               InvalidArgument);
 }
 
 TEST(Features, SparseMatchesTruncatedKernelAndTouchesFewFeatures) {

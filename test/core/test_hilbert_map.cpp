@@ -469,5 +469,22 @@ TEST(HilbertMap, RejectsBadOptionsAndData) {
   EXPECT_THROW(HilbertMap<2>::fit(empty, HilbertMapOptions{}), InvalidArgument);
 }
 
+TEST(HilbertMap, DenseDefaultsSeparateHeldOutScans) {
+  // The dense kinds' defaults (defaultsFor: gamma 2, learning rate 5 over 3e4 steps, 5 epochs,
+  // random Nystrom centres) separate held-out scans of the room.
+  const auto all = roomData(60, 4);
+  LabelledPoints<2> train, test;
+  splitByScanBlocks(all, 10, 4, train, test);
+  for (FeatureKind kind : {FeatureKind::Fourier, FeatureKind::Nystrom}) {
+    HilbertMapOptions o = HilbertMapOptions::defaultsFor(kind);
+    o.components = std::min(o.components, 150);  // the schedule is what is tested; fewer rows
+    const HilbertMap<2> map = HilbertMap<2>::fit(train, o);
+    Eigen::VectorXd p(test.size());
+    map.occupancyBatch(test.points, p);
+    EXPECT_GT(classificationReport(p, test.labels).auc, 0.9) << toString(kind);
+  }
+}
+
 }  // namespace
 }  // namespace sfgmp
+

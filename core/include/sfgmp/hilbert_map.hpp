@@ -58,7 +58,10 @@ struct HilbertMapOptions {
   /// lattice takes the data's resolution, spacing = max(0.1 m, dataResolution), and the kernel
   /// keeps its width in lattice units, gamma = 0.6 / spacing^2 (60 / m^2 at 0.1 m). The global
   /// approximations (Fourier, Nystrom) need a wider kernel (gamma = 2 / m^2) and use 1000
-  /// (Fourier) or 300 (Nystrom) components.
+  /// (Fourier) or 300 (Nystrom) components; their features are dense with ||phi(x)|| <= ~1 (a
+  /// step changes the logit by at most eta / 4), so they take larger steps for longer
+  /// (learningRate 5, decaySteps 3e4, 5 epochs), and Nystrom's inducing points are a uniform
+  /// sample of the data (NystromCentres::Random, scikit-learn's Nystroem choice).
   static HilbertMapOptions defaultsFor(FeatureKind kind, double dataResolution = 0);
   /// \brief The RBF parameter the defaults pair with a sparse lattice spacing: 0.6 / spacing^2.
   static double defaultGammaFor(double spacing);
@@ -79,7 +82,7 @@ struct OptionTable<HilbertMapOptions> {
           .inOpenRange(0, 1));
     v(field("components", &O::components, "", "Fourier / Nystrom: number of features M")
           .atLeast(1));
-    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid)"));
+    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid, random)"));
     v(field("margin", &O::margin, "m", "sparse: the grid extends this far beyond the data")
           .nonNegative());
     v(field("l2", &O::l2, "", "L2 weight per observation").nonNegative());

@@ -8,15 +8,18 @@
 
 namespace sfgmp {
 
-/// \brief How Nystrom inducing points are chosen.
-enum class NystromCentres : int { KMeans = 0, Grid = 1 };
+/// \brief How Nystrom inducing points are chosen: k-means centres of the data, a regular grid
+/// over its bounding box, or a seeded uniform sample of the data points themselves (the classic
+/// Nystrom choice, as scikit-learn's Nystroem).
+enum class NystromCentres : int { KMeans = 0, Grid = 1, Random = 2 };
 
 /// \brief Names of NystromCentres values.
 template <>
 struct EnumNames<NystromCentres> {
-  static constexpr std::array<std::pair<NystromCentres, const char*>, 3> values{
+  static constexpr std::array<std::pair<NystromCentres, const char*>, 4> values{
       {{NystromCentres::KMeans, "kmeans"},
        {NystromCentres::Grid, "grid"},
+       {NystromCentres::Random, "random"},
        {NystromCentres::KMeans, "k-means"}}};
 };
 
@@ -28,7 +31,8 @@ class NystromFeatures final : public FeatureMap<D> {
   NystromFeatures(const PointSet<D>& centres, double gamma);
 
   /// \brief Picks M inducing points from data: k-means (Lloyd, k-means++ seeding, on at most
-  /// `maxSamples` points drawn with `seed`) or a regular grid over the data's bounding box.
+  /// `maxSamples` points drawn with `seed`), a regular grid over the data's bounding box, or M
+  /// data points drawn uniformly without replacement with `seed`.
   static PointSet<D> chooseCentres(const PointSet<D>& points, int components,
                                    NystromCentres method, std::uint64_t seed,
                                    int maxSamples = 20000);
