@@ -345,47 +345,84 @@ void HilbertMap<D>::trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<
   steps_ += static_cast<std::int64_t>(n);
 }
 
+namespace {
+
+// Computes phi(x_i) for the rows of `x` into `phi` (rows(x) x M, single precision) with matrix
+// products: Nystrom's phi = N k(x) would cost O(M^2) per point as M matrix-vector products
+// otherwise. Single precision halves SGD's memory traffic over the rows and doubles the SIMD
+// width of the cosine / exponential (its rounding, ~1e-7 relative, is far below SGD's own
+// noise); the weights stay double, and queries use the exact double features.
+// `normalisation` is Nystrom's N in float (empty for Fourier features).
+template <int D, typename Rows>
+void denseRows(const FeatureMap<D>& features, const Eigen::Ref<const PointSet<D>>& x,
+               const Eigen::MatrixXf& normalisation, Rows&& phi) {
+  constexpr double kTwoPi = 6.283185307179586;
+  if (const auto* rf = dynamic_cast<const RandomFourierFeatures<D>*>(&features)) {
+    // omega^T x + b reduced to [-pi, pi] in double, so that the float cosine sees a small and
+    // exactly rounded argument.
+    Eigen::ArrayXXd arg = (x * rf->omega().transpose()).array();
+    arg.rowwise() += rf->phase().transpose().array();
+    arg -= kTwoPi * (arg * (1.0 / kTwoPi)).round();
+    const float scale = static_cast<float>(std::sqrt(2.0 / rf->size()));
+    phi = (scale * arg.template cast<float>().cos()).matrix();
+  } else if (const auto* ny = dynamic_cast<const NystromFeatures<D>*>(&features)) {
+    // ||x - c||^2 = ||x||^2 + ||c||^2 - 2 x^T c, clamped at 0 against rounding.
+    const PointSet<D>& c = ny->centres();
+    Eigen::ArrayXXd d2 = (-2.0 * (x * c.transpose())).array();
+    d2.colwise() += x.rowwise().squaredNorm().array();
+    d2.rowwise() += c.rowwise().squaredNorm().transpose().array();
+    const Eigen::MatrixXf k = (-ny->gamma() * d2.max(0.0)).exp().template cast<float>().matrix();
+    phi.noalias() = k * normalisation.transpose();
+  } else {
+    throw InvalidArgument("HilbertMap: unsupported dense feature map");
+  }
+}
+
+template <int D>
+Eigen::MatrixXf nystromNormalisation(const FeatureMap<D>& features) {
+  if (const auto* ny = dynamic_cast<const NystromFeatures<D>*>(&features))
+    return ny->normalisation().template cast<float>();
+  return {};
+}
+
+}  // namespace
+
 template <int D>
 void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
-                                    const std::vector<std::uint32_t>& order, int epoch, int epochs,
+                                    const std::vector<std::uint32_t>& order,
+                                    const DenseRows* cache, int epoch, int epochs,
                                     const ProgressCallback& progress) {
-  // Dense features (Fourier, Nystrom) touch every coordinate at every step. Features are computed
-  // for chunks of points at once with matrix products (Nystrom's phi = N k(x) would cost O(M^2)
-  // per point otherwise); the SGD steps stay sequential. L2 shrinkage is folded into a scalar,
+  // Dense features (Fourier, Nystrom) touch every coordinate at every step. Their rows come from
+  // `cache` (all points, computed once per fit by train()) or are computed here per chunk of
+  // points (denseRows); the SGD steps stay sequential. L2 shrinkage is folded into a scalar,
   // w = scale * u, so a step costs O(M) without touching every weight twice.
   const Eigen::Index n = data.size();
   const int m = features_->size();
   const Eigen::Index chunk = kDenseChunk;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> phi(chunk, m);
+  const Eigen::MatrixXf normalisation = cache ? Eigen::MatrixXf() : nystromNormalisation<D>(*features_);
+  DenseRows phi(cache ? 0 : chunk, m);
   PointSet<D> x(chunk, D);
+  Eigen::VectorXd row(m);
   double scale = 1.0;
   Eigen::VectorXd u = weights_;
   for (Eigen::Index s = 0; s < n; s += chunk) {
     const Eigen::Index c = std::min(chunk, n - s);
-    for (Eigen::Index i = 0; i < c; ++i) x.row(i) = data.points.row(order[static_cast<size_t>(s + i)]);
-    if (const auto* ny = dynamic_cast<const NystromFeatures<D>*>(features_.get())) {
-      Eigen::MatrixXd k(c, m);
-#pragma omp parallel for schedule(static)
-      for (Eigen::Index i = 0; i < c; ++i)
-        for (int j = 0; j < m; ++j)
-          k(i, j) = std::exp(-ny->gamma() * (x.row(i) - ny->centres().row(j)).squaredNorm());
-      phi.topRows(c).noalias() = k * ny->normalisation().transpose();
-    } else if (const auto* rf = dynamic_cast<const RandomFourierFeatures<D>*>(features_.get())) {
-      const double a = std::sqrt(2.0 / m);
-#pragma omp parallel for schedule(static)
-      for (Eigen::Index i = 0; i < c; ++i)
-        for (int j = 0; j < m; ++j)
-          phi(i, j) = a * std::cos(rf->omega().row(j).dot(x.row(i)) + rf->phase()[j]);
-    } else {
-      throw InvalidArgument("HilbertMap: unsupported dense feature map");
+    if (!cache) {
+      for (Eigen::Index i = 0; i < c; ++i) x.row(i) = data.points.row(order[static_cast<size_t>(s + i)]);
+      denseRows<D>(*features_, x.topRows(c), normalisation, phi.topRows(c));
     }
     for (Eigen::Index i = 0; i < c; ++i) {
+      const std::uint32_t k = order[static_cast<size_t>(s + i)];
+      if (cache)
+        row = cache->row(k).transpose().cast<double>();
+      else
+        row = phi.row(i).transpose().cast<double>();
       const double t = static_cast<double>(steps_);
       const double eta =
           options_.learningRate / std::pow(1.0 + t / options_.decaySteps, options_.decayPower);
-      const double z = scale * phi.row(i).dot(u);
-      const double g = eta * (sigmoid(z) - data.labels[order[static_cast<size_t>(s + i)]]);
-      u.noalias() -= (g / scale) * phi.row(i).transpose();
+      const double z = scale * row.dot(u);
+      const double g = eta * (sigmoid(z) - data.labels[k]);
+      u.noalias() -= (g / scale) * row;
       if (options_.l2 > 0) scale *= 1.0 - eta * options_.l2;
       if (options_.l1 > 0) {
         const double l = eta * options_.l1 / scale;
@@ -421,6 +458,23 @@ void HilbertMap<D>::train(const LabelledPoints<D>& data, int epochs,
     growWeights();
     schedule = std::make_unique<SgdSchedule<D>>(f, data.points);
   }
+  // Dense rows for all points, once for every epoch, when they fit a quarter of the memory
+  // budget (else trainDenseEpoch computes them per chunk in every epoch: the same SGD).
+  DenseRows cache;
+  const bool cached =
+      !sparse && static_cast<double>(n) * features_->size() * sizeof(float) <=
+                     0.25 * static_cast<double>(memoryBudget());
+  if (cached) {
+    const auto rows = static_cast<Eigen::Index>(n);
+    cache.resize(rows, features_->size());
+    const Eigen::MatrixXf normalisation = nystromNormalisation<D>(*features_);
+    const Eigen::Index blocks = (rows + kDenseChunk - 1) / kDenseChunk;
+#pragma omp parallel for schedule(dynamic)
+    for (Eigen::Index b = 0; b < blocks; ++b) {
+      const Eigen::Index s = b * kDenseChunk, c = std::min(kDenseChunk, rows - s);
+      denseRows<D>(*features_, data.points.middleRows(s, c), normalisation, cache.middleRows(s, c));
+    }
+  }
   std::vector<std::uint32_t> order(n);
   for (int e = 0; e < epochs; ++e) {
     std::iota(order.begin(), order.end(), 0u);
@@ -429,7 +483,7 @@ void HilbertMap<D>::train(const LabelledPoints<D>& data, int epochs,
     if (sparse)
       trainSparseEpoch(data, *schedule, order, e, epochs, progress);
     else
-      trainDenseEpoch(data, order, e, epochs, progress);
+      trainDenseEpoch(data, order, cached ? &cache : nullptr, e, epochs, progress);
   }
   if (sparse) flushRegularisation();
   refreshQueryWeights();

@@ -469,6 +469,29 @@ TEST(HilbertMap, RejectsBadOptionsAndData) {
   EXPECT_THROW(HilbertMap<2>::fit(empty, HilbertMapOptions{}), InvalidArgument);
 }
 
+TEST(HilbertMap, DenseTrainingIsTheSameWithAndWithoutTheRowCache) {
+  // Fourier and Nystrom rows are computed once for all epochs when they fit a quarter of the
+  // memory budget, else per chunk in every epoch: the same SGD either way.
+  const auto data = roomData(20, 3);
+  for (FeatureKind kind : {FeatureKind::Fourier, FeatureKind::Nystrom}) {
+    HilbertMapOptions o = HilbertMapOptions::defaultsFor(kind);
+    o.components = 64;
+    o.gamma = 5.0;
+    o.epochs = 2;
+    const HilbertMap<2> cached = HilbertMap<2>::fit(data, o);
+    const double rowBytes = static_cast<double>(data.size()) * o.components * sizeof(float);
+    ScopedMemoryBudget tight(static_cast<std::uint64_t>(2 * rowBytes));  // the cache needs 4x
+    const HilbertMap<2> chunks = HilbertMap<2>::fit(data, o);
+    EXPECT_EQ(cached.steps(), chunks.steps());
+    EXPECT_LT((cached.weights() - chunks.weights()).norm(), 1e-5 * cached.weights().norm())
+        << toString(kind);
+    for (Eigen::Index i = 0; i < data.size(); i += 97) {
+      const Vec<2> x = data.points.row(i).transpose();
+      EXPECT_NEAR(cached.occupancy(x), chunks.occupancy(x), 1e-6) << toString(kind);
+    }
+  }
+}
+
 TEST(HilbertMap, DenseDefaultsSeparateHeldOutScans) {
   // The dense kinds' defaults (defaultsFor: gamma 2, learning rate 5 over 3e4 steps, 5 epochs,
   // random Nystrom centres) separate held-out scans of the room.

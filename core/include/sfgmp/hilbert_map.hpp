@@ -203,8 +203,11 @@ class HilbertMap : public OccupancyField<D> {
   void trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<D>& schedule,
                         const std::vector<std::uint32_t>& permutation, int epoch, int epochs,
                         const ProgressCallback& progress);
+  /// Dense feature rows in single precision (training only; see trainDenseEpoch).
+  using DenseRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   void trainDenseEpoch(const LabelledPoints<D>& data, const std::vector<std::uint32_t>& order,
-                       int epoch, int epochs, const ProgressCallback& progress);
+                       const DenseRows* cache, int epoch, int epochs,
+                       const ProgressCallback& progress);
   void growWeights();
   void foldScale();
   void flushRegularisation();
