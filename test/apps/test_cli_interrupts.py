@@ -18,11 +18,21 @@ def long_room_log(path, scans):
     return path
 
 
+def default_signals():
+    """In the child: SIGINT and SIGTERM at their default disposition. A test run started in the
+    background (a non-interactive shell's `cmd &`, some CI runners) inherits SIGINT ignored, and
+    sfgmp rightly stays immune to a signal its parent ignores (apps/main.cpp), so the test would
+    wait for the whole command instead of interrupting it."""
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, signal.SIG_DFL)
+
+
 def interrupt(cli, args, sig, cwd, ready):
     """Starts `sfgmp ARGS`, waits for a stderr line containing `ready` (the work has begun),
     sends `sig` while it still runs, and returns (exit code, stderr)."""
     proc = subprocess.Popen([str(cli), *map(str, args)], cwd=cwd, stdin=subprocess.DEVNULL,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=default_signals)
     seen = []
     for line in proc.stderr:
         seen.append(line)
