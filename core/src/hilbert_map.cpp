@@ -176,7 +176,7 @@ std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& po
     case FeatureKind::Nystrom:
       return std::make_unique<NystromFeatures<D>>(
           NystromFeatures<D>::chooseCentres(points, options.components, options.centres,
-                                            options.seed),
+                                            options.seed, 0, options.gamma),
           options.gamma);
   }
   throw InvalidArgument("HilbertMap: unknown feature kind");

@@ -1,5 +1,6 @@
 /// \file nystrom_features.cpp
-/// \brief Nystrom features phi(x) = K_mm^{-1/2} k_m(x), inducing points by k-means or on a grid.
+/// \brief Nystrom features phi(x) = K_mm^{-1/2} k_m(x); inducing points by k-means, on a grid, as
+/// a uniform sample, or by greedy reduction of the Nystrom error.
 
 #include "sfgmp/nystrom_features.hpp"
 
@@ -16,6 +17,85 @@
 #include <vector>
 
 namespace sfgmp {
+namespace {
+
+// Smola & Schoelkopf's sparse greedy matrix approximation (see chooseCentres): indices into
+// `sample` of the M points picked, in order. R is the residual kernel matrix over the sample
+// (symmetric, column-major); score[c] = ||R e_c||^2, the Nystrom error that picking c removes
+// times R_cc. Picking p with l = R e_p / sqrt(R_pp) deflates R <- R - l l^T, and changes
+// ||R e_c||^2 by -2 l_c (R l)_c + l_c^2 ||l||^2, which is 0 where l_c = 0: a step touches only
+// the rows and columns where l is non-zero (entries below `neglect` count as 0), near p.
+template <int D>
+std::vector<Eigen::Index> greedyCentres(const PointSet<D>& sample, int components, double gamma,
+                                        double neglect) {
+  const Eigen::Index n = sample.rows();
+  // Pairs farther apart than this have k < neglect.
+  const double reach2 = std::log(1.0 / neglect) / gamma;
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(n, n);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (Eigen::Index b = 0; b < n; ++b)
+    for (Eigen::Index a = b; a < n; ++a) {
+      const double d2 = (sample.row(a) - sample.row(b)).squaredNorm();
+      if (d2 < reach2) r(a, b) = r(b, a) = std::exp(-gamma * d2);
+    }
+  Eigen::VectorXd score = r.colwise().squaredNorm().transpose();
+  std::vector<char> chosen(static_cast<size_t>(n), 0);
+  std::vector<Eigen::Index> picked, support;
+  std::vector<double> l, rl;
+  picked.reserve(static_cast<size_t>(components));
+  while (static_cast<int>(picked.size()) < components) {
+    Eigen::Index p = -1;
+    double best = -1;
+    for (Eigen::Index c = 0; c < n; ++c) {
+      const double d = r(c, c);
+      if (chosen[static_cast<size_t>(c)] || d <= neglect) continue;
+      const double v = std::max(score[c], 0.0) / d;
+      if (v > best) {
+        best = v;
+        p = c;
+      }
+    }
+    if (p < 0) break;  // every remaining point is (numerically) spanned by those picked
+    chosen[static_cast<size_t>(p)] = 1;
+    picked.push_back(p);
+    const double inv = 1.0 / std::sqrt(r(p, p));
+    support.clear();
+    l.clear();
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (std::abs(r(i, p)) > neglect) {
+        support.push_back(i);
+        l.push_back(r(i, p) * inv);
+      }
+    const auto s = static_cast<std::ptrdiff_t>(support.size());
+    double ll = 0;
+    for (double v : l) ll += v * v;
+    rl.assign(support.size(), 0.0);
+    for (std::ptrdiff_t b = 0; b < s; ++b) {
+      const double* col = r.col(support[static_cast<size_t>(b)]).data();
+      double acc = 0;
+      for (std::ptrdiff_t a = 0; a < s; ++a)
+        acc += col[support[static_cast<size_t>(a)]] * l[static_cast<size_t>(a)];
+      rl[static_cast<size_t>(b)] = acc;
+    }
+    for (std::ptrdiff_t b = 0; b < s; ++b) {
+      const Eigen::Index c = support[static_cast<size_t>(b)];
+      const double lc = l[static_cast<size_t>(b)];
+      score[c] += lc * (lc * ll - 2.0 * rl[static_cast<size_t>(b)]);
+      double* col = r.col(c).data();
+      for (std::ptrdiff_t a = 0; a < s; ++a)
+        col[support[static_cast<size_t>(a)]] -= l[static_cast<size_t>(a)] * lc;
+    }
+  }
+  // Fewer points with a residual than M: the rest in sample order.
+  for (Eigen::Index c = 0; c < n && static_cast<int>(picked.size()) < components; ++c)
+    if (!chosen[static_cast<size_t>(c)]) {
+      chosen[static_cast<size_t>(c)] = 1;
+      picked.push_back(c);
+    }
+  return picked;
+}
+
+}  // namespace
 
 template <int D>
 NystromFeatures<D>::NystromFeatures(const PointSet<D>& centres, double gamma)
@@ -44,11 +124,16 @@ NystromFeatures<D>::NystromFeatures(const PointSet<D>& centres, double gamma)
 template <int D>
 PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int components,
                                               NystromCentres method, std::uint64_t seed,
-                                              int maxSamples) {
+                                              int maxSamples, double gamma) {
   if (components <= 0)
     throw InvalidArgument("nystrom features: components must be > 0, got " +
                           std::to_string(components));
   if (points.rows() == 0) throw InvalidArgument("nystrom features: no data to pick centres from");
+  if (maxSamples < 0)
+    throw InvalidArgument("nystrom features: maxSamples must be >= 0 (0: the method's default), got " +
+                          std::to_string(maxSamples));
+  if (method == NystromCentres::Greedy) detail::requirePositive(gamma, "nystrom features: gamma (greedy centres)");
+  if (maxSamples == 0) maxSamples = method == NystromCentres::Greedy ? kGreedySamples : kKMeansSamples;
   if (method == NystromCentres::Grid) {
     const Vec<D> lo = points.colwise().minCoeff().transpose();
     const Vec<D> hi = points.colwise().maxCoeff().transpose();
@@ -76,8 +161,8 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int com
   if (method == NystromCentres::Random && n < components)
     throw InvalidArgument("nystrom features: " + std::to_string(components) +
                           " random centres requested from only " + std::to_string(n) + " points");
-  // Random centres are a seeded uniform sample of M points; k-means runs on a seeded subsample:
-  // k-means++ seeding, then Lloyd iterations.
+  // Random centres are a seeded uniform sample of M points; k-means and greedy selection run on a
+  // seeded subsample (k-means: k-means++ seeding, then Lloyd iterations).
   const Eigen::Index ns = method == NystromCentres::Random
                               ? static_cast<Eigen::Index>(components)
                               : std::min<Eigen::Index>(n, std::max(maxSamples, components));
@@ -95,9 +180,18 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int com
   }
   if (method == NystromCentres::Random) return sample;
   if (ns < components)
-    throw InvalidArgument("nystrom features: " + std::to_string(components) +
-                          " k-means centres requested from only " + std::to_string(ns) +
-                          " points");
+    throw InvalidArgument("nystrom features: " + std::to_string(components) + " " +
+                          enumName(method) + " centres requested from only " +
+                          std::to_string(ns) + " points");
+  if (method == NystromCentres::Greedy) {
+    checkMemory(static_cast<double>(ns) * static_cast<double>(ns), 8.0,
+                "nystrom features: greedy centres from " + std::to_string(ns) +
+                    " samples (an S x S residual; option maxSamples)");
+    const std::vector<Eigen::Index> picked = greedyCentres<D>(sample, components, gamma, kGreedyNeglect);
+    PointSet<D> c(components, D);
+    for (int k = 0; k < components; ++k) c.row(k) = sample.row(picked[static_cast<size_t>(k)]);
+    return c;
+  }
   PointSet<D> c(components, D);
   Eigen::VectorXd d2 = Eigen::VectorXd::Constant(ns, std::numeric_limits<double>::infinity());
   c.row(0) = sample.row(static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(ns))));

@@ -73,7 +73,7 @@ HilbertMapOptions readOptions(ByteReader& r) {
   o.cutoff = r.finite("options.cutoff");
   o.components = r.i32("options.components");
   const std::int32_t centres = r.i32("options.centres");
-  if (centres < 0 || centres > 1)
+  if (centres < 0 || centres > static_cast<std::int32_t>(NystromCentres::Greedy))
     r.fail("unknown Nystrom centre method " + std::to_string(centres));
   o.centres = static_cast<NystromCentres>(centres);
   o.margin = r.finite("options.margin");

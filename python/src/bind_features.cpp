@@ -298,19 +298,19 @@ gamma : float
       .def_static(
           "choose_centres",
           [](ArrayLike points, int components, EnumName methodName, std::uint64_t seed,
-             int maxSamples) {
+             int maxSamples, double gamma) {
             const NystromCentres method = toEnum<NystromCentres>(methodName, &nystromCentresFromString);
             PointsIn<D> in(points, "points", false, /*allowEmpty=*/false);
             PointSet<D> copy = in.copy();
             PointSet<D> out;
             {
               py::gil_scoped_release release;
-              out = Nystrom::chooseCentres(copy, components, method, seed, maxSamples);
+              out = Nystrom::chooseCentres(copy, components, method, seed, maxSamples, gamma);
             }
             return toNumpy<D>(out);
           },
           py::arg("points"), py::arg("components"), py::arg("method") = NystromCentres::KMeans,
-          py::arg("seed") = 0, py::arg("max_samples") = 20000,
+          py::arg("seed") = 0, py::arg("max_samples") = 0, py::arg("gamma") = 0.0,
           R"doc(Picks M inducing points from data.
 
 Parameters
@@ -319,10 +319,16 @@ points : array_like, shape (N, D)
 components : int
     M.
 method : NystromCentres or str, default "kmeans"
-    k-means (Lloyd, k-means++ seeding, on at most `max_samples` points drawn with `seed`) or a
-    regular grid over the data's bounding box ("grid").
+    k-means (Lloyd, k-means++ seeding, on at most `max_samples` points drawn with `seed`), a
+    regular grid over the data's bounding box ("grid"), M data points drawn uniformly
+    ("random"), or "greedy": on at most `max_samples` points drawn with `seed`, the points that
+    one by one most reduce the Nystrom approximation error of the kernel matrix over them
+    (Smola & Schoelkopf 2000; needs `gamma`).
 seed : int, default 0
-max_samples : int, default 20000
+max_samples : int, default 0
+    0: the method's default (20000 for k-means, 2000 for greedy).
+gamma : float, default 0
+    The kernel's RBF parameter (1/m^2); required by "greedy".
 
 Returns
 -------
@@ -346,7 +352,10 @@ void bindFeatures(py::module_& m) {
 
   py::enum_<NystromCentres> centres(m, "NystromCentres", "How Nystrom inducing points are chosen.");
   centres.value("kmeans", NystromCentres::KMeans, "k-means (k-means++ seeding)")
-      .value("grid", NystromCentres::Grid, "a regular grid over the data's bounding box");
+      .value("grid", NystromCentres::Grid, "a regular grid over the data's bounding box")
+      .value("random", NystromCentres::Random, "a uniform sample of the data points")
+      .value("greedy", NystromCentres::Greedy,
+             "data points that most reduce the Nystrom error, one by one (Smola & Schoelkopf)");
   enumFromString(centres, &nystromCentresFromString);
 
   bindFeatureMaps<2>(m);

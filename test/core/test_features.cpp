@@ -4,6 +4,7 @@
 #include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -135,6 +136,118 @@ TEST(Features, NystromRandomCentresAreDistinctDataPointsDrawnWithTheSeed) {
   std::sort(rows.begin(), rows.end());
   EXPECT_EQ(std::adjacent_find(rows.begin(), rows.end()), rows.end()) << "a point drawn twice";
   EXPECT_THROW(NystromFeatures<2>::chooseCentres(pts, 401, NystromCentres::Random, 5),
+               InvalidArgument);
+}
+
+// Nystrom error of centres `m` (indices into x) over x: trace(K - K_xm K_mm^{-1} K_mx), directly.
+double nystromError(const PointSet<2>& x, const std::vector<Eigen::Index>& m, double gamma) {
+  const Eigen::Index n = x.rows(), k = static_cast<Eigen::Index>(m.size());
+  Eigen::MatrixXd kxm(n, k), kmm(k, k);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < k; ++j)
+      kxm(i, j) = std::exp(-gamma * (x.row(i) - x.row(m[static_cast<size_t>(j)])).squaredNorm());
+  for (Eigen::Index a = 0; a < k; ++a)
+    for (Eigen::Index b = 0; b < k; ++b)
+      kmm(a, b) = kxm(m[static_cast<size_t>(a)], b);
+  const Eigen::MatrixXd proj = kxm * kmm.ldlt().solve(kxm.transpose());
+  return static_cast<double>(n) - proj.trace();
+}
+
+// Greedy centres against a brute-force greedy search: at every step the point that minimises the
+// Nystrom error of the centres so far plus it, each error computed from scratch.
+TEST(Features, NystromGreedyCentresEqualABruteForceGreedySearch) {
+  Rng rng(21);
+  PointSet<2> pts(120, 2);
+  for (Eigen::Index i = 0; i < pts.rows(); ++i) pts.row(i) << rng.uniform(-3, 3), rng.uniform(-2, 2);
+  const double gamma = 2.0;
+  const int m = 15;
+  // max_samples >= N: the sample is the data itself.
+  const PointSet<2> c = NystromFeatures<2>::chooseCentres(pts, m, NystromCentres::Greedy, 4, 500, gamma);
+  ASSERT_EQ(c.rows(), m);
+  std::vector<Eigen::Index> chosen;
+  double previous = static_cast<double>(pts.rows());
+  for (int k = 0; k < m; ++k) {
+    Eigen::Index best = -1;
+    double bestError = 0;
+    for (Eigen::Index i = 0; i < pts.rows(); ++i) {
+      if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
+      std::vector<Eigen::Index> trial = chosen;
+      trial.push_back(i);
+      const double e = nystromError(pts, trial, gamma);
+      if (best < 0 || e < bestError) {
+        best = i;
+        bestError = e;
+      }
+    }
+    chosen.push_back(best);
+    EXPECT_EQ(c.row(k), pts.row(best)) << "step " << k;
+    EXPECT_LT(bestError, previous);
+    previous = bestError;
+  }
+  // Seeded: the same seed gives the same centres, whichever sample size draws them.
+  EXPECT_EQ(c, NystromFeatures<2>::chooseCentres(pts, m, NystromCentres::Greedy, 4, 500, gamma));
+  const PointSet<2> s1 = NystromFeatures<2>::chooseCentres(pts, m, NystromCentres::Greedy, 4, 60, gamma);
+  EXPECT_EQ(s1, NystromFeatures<2>::chooseCentres(pts, m, NystromCentres::Greedy, 4, 60, gamma));
+  EXPECT_NE(s1, NystromFeatures<2>::chooseCentres(pts, m, NystromCentres::Greedy, 5, 60, gamma));
+}
+
+// On greedy centres the features reproduce the kernel between centres (phi(c_i).phi(c_j) =
+// k(c_i, c_j), as K_mm^{-1/2} K_mm K_mm^{-1/2} = I), and greedy centres leave less Nystrom error
+// over the data than uniformly drawn ones.
+TEST(Features, NystromGreedyCentresReproduceTheKernelAndApproximateBetterThanUniform) {
+  Rng rng(22);
+  PointSet<2> pts(600, 2);
+  for (Eigen::Index i = 0; i < pts.rows(); ++i) {
+    // Clustered data: three blobs of different sizes.
+    const int blob = i % 6 == 0 ? 0 : (i % 6 < 3 ? 1 : 2);
+    const double cx[] = {-3, 0, 3}, sd[] = {1.0, 0.5, 0.25};
+    pts.row(i) << cx[blob] + sd[blob] * rng.normal(), sd[blob] * rng.normal();
+  }
+  const double gamma = 2.0;
+  const int m = 30;
+  const PointSet<2> c = NystromFeatures<2>::chooseCentres(pts, m, NystromCentres::Greedy, 1, 0, gamma);
+  NystromFeatures<2> f(c, gamma);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const Vec<2> a = c.row(i).transpose(), b = c.row(j).transpose();
+      EXPECT_NEAR(dense(f, a).dot(dense(f, b)), std::exp(-gamma * (a - b).squaredNorm()), 1e-8);
+    }
+  auto error = [&](const PointSet<2>& centres) {
+    NystromFeatures<2> g(centres, gamma);
+    double e = 0;
+    for (Eigen::Index i = 0; i < pts.rows(); ++i) e += 1.0 - dense(g, Vec<2>(pts.row(i).transpose())).squaredNorm();
+    return e;
+  };
+  const double greedy = error(c);
+  for (std::uint64_t seed = 0; seed < 5; ++seed)
+    EXPECT_LT(greedy, error(NystromFeatures<2>::chooseCentres(pts, m, NystromCentres::Random, seed)))
+        << "seed " << seed;
+}
+
+TEST(Features, NystromGreedyCentresOnDuplicatesAndBadArguments) {
+  // Five distinct locations, eight centres: the five, then the rest of the sample in order.
+  PointSet<2> pts(20, 2);
+  for (Eigen::Index i = 0; i < pts.rows(); ++i) pts.row(i) << static_cast<double>(i % 5), 0.0;
+  const PointSet<2> c = NystromFeatures<2>::chooseCentres(pts, 8, NystromCentres::Greedy, 0, 0, 2.0);
+  ASSERT_EQ(c.rows(), 8);
+  std::vector<double> first;
+  for (int k = 0; k < 5; ++k) first.push_back(c(k, 0));
+  std::sort(first.begin(), first.end());
+  EXPECT_EQ(first, (std::vector<double>{0, 1, 2, 3, 4}));
+  NystromFeatures<2> f(c, 2.0);  // the pseudo-inverse ignores the repeats
+  EXPECT_NEAR(dense(f, Vec<2>(1.0, 0.0)).squaredNorm(), 1.0, 1e-8);
+  auto message = [&](int samples, double gamma) {
+    try {
+      NystromFeatures<2>::chooseCentres(pts, 8, NystromCentres::Greedy, 0, samples, gamma);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(0, 0.0).find("gamma"), std::string::npos);
+  EXPECT_NE(message(-1, 2.0).find("maxSamples"), std::string::npos);
+  EXPECT_EQ(message(0, 2.0), "");
+  EXPECT_THROW(NystromFeatures<2>::chooseCentres(pts, 21, NystromCentres::Greedy, 0, 0, 2.0),
                InvalidArgument);
 }
 

@@ -32,9 +32,10 @@ LabelledPoints<D> ballWorld(int n, unsigned seed) {
 }
 
 template <int D>
-HilbertMap<D> fitted(FeatureKind kind) {
+HilbertMap<D> fitted(FeatureKind kind, NystromCentres centres = NystromCentres::KMeans) {
   HilbertMapOptions o;
   o.features = kind;
+  o.centres = centres;
   o.spacing = 0.5;
   o.gamma = 4.0;
   o.components = 48;
@@ -125,6 +126,19 @@ TEST_P(MapFileRoundTrip, Exact2D) {
   EXPECT_FALSE(file.map3);
   expectSameMap(map, *file.map2);
   expectSameMap(map, loadMapAs<2>(path));
+}
+
+// The options keep every centre method (the defaults' random and greedy included).
+TEST(MapFile, NystromMapsRoundTripWithEveryCentreMethod) {
+  test::TempDir dir;
+  for (NystromCentres c : {NystromCentres::KMeans, NystromCentres::Grid, NystromCentres::Random,
+                           NystromCentres::Greedy}) {
+    SCOPED_TRACE(enumName(c));
+    const HilbertMap<2> map = fitted<2>(FeatureKind::Nystrom, c);
+    const std::string path = dir.file("nystrom-" + enumName(c) + ".hmap");
+    saveMap(map, path);
+    expectSameMap(map, loadMapAs<2>(path));
+  }
 }
 
 TEST_P(MapFileRoundTrip, Exact3D) {

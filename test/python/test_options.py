@@ -171,6 +171,11 @@ def test_repr_kwargs_copy_pickle(cls):
 def test_enum_fields_accept_strings():
     assert sfgmp.PathKernel(type="matern52").type == sfgmp.KernelType.matern52
     assert sfgmp.HilbertMapOptions(centres="grid").centres == sfgmp.NystromCentres.grid
+    # Every centre method has a Python value (the Nystrom defaults use "random").
+    for name in ("kmeans", "grid", "random", "greedy"):
+        assert sfgmp.HilbertMapOptions(centres=name).centres.name == name
+    nystrom = sfgmp.HilbertMapOptions.defaults_for("nystrom")
+    assert nystrom.centres == sfgmp.NystromCentres.random
     assert sfgmp.PlannerStatus("timeout") == sfgmp.PlannerStatus.timeout
     with pytest.raises(ValueError):
         sfgmp.PathKernel(type="cubic")

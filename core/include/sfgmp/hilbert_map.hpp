@@ -82,7 +82,7 @@ struct OptionTable<HilbertMapOptions> {
           .inOpenRange(0, 1));
     v(field("components", &O::components, "", "Fourier / Nystrom: number of features M")
           .atLeast(1));
-    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid, random)"));
+    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid, random, greedy)"));
     v(field("margin", &O::margin, "m", "sparse: the grid extends this far beyond the data")
           .nonNegative());
     v(field("l2", &O::l2, "", "L2 weight per observation").nonNegative());

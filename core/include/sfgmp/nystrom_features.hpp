@@ -9,17 +9,19 @@
 namespace sfgmp {
 
 /// \brief How Nystrom inducing points are chosen: k-means centres of the data, a regular grid
-/// over its bounding box, or a seeded uniform sample of the data points themselves (the classic
-/// Nystrom choice, as scikit-learn's Nystroem).
-enum class NystromCentres : int { KMeans = 0, Grid = 1, Random = 2 };
+/// over its bounding box, a seeded uniform sample of the data points themselves (the classic
+/// Nystrom choice, as scikit-learn's Nystroem), or data points picked greedily to minimise the
+/// Nystrom approximation error over a sample of the data (Smola & Schoelkopf 2000).
+enum class NystromCentres : int { KMeans = 0, Grid = 1, Random = 2, Greedy = 3 };
 
 /// \brief Names of NystromCentres values.
 template <>
 struct EnumNames<NystromCentres> {
-  static constexpr std::array<std::pair<NystromCentres, const char*>, 4> values{
+  static constexpr std::array<std::pair<NystromCentres, const char*>, 5> values{
       {{NystromCentres::KMeans, "kmeans"},
        {NystromCentres::Grid, "grid"},
        {NystromCentres::Random, "random"},
+       {NystromCentres::Greedy, "greedy"},
        {NystromCentres::KMeans, "k-means"}}};
 };
 
@@ -31,11 +33,29 @@ class NystromFeatures final : public FeatureMap<D> {
   NystromFeatures(const PointSet<D>& centres, double gamma);
 
   /// \brief Picks M inducing points from data: k-means (Lloyd, k-means++ seeding, on at most
-  /// `maxSamples` points drawn with `seed`), a regular grid over the data's bounding box, or M
-  /// data points drawn uniformly without replacement with `seed`.
+  /// `maxSamples` points drawn with `seed`), a regular grid over the data's bounding box, M
+  /// data points drawn uniformly without replacement with `seed`, or greedy (below).
+  ///
+  /// Greedy is Smola & Schoelkopf's sparse greedy matrix approximation on a sample S of at most
+  /// `maxSamples` data points drawn with `seed`: starting from the residual R = K_SS, it picks
+  /// the point p of S that most reduces the Nystrom error trace(K_SS - K_Sm K_mm^{-1} K_mS), i.e.
+  /// maximises ||R e_p||^2 / R_pp, then deflates R <- R - R e_p e_p^T R / R_pp, M times. Entries of
+  /// the residual below kGreedyNeglect are treated as 0 (with the RBF kernel's short range that
+  /// keeps each step local). Needs the kernel's `gamma`. When S holds fewer than M points with a
+  /// residual (duplicates), the rest are taken in sample order (the pseudo-inverse in the
+  /// constructor ignores them).
+  ///
+  /// maxSamples = 0 takes the method's default: kKMeansSamples or kGreedySamples.
   static PointSet<D> chooseCentres(const PointSet<D>& points, int components,
                                    NystromCentres method, std::uint64_t seed,
-                                   int maxSamples = 20000);
+                                   int maxSamples = 0, double gamma = 0.0);
+
+  /// \brief Default sample size for k-means.
+  static constexpr int kKMeansSamples = 20000;
+  /// \brief Default sample size for greedy selection (its residual is a dense S x S matrix).
+  static constexpr int kGreedySamples = 2000;
+  /// \brief Residual entries below this are neglected by greedy selection.
+  static constexpr double kGreedyNeglect = 1e-10;
 
   FeatureKind kind() const override { return FeatureKind::Nystrom; }
   int size() const override { return static_cast<int>(centres_.rows()); }
