@@ -102,15 +102,25 @@ for name in "${targets[@]}"; do
   # timeout-* input (-timeout).
   findings=0
   known=0
+  ooms=0
   for a in "$out/artifacts/$name"/*; do
     [ -f "$a" ] || continue
     case "$(basename "$a")" in
       slow-unit-*) ;;
-      oom-*) if known_oom "$name" "$a"; then known=$((known + 1)); else findings=$((findings + 1)); fi ;;
+      oom-*)
+        ooms=$((ooms + 1))
+        if known_oom "$name" "$a"; then known=$((known + 1)); else findings=$((findings + 1)); fi ;;
       *) findings=$((findings + 1)) ;;
     esac
   done
   rc=$(cat "$out/$name.rc")
+  # Fork mode (-fork with -ignore_ooms) exits with the code of its last child: 71, libFuzzer's
+  # out-of-memory exit code, when that child ran out of memory. Its input is among the oom-*
+  # artifacts, each judged above; the exit code itself is no further finding.
+  if [ "$rc" -eq 71 ] && [ "$ooms" -gt 0 ] && [ -f fuzz/"$name".options ] &&
+     grep -q -E '^[[:space:]]*-ignore_ooms=1' fuzz/"$name".options; then
+    rc=0
+  fi
   [ "$rc" -ne 0 ] && [ "$findings" -eq 0 ] && findings=1  # e.g. a crash before any stats
   execs=${execs:-0}
   rate=${rate:-0}
