@@ -28,10 +28,16 @@ case "${SFGMP_SANITIZER:-}" in
     # -gline-tables-only: symbolised reports at a fraction of -g's compile and link time.
     flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link"
     flags+=" -fno-omit-frame-pointer -gline-tables-only"
+    # The shared sanitizer runtime, in every executable too: Python must have it preloaded to
+    # import the instrumented module, and its child processes (the CLI tests run the instrumented
+    # sfgmp binary) inherit the preload; an executable carrying its own static copy of the
+    # runtime refuses to start beside the preloaded one ("incompatible ASan runtimes").
+    rtdir="$(dirname "$(clang++ -print-file-name=libclang_rt.asan-x86_64.so)")"
+    link="-fsanitize=address,undefined -shared-libsan -Wl,-rpath,$rtdir"
     KIND=(-DCMAKE_CXX_COMPILER=clang++ "-DCMAKE_CXX_FLAGS=$flags"
-          "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
-          "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
-          "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined"
+          "-DCMAKE_EXE_LINKER_FLAGS=$link"
+          "-DCMAKE_SHARED_LINKER_FLAGS=$link"
+          "-DCMAKE_MODULE_LINKER_FLAGS=$link"
           -DSFGMP_BUILD_FUZZ=ON -DSFGMP_BUILD_BENCH=OFF "${CHECKED[@]}")
     ;;
   thread)

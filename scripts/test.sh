@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds, then runs every test — the GoogleTest
-# suites through ctest, and the Python suite through pytest. Exits non-zero if anything fails
-# (pytest finding no test, its exit code 5, is a failure too).
+# suites through ctest, and the Python suite through pytest. Exits non-zero if anything fails;
+# a suite where nothing ran is a failure too (ctest finding no test, pytest collecting none, its
+# exit code 5, or skipping all).
 #
 # SFGMP_STAGES (comma-separated, default "unit"; "all" = every stage, what CI runs) adds the
 # checked builds:
 #   unit   the Release build (build/): ctest and both pytest sessions;
 #   asan   the ASan + UBSan build (build-asan/, clang): the same ctest and pytest suites, Python
-#          with the sanitizer runtime preloaded;
+#          (both suites, and the processes they start) with the sanitizer runtime preloaded;
 #   fuzz   every libFuzzer target of fuzz/ for FUZZ_SECONDS (25) each, on the asan build's
 #          objects (scripts/fuzz.sh);
 #   tsan   the TSan build (build-tsan/, clang, only what the concurrent tests need): the
@@ -26,6 +27,7 @@ PYTHON="${PYTHON:-python3}"
 bash scripts/setup.sh
 # Each stage's wall time, printed at the end (CI must stay within its budget).
 TIMES=""
+SUITES=""  # each test suite's wall time (run_suites)
 LAST="$SECONDS"
 LASTNAME=""
 stage() {
@@ -36,28 +38,55 @@ stage() {
   echo "== test: $* ($(date +%T))" >&2
 }
 
+# One pytest session (each suite has a conftest.py of its own): "$@" is the interpreter command up
+# to `-m pytest` and the paths to test. Fails unless at least one test passed: no test collected
+# (pytest's exit code 5) and a session where every test was skipped fail too, so a suite that
+# cannot find its module or its tests cannot pass silently.
+run_pytest() {
+  local xml rc passed
+  xml="$(mktemp --suffix=.xml)"
+  set +e
+  "$@" -q -W error -p no:cacheprovider --junitxml="$xml"
+  rc=$?
+  set -e
+  if [ "$rc" -eq 0 ]; then
+    passed=$(python3 - "$xml" <<'PY'
+import sys
+import xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+suites = [root] if root.tag == "testsuite" else root.iter("testsuite")
+print(sum(int(s.get("tests", 0)) - int(s.get("skipped", 0)) - int(s.get("failures", 0))
+          - int(s.get("errors", 0)) for s in suites))
+PY
+)
+  fi
+  rm -f "$xml"
+  if [ "$rc" -eq 5 ]; then
+    echo "test: pytest collected no tests in: ${*: -1} — failing" >&2
+    exit 1
+  fi
+  [ "$rc" -eq 0 ] || exit "$rc"
+  if [ "$passed" -lt 1 ]; then
+    echo "test: no test passed in: ${*: -1} (all skipped) — failing" >&2
+    exit 1
+  fi
+}
+
 # ctest and both pytest sessions on the build in $1; the other arguments are environment
-# settings for the Python suite's interpreter (the CLI suite runs the instrumented sfgmp binary,
-# which carries its own sanitizer runtime).
+# settings for the Python interpreter of both suites: the CLI suite imports the module too
+# (test_cli_mistakes, the README's Python examples), and the processes it starts inherit them.
 run_suites() {
   local build="$1"
   shift
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
-  # Each pytest suite runs in its own session: both have a conftest.py of their own.
+  local t0="$SECONDS"
+  ctest --test-dir "$build" --output-on-failure --no-tests=error -j"$(nproc)" --timeout 900
+  SUITES+="$(printf '  %-52s %5d s\n' "ctest ($build)" $((SECONDS - t0)))"$'\n'
   for suite in test/python test/apps; do
-    [ -d "$suite" ] || continue
-    local extra=()
-    [ "$suite" = test/python ] && extra=("$@")
-    set +e
-    env PYTHONPATH="$PWD/$build/python${PYTHONPATH:+:$PYTHONPATH}" BUILD_DIR="$build" \
-      "${extra[@]}" "$PYTHON" -m pytest -q -W error -p no:cacheprovider "$suite"
-    local rc=$?
-    set -e
-    if [ "$rc" -eq 5 ]; then
-      echo "test: pytest collected no tests in $suite — failing" >&2
-      exit 1
-    fi
-    [ "$rc" -eq 0 ] || exit "$rc"
+    [ -d "$suite" ] || { echo "test: suite $suite is missing — failing" >&2; exit 1; }
+    t0="$SECONDS"
+    run_pytest env PYTHONPATH="$PWD/$build/python${PYTHONPATH:+:$PYTHONPATH}" BUILD_DIR="$build" \
+      "$@" "$PYTHON" -m pytest "$suite"
+    SUITES+="$(printf '  %-52s %5d s\n' "pytest $suite ($build)" $((SECONDS - t0)))"$'\n'
   done
 }
 
@@ -73,6 +102,7 @@ runtime() { clang++ -print-file-name="libclang_rt.$1-x86_64.so"; }
 if has unit; then
   stage "unit: Release build"
   bash scripts/build.sh
+  stage "unit: ctest and pytest"
   run_suites "${BUILD_DIR:-build}"
 fi
 if has asan; then
@@ -99,17 +129,20 @@ if has tsan; then
   export OMP_TOOL_LIBRARIES="$archer"
   # libomp itself is not instrumented: Archer reports its own internal locking as races unless
   # TSan ignores what uninstrumented modules do on their own (what Archer asks for at start-up).
-  TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" \
-    build-tsan/test/concurrency/test_concurrency
+  # (Run directly: GoogleTest passes when its filter selects nothing, so count the tests first.)
+  conc=build-tsan/test/concurrency/test_concurrency
+  ntests=$(TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" "$conc" --gtest_list_tests | grep -c '^  ' || true)
+  [ "$ntests" -gt 0 ] || { echo "test: $conc lists no test — failing" >&2; exit 1; }
+  TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" "$conc"
   # The TSan runtime cannot be preloaded into python3: the interpreter runs as an executable of
   # the TSan build (python_launcher) instead. The interpreter and numpy are not instrumented: TSan
   # ignores what they do on their own (ignore_noninstrumented_modules), and numpy's BLAS runs on
   # the calling thread.
-  env PYTHONPATH="$PWD/build-tsan/python" OPENBLAS_NUM_THREADS=1 \
+  run_pytest env PYTHONPATH="$PWD/build-tsan/python" OPENBLAS_NUM_THREADS=1 \
     TSAN_OPTIONS="$TSAN_OPTIONS:ignore_noninstrumented_modules=1" \
-    build-tsan/test/concurrency/python_launcher -m pytest -q -W error -p no:cacheprovider \
-    test/python/test_threads.py
+    build-tsan/test/concurrency/python_launcher -m pytest test/python/test_threads.py
 fi
 stage "done"
 printf 'test: wall time per step\n%s' "$TIMES" >&2
+[ -z "$SUITES" ] || printf 'test: wall time per suite\n%s' "$SUITES" >&2
 echo "test: all suites passed (stages: $STAGES)"
