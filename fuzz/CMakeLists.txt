@@ -1,5 +1,6 @@
 # Fuzz targets: one per reader of untrusted input. Each fuzz_<name>.cpp defines
-# LLVMFuzzerTestOneInput and is linked twice:
+# LLVMFuzzerTestOneInput; it is compiled once (fuzz_<name>_input, an object library) and linked
+# twice:
 #  - fuzz_<name>_replay (every build with tests): with replay_main.cpp; ctest replays its seed
 #    corpus (corpus/<name>/) and every input that once crashed it (regressions/<name>/), so a
 #    fixed crash stays fixed under any compiler;
@@ -10,15 +11,31 @@
 if(SFGMP_BUILD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SFGMP_BUILD_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
 endif()
+# The libFuzzer targets share their objects with the replays, and fuzz the libraries' code: the
+# whole build carries libFuzzer's coverage instrumentation (what scripts/build.sh's
+# SFGMP_SANITIZER=address configures).
+if(SFGMP_BUILD_FUZZ AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=fuzzer-no-link")
+  message(FATAL_ERROR "SFGMP_BUILD_FUZZ needs CMAKE_CXX_FLAGS with -fsanitize=fuzzer-no-link "
+                      "(and a sanitizer): configure with SFGMP_SANITIZER=address bash scripts/build.sh")
+endif()
+
+add_library(sfgmp_fuzz_checksum STATIC fuzz_checksum.cpp)
+target_link_libraries(sfgmp_fuzz_checksum PUBLIC sfgmp_io PRIVATE sfgmp_warnings)
+target_include_directories(sfgmp_fuzz_checksum PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(SFGMP_BUILD_TESTS)
+  add_library(sfgmp_fuzz_replay_main OBJECT replay_main.cpp)
+  target_link_libraries(sfgmp_fuzz_replay_main PRIVATE sfgmp_warnings)
+endif()
 
 # sfgmp_add_fuzz_target(NAME LIBS target...)
 function(sfgmp_add_fuzz_target name)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  set(source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
+  add_library(fuzz_${name}_input OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name}_input PUBLIC ${ARG_LIBS} sfgmp_io sfgmp_fuzz_checksum
+                        PRIVATE sfgmp_warnings)
   if(SFGMP_BUILD_TESTS)
-    add_executable(fuzz_${name}_replay ${source} replay_main.cpp fuzz_checksum.cpp)
-    target_link_libraries(fuzz_${name}_replay PRIVATE ${ARG_LIBS} sfgmp_io sfgmp_warnings)
-    target_include_directories(fuzz_${name}_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    add_executable(fuzz_${name}_replay)
+    target_link_libraries(fuzz_${name}_replay PRIVATE fuzz_${name}_input sfgmp_fuzz_replay_main)
     set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
@@ -26,11 +43,9 @@ function(sfgmp_add_fuzz_target name)
     add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name}_replay ${inputs})
   endif()
   if(SFGMP_BUILD_FUZZ)
-    add_executable(fuzz_${name} ${source} fuzz_checksum.cpp)
-    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_executable(fuzz_${name})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(fuzz_${name} PRIVATE ${ARG_LIBS} sfgmp_io sfgmp_warnings)
-    target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(fuzz_${name} PRIVATE fuzz_${name}_input)
     set_property(GLOBAL APPEND PROPERTY SFGMP_FUZZ_TARGETS fuzz_${name})
   endif()
 endfunction()
