@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
@@ -150,7 +151,10 @@ TEST(CHilbertMap, CreatedFromIniThroughMrptRegistry) {
   EXPECT_TRUE(map->isEmpty());
 
   // The registry knows both names; the C++ class name works as a section key too.
-  EXPECT_NE(mrpt::maps::TMetricMapInitializer::factory("hilbertMap"), nullptr);
+  // factory() hands over ownership of a raw pointer.
+  EXPECT_NE(std::unique_ptr<mrpt::maps::TMetricMapInitializer>(
+                mrpt::maps::TMetricMapInitializer::factory("hilbertMap")),
+            nullptr);
   std::unique_ptr<mrpt::maps::TMetricMapInitializer> def(
       mrpt::maps::TMetricMapInitializer::factory("sfgmp::mrpt::CHilbertMap"));
   ASSERT_NE(def, nullptr);

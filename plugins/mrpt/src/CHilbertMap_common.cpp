@@ -4,7 +4,6 @@
 #include "CHilbertMap_internal.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
 
-#include <mrpt/core/initializer.h>
 #include <mrpt/rtti/CObject.h>
 
 #include <memory>
@@ -16,9 +15,17 @@
 IMPLEMENTS_SERIALIZABLE(CHilbertMap, CMetricMap, sfgmp::mrpt)
 MAP_DEFINITION_REGISTER("sfgmp::mrpt::CHilbertMap,hilbertMap", sfgmp::mrpt::CHilbertMap)
 
-MRPT_INITIALIZER(sfgmp_mrpt_register_classes) {
+// RTTI registration, as a dynamic initialiser placed after IMPLEMENTS_SERIALIZABLE's: C++ runs a
+// file's dynamic initialisers in order, so the class id (a std::function inside, hence dynamically
+// initialised) is complete when it is registered. MRPT_INITIALIZER (an
+// __attribute__((constructor)) function) has no such order: clang runs it first, and the class
+// was registered with no name, so no archive holding a CHilbertMap could be read back.
+namespace {
+const bool sfgmp_mrpt_classes_registered = [] {
   ::mrpt::rtti::registerClass(CLASS_ID(sfgmp::mrpt::CHilbertMap));
-}
+  return true;
+}();
+}  // namespace
 
 namespace sfgmp::mrpt {
 
