@@ -93,7 +93,17 @@ run_suites() {
 # Sanitizer runtimes: every report fails the run; Python (not instrumented) gets the runtime
 # preloaded, and its own allocations are not leak-checked.
 SAN_DIR="$PWD/scripts/sanitizers"
-export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1"
+# detect_odr_violation=1: two definitions of a global that differ in size are reported; the same
+# definition in two modules is not. The MRPT plugin is a shared library (MRPT applications load
+# it) that links the static core and io libraries, and the executables that link the plugin link
+# those libraries too: io/src/render.cpp's 'vtable for sfgmp::io::HorizontalSlice' (96 bytes in
+# both, one source) is then registered by both modules at the one address the dynamic linker
+# binds it to, which the default level (2) reports.
+# intercept_tls_get_addr=0: LLVM 14's __tls_get_addr interceptor takes a dynamic TLS block for
+# one with a glibc 2.19 header when its offset in the page happens to match, and LeakSanitizer's
+# tracer then crashes at exit ("Tracer caught signal 11", google/sanitizers#1322; seen after
+# MrptPlugin.LoadPluginModuleMakesCHilbertMapAvailable dlopens the plugin).
+export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:detect_odr_violation=1:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$SAN_DIR/lsan.supp:print_suppressions=0"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$SAN_DIR/tsan.supp"

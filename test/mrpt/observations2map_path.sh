@@ -45,7 +45,12 @@ gamma = 60
 freePerMetre = 4
 passes = 3
 INI
-LD_PRELOAD="$plugin" observations2map map.ini train.simplemap out </dev/null >observations2map.log 2>&1 ||
+# A sanitizer build's plugin needs its runtime loaded before anything else (MRPT's app is not
+# instrumented; scripts/test.sh's asan stage links the shared runtime).
+preload="$plugin"
+runtime=$(ldd "$plugin" | awk '/libclang_rt\.(asan|tsan)/ { print $3 }')
+[ -z "$runtime" ] || preload="$runtime $plugin"
+LD_PRELOAD="$preload" observations2map map.ini train.simplemap out </dev/null >observations2map.log 2>&1 ||
   { cat observations2map.log; fail "observations2map failed"; }
 map=out_sfgmp__mrpt__CHilbertMap_00.hmap
 [ -s "$map" ] || { ls -l; fail "observations2map wrote no $map"; }
