@@ -2,6 +2,7 @@
 /// \brief CHilbertMap: .ini creation through MRPT's registry, MRPT-archive round trip, training
 /// by inserted scans in a known room, likelihood, matching and drawing.
 
+#include "../io/test_support.hpp"
 #include "fixtures/worlds.hpp"
 #include "sfgmp/io/map_file.hpp"
 #include "sfgmp/mrpt/CHilbertMap.h"
@@ -712,8 +713,8 @@ TEST(CHilbertMap, DrawsATexturedPlaneAndWritesAPngAndTheMap) {
   map.getVisualizationInto(none);
   EXPECT_EQ(none.size(), 0u);
 
-  const auto dir = std::filesystem::temp_directory_path() / "sfgmp_test_chilbertmap";
-  std::filesystem::create_directories(dir);
+  const sfgmp::test::TempDir tmp;  // this run's own: another run on the machine writes the same names
+  const auto dir = tmp.path();
   const std::string prefix = (dir / "room").string();
   map.saveMetricMapRepresentationToFile(prefix);
   std::ifstream png(prefix + ".png", std::ios::binary);
@@ -725,5 +726,4 @@ TEST(CHilbertMap, DrawsATexturedPlaneAndWritesAPngAndTheMap) {
   const auto loaded = sfgmp::io::loadMapAs<2>(prefix + ".hmap");
   EXPECT_EQ((loaded.weights() - map.hilbertMap().weights()).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(loaded.occupancy(sfgmp::Vec<2>(4.9, 0.3)), map.occupancy(4.9, 0.3));
-  std::filesystem::remove_all(dir);
 }

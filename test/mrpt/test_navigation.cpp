@@ -5,6 +5,7 @@
 /// reports the collision; the collision figures agree with the footprint on the map.
 
 #include "sfgmp/mrpt/navigation.hpp"
+#include "../io/test_support.hpp"
 #include "fixtures/worlds.hpp"
 #include "sfgmp/world.hpp"
 
@@ -153,8 +154,9 @@ TEST(SfgmpNavigation, ReachesTheGoalThroughTheDoorWithoutCollision) {
   const auto cfg = config();
   SfgmpNavigation nav(roomMap(), cfg);
   const sfgmp::World<2> w = room();
-  const auto navlog = std::filesystem::temp_directory_path() / "sfgmp_test_nav.reactivenavlog";
-  std::filesystem::remove(navlog);
+  // A folder of this run's own: another test run on the machine writes the same file name.
+  const sfgmp::test::TempDir tmp;
+  const auto navlog = tmp.path() / "sfgmp_test_nav.reactivenavlog";
   const NavigationResult r = nav.run(pose(w.start), w.goal, navlog.string());
   EXPECT_TRUE(r.planFound);
   EXPECT_TRUE(r.reached) << r.outcome;
