@@ -44,7 +44,7 @@ struct ConvertOptions {
   // Options given on the command line (not just defaulted): each must apply to the input.
   struct {
     bool blockSize = false, rangeLimit = false, freePerMetre = false, noReturnCutoff = false,
-         maxPoints = false, lenient = false, seed = false;
+         maxPoints = false, lenient = false, seed = false, surfaceBand = false;
   } given;
 };
 
@@ -84,6 +84,8 @@ void rejectOptionsThatDoNotApply(const ConvertOptions& o, InputKind kind, const 
   reject(o.given.freePerMetre && !beams, "--free-per-metre", "it has no laser beams");
   reject(o.given.noReturnCutoff && kind != InputKind::CarmenLog && kind != InputKind::MrptLog,
          "--no-return-cutoff", "only laser logs have no-return beams");
+  reject(o.given.surfaceBand && kind != InputKind::CarmenLog && kind != InputKind::MrptLog,
+         "--surface-free-*", "the surface band is sampled along 2D laser beams (logs)");
   reject(o.given.maxPoints && kind != InputKind::OctomapTree, "--max-points",
          "it caps the points taken from an OctoMap tree (.bt, .ot)");
   reject(o.given.lenient && kind != InputKind::CarmenLog, "--lenient",
@@ -100,6 +102,15 @@ void rejectOptionsThatDoNotApply(const ConvertOptions& o, InputKind kind, const 
 bool isScanFile(const std::string& path) {
   const std::string e = extension(path);
   return e == ".rawlog" || e == ".simplemap";
+}
+
+// The held-out points of a 2D laser log are its held-out scans sampled without the surface
+// band (ScanSamplingOptions::reference): the band is a training device, and a test set without
+// it keeps held-out AUCs comparable between sampling choices and with earlier figures.
+ScanSamplingOptions testSampling(const ScanSamplingOptions& training) {
+  ScanSamplingOptions o = training;
+  o.surfaceFreeDepth = 0;
+  return o;
 }
 
 #ifdef SFGMP_HAVE_MRPT
@@ -136,8 +147,8 @@ void writeMrptScans(const ConvertOptions& o, const std::vector<LaserScan>& scans
     } else {
       progress.update(0.8, "sampling held-out beams");
       LabelledPoints<2> trainPoints, testPoints;
-      splitByScanBlocks(scansToPoints(scans, o.sampling), o.blockSize, o.holdoutEvery,
-                        trainPoints, testPoints);
+      splitByScanBlocks(scansToPoints(scans, testSampling(o.sampling)), o.blockSize,
+                        o.holdoutEvery, trainPoints, testPoints);
       io::saveDataset(testPoints, o.testOutput);
       report["n_test"] = testPoints.size();
     }
@@ -151,12 +162,17 @@ void writeMrptScans(const ConvertOptions& o, const std::vector<LaserScan>& scans
 #endif
 }
 
+// `testSource`, when given, is what the held-out part is taken from (same scans as `all`).
 template <int D>
 void writeSplit(const ConvertOptions& o, const LabelledPoints<D>& all, bool byScans,
-                nlohmann::json& report) {
+                nlohmann::json& report, const LabelledPoints<D>* testSource = nullptr) {
   if (o.holdoutEvery > 0) {
     LabelledPoints<D> train, test;
-    if (byScans)
+    if (byScans && testSource) {
+      LabelledPoints<D> unused;
+      splitByScanBlocks(all, o.blockSize, o.holdoutEvery, train, unused);
+      splitByScanBlocks(*testSource, o.blockSize, o.holdoutEvery, unused, test);
+    } else if (byScans)
       splitByScanBlocks(all, o.blockSize, o.holdoutEvery, train, test);
     else  // its own stream of random numbers, apart from the sampling's
       splitEveryKth(all, o.holdoutEvery, mixSeed(o.sampling.seed ^ 0x686f6c646f7574ULL), train,
@@ -266,7 +282,12 @@ void run(const ConvertOptions& o) {
     progress.update(0.5, "sampling beams");
     const LabelledPoints<2> points = scansToPoints(scans, o.sampling);
     progress.update(0.8, "writing");
-    writeSplit<2>(o, points, true, report);
+    if (o.holdoutEvery > 0 && o.sampling.surfaceFreeDepth > 0) {
+      const LabelledPoints<2> reference = scansToPoints(scans, testSampling(o.sampling));
+      writeSplit<2>(o, points, true, report, &reference);
+    } else {
+      writeSplit<2>(o, points, true, report);
+    }
   }
   progress.update(1.0);
   progress.finish();
@@ -287,7 +308,9 @@ const Register reg("convert", [](CLI::App& app) {
       "Turn a laser log (CARMEN .log/.clf, MRPT .rawlog / .simplemap), an OctoMap (.bt/.ot,\n"
       "ScanGraph .graph) or a point file (.hds, .csv) into a training dataset (.hds native binary,\n"
       "or .csv): an occupied point at each return, max(1, floor(d * free-per-metre)) free points\n"
-      "uniformly along each beam of length d; a tree gives its leaves' centres. Inputs made of\n"
+      "uniformly along each beam of length d, and for a 2D laser log a surface band of free points\n"
+      "just before each return (see --surface-free-*; ScanSamplingOptions); a tree gives its\n"
+      "leaves' centres. Inputs made of\n"
       "scans hold out blocks of scans, the others single points in a seeded random order. An\n"
       "option that does not apply to the input is an error.\n"
       "With an output ending in .rawlog or .simplemap, a laser log is rewritten for MRPT instead\n"
@@ -309,7 +332,8 @@ const Register reg("convert", [](CLI::App& app) {
                                     "Scans per hold-out block B (logs, scan graphs)")
       ->default_val(10)->check(CLI::PositiveNumber);
   cmd->add_option("--test-out", o->testOutput,
-                  "Where the held-out points (.hds, .csv) or scans (.rawlog, .simplemap) go")
+                  "Where the held-out points (.hds, .csv; from a laser log sampled without the "
+                  "surface band) or scans (.rawlog, .simplemap) go")
       ->check(outputFormat({".hds", ".csv", ".rawlog", ".simplemap"}));
   auto* rawlogFormat = cmd->add_option("--rawlog-format", o->rawlogFormat,
                   "Layout of a .rawlog output: observations (odometry + scan observations) or "
@@ -328,6 +352,22 @@ const Register reg("convert", [](CLI::App& app) {
                                          "Free points along no-return beams up to this range (m; "
                                          "logs); 0: none")
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
+  auto* surfaceDepth = cmd->add_option("--surface-free-depth", o->sampling.surfaceFreeDepth,
+                                       "Surface band: extra free points over this length of each "
+                                       "beam before its return (m; logs); 0: the reference "
+                                       "sampling. Default: the support of the default features")
+      ->default_val(o->sampling.surfaceFreeDepth)->check(CLI::NonNegativeNumber);
+  auto* surfaceSpacing = cmd->add_option("--surface-free-spacing",
+                                         o->sampling.surfaceFreeSpacing,
+                                         "Surface band: one free point per this depth across the "
+                                         "surface (m; logs). Default: sqrt(pi / gamma) / 2 of the "
+                                         "default features")
+      ->default_val(o->sampling.surfaceFreeSpacing)->check(CLI::PositiveNumber);
+  auto* surfaceIncidence = cmd->add_option("--surface-free-incidence",
+                                           o->sampling.surfaceFreeIncidence,
+                                           "Surface band: space its points across the surface "
+                                           "(true) or along the beam (false)")
+      ->default_val(o->sampling.surfaceFreeIncidence);
   auto* maxPoints = cmd->add_option("--max-points", o->maxPoints,
                                     "OctoMap trees: cap on the number of points; 0: all")
       ->default_val(0)->check(CLI::NonNegativeNumber);
@@ -350,7 +390,8 @@ const Register reg("convert", [](CLI::App& app) {
   cmd->callback([=] {
     o->given = {blockSize->count() > 0, rangeLimit->count() > 0, freePerMetre->count() > 0,
                 noReturnCutoff->count() > 0, maxPoints->count() > 0, lenient->count() > 0,
-                seed->count() > 0};
+                seed->count() > 0,
+                surfaceDepth->count() + surfaceSpacing->count() + surfaceIncidence->count() > 0};
     o->rawlogFormatGiven = rawlogFormat->count() > 0;
     run(*o);
   });

@@ -11,7 +11,8 @@ endforeach()
 # Every benchmark answers --help without running (checked by ctest; the benchmarks themselves
 # are never run by it).
 foreach(bench bench_compare sfgmp_pick_pairs bench_hilbert bench_mrpt_grid bench_planning
-              bench_navigation bench_localization bench_scale bench_global bench_replan)
+              bench_navigation bench_localization bench_scale bench_global bench_replan
+              bench_surface)
   if(TARGET ${bench} AND SFGMP_BUILD_TESTS)
     add_test(NAME bench.${bench}.help COMMAND ${bench} --help)
     set_tests_properties(bench.${bench}.help PROPERTIES

@@ -5,7 +5,8 @@
 /// also writes the split as CSV for the scikit-learn half of the benchmark (run_bench.py).
 ///
 /// Test points are sampled the reference's way: each return plus max(1, floor(d / 2)) free points
-/// per beam, ranges <= 40 m; scan i is held out when floor(i / 10) mod 10 = 9.
+/// per beam, ranges <= 40 m (ScanSamplingOptions::reference()); scan i is held out when
+/// floor(i / 10) mod 10 = 9. Training points take the default sampling (with the surface band).
 
 #include "bench_common.hpp"
 
@@ -66,11 +67,14 @@ void benchmark(const Args& args) {
   const int reps = args.reps;
 
   const io::CarmenLog carmen = io::readCarmenLog(log);
-  ScanSamplingOptions sampling;  // the reference scheme
+  ScanSamplingOptions sampling;  // the default sampling, with the surface band
   sampling.seed = 1;
   const LabelledPoints<2> all = scansToPoints(carmen.scans, sampling);
-  LabelledPoints<2> train, test;
-  splitByScanBlocks(all, 10, 10, train, test);
+  LabelledPoints<2> train, test, unused;
+  splitByScanBlocks(all, 10, 10, train, unused);
+  ScanSamplingOptions testSampling = ScanSamplingOptions::reference();  // the reference scheme
+  testSampling.seed = 1;
+  splitByScanBlocks(scansToPoints(carmen.scans, testSampling), 10, 10, unused, test);
   std::vector<LaserScan> trainScans;
   for (size_t i = 0; i < carmen.scans.size(); ++i)
     if (!isHeldOut(static_cast<int>(i), 10, 10)) trainScans.push_back(carmen.scans[i]);

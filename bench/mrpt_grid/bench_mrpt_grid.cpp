@@ -64,7 +64,8 @@ void benchmark(const Args& args) {
   const std::string log = args.dataDir + "/intel/intel.gfs.log";
   const auto carmen = sfgmp::io::readCarmenLog(log);
 
-  sfgmp::ScanSamplingOptions sampling;  // the reference scheme
+  // The held-out test set: the reference sampling (no surface band), as in bench_hilbert.
+  sfgmp::ScanSamplingOptions sampling = sfgmp::ScanSamplingOptions::reference();
   sampling.seed = 1;
   const auto all = sfgmp::scansToPoints(carmen.scans, sampling);
   sfgmp::LabelledPoints<2> train, test;

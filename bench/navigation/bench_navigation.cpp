@@ -56,30 +56,6 @@ double seconds(Clock::time_point a) {
   return std::chrono::duration<double>(Clock::now() - a).count();
 }
 
-// MRPT's grid as an occupancy field: p = 1 - P(free) of the cell holding x (0.5 outside).
-class GridField final : public sfgmp::OccupancyField<2> {
- public:
-  explicit GridField(const mrpt::maps::COccupancyGridMap2D& g) : g_(g) {}
-  double occupancy(const Vec<2>& x) const override {
-    const int cx = g_.x2idx(x.x()), cy = g_.y2idx(x.y());
-    if (cx < 0 || cy < 0 || cx >= static_cast<int>(g_.getSizeX()) ||
-        cy >= static_cast<int>(g_.getSizeY()))
-      return 0.5;
-    return 1.0 - g_.getCell(cx, cy);
-  }
-  double occupancy(const Vec<2>& x, Vec<2>& gradient) const override {
-    gradient.setZero();  // piecewise constant; only the value is used here
-    return occupancy(x);
-  }
-  sfgmp::Box<2> bounds() const override {
-    return {Vec<2>(g_.getXMin(), g_.getYMin()), Vec<2>(g_.getXMax(), g_.getYMax())};
-  }
-  double resolution() const override { return g_.getResolution(); }
-
- private:
-  const mrpt::maps::COccupancyGridMap2D& g_;
-};
-
 // Max occupancy under `body` along origin -> path[0] -> ... sampled every centimetre.
 double maxAlong(const sfgmp::OccupancyField<2>& field, const std::vector<Vec<2>>& body,
                 const Vec<2>& origin, const std::deque<mrpt::math::TPoint2D>& path,
@@ -320,7 +296,7 @@ int main(int argc, char** argv) {
     }
     sfgmp::mrpt::OccupancyGridBaseline grid(map->bounds());
     grid.insert(log.scans);
-    const GridField gridField(grid.grid());
+    const sfgmp::mrpt::GridOccupancyField gridField(grid.grid());
 
     // --- 1. planners, at PlannerSimple2D's default radius and at the navigator's robot ----
     std::unique_ptr<mrpt::config::CConfigFileBase> cfgFile;

@@ -183,12 +183,17 @@ nlohmann::json benchmarkMap(const std::string& name, const LabelledPoints<D>& al
 nlohmann::json benchmarkIntel(const Args& args) {
   const auto t0 = Clock::now();
   const io::CarmenLog carmen = io::readCarmenLog(args.dataDir + "/intel/intel.gfs.log");
-  ScanSamplingOptions sampling;  // the reference scheme
+  // Training points: the default sampling (with the surface band); held-out test points: the
+  // reference sampling of the held-out scans, the test set of bench_hilbert and of the grid.
+  ScanSamplingOptions sampling;
   sampling.seed = 1;
   const LabelledPoints<2> all = scansToPoints(carmen.scans, sampling);
   const double importSeconds = bench::secondsSince(t0);
-  LabelledPoints<2> train, test;
-  splitByScanBlocks(all, 10, 10, train, test);
+  LabelledPoints<2> train, test, unused;
+  splitByScanBlocks(all, 10, 10, train, unused);
+  ScanSamplingOptions testSampling = ScanSamplingOptions::reference();
+  testSampling.seed = 1;
+  splitByScanBlocks(scansToPoints(carmen.scans, testSampling), 10, 10, unused, test);
   std::function<double(const PointSet<2>&, int)> baselineRate;
   nlohmann::json baseline;
 #ifdef SFGMP_HAVE_MRPT

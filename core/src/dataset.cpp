@@ -80,6 +80,19 @@ Box<D> LabelledPoints<D>::bounds() const {
   return b;
 }
 
+ScanSamplingOptions ScanSamplingOptions::surfaceBandFor(double gamma, double cutoff) const {
+  if (!(gamma > 0) || !std::isfinite(gamma))
+    throw InvalidArgument("ScanSamplingOptions::surfaceBandFor: gamma must be > 0, got " +
+                          std::to_string(gamma));
+  if (!(cutoff > 0 && cutoff < 1))
+    throw InvalidArgument("ScanSamplingOptions::surfaceBandFor: cutoff must be in (0, 1), got " +
+                          std::to_string(cutoff));
+  ScanSamplingOptions o = *this;
+  o.surfaceFreeSpacing = 0.5 * std::sqrt(M_PI / gamma);
+  o.surfaceFreeDepth = std::sqrt(std::log(1.0 / cutoff) / gamma);
+  return o;
+}
+
 LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
                                 const ScanSamplingOptions& options) {
   options.validate();
@@ -88,6 +101,12 @@ LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
   // not overflow an integer.
   auto freeCountOf = [&](double d) { return std::max(1.0, std::floor(d * options.freePerMetre)); };
   auto freeCount = [&](double d) { return static_cast<long>(freeCountOf(d)); };
+  // The surface band of a return at d: its length, and the number of strata of length
+  // surfaceFreeSpacing that cover it (the last one possibly in part).
+  auto bandOf = [&](double d) {
+    return std::min(options.surfaceFreeDepth, std::max(0.0, d - options.freeMargin));
+  };
+  auto bandCountOf = [&](double d) { return std::ceil(bandOf(d) / options.surfaceFreeSpacing); };
   // Count first so that the output is allocated once.
   double total = 0;
   for (size_t s = 0; s < scans.size(); ++s) {
@@ -107,7 +126,7 @@ LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
       if (d >= scan.maxRange) {
         if (options.noReturnCutoff > 0) total += freeCountOf(options.noReturnCutoff);
       } else if (d <= options.rangeLimit) {
-        total += 1 + freeCountOf(d);
+        total += 1 + freeCountOf(d) + bandCountOf(d);
       }
     }
   }
@@ -115,6 +134,35 @@ LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
               "scansToPoints: labelled points of " + std::to_string(scans.size()) +
                   " scans (freePerMetre = " + std::to_string(options.freePerMetre) +
                   " per m, rangeLimit = " + std::to_string(options.rangeLimit) + " m)");
+
+  // The sine of the angle between beam b and the surface it hit, the surface's direction
+  // estimated from the hits of the neighbouring beams b - 1 and b + 1 (returns within
+  // rangeLimit): the larger of the two one-sided estimates (at the edge of an object one
+  // neighbour lies on another surface, which makes its estimate small); 1 when neither
+  // neighbour is a return (nothing to tell the direction).
+  auto isReturn = [&](const LaserScan& scan, size_t b) {
+    const double d = scan.ranges[b];
+    return d > 0 && d < scan.maxRange && d <= options.rangeLimit;
+  };
+  auto hit = [](const LaserScan& scan, size_t b) {
+    const double a = scan.theta + scan.angles[b];
+    return Vec<2>(scan.x + scan.ranges[b] * std::cos(a), scan.y + scan.ranges[b] * std::sin(a));
+  };
+  auto sinIncidence = [&](const LaserScan& scan, size_t b, double ux, double uy) {
+    const Vec<2> h = hit(scan, b);
+    double best = -1;
+    for (const long side : {-1L, 1L}) {
+      const long nb = static_cast<long>(b) + side;
+      if (nb < 0 || nb >= static_cast<long>(scan.ranges.size()) ||
+          !isReturn(scan, static_cast<size_t>(nb)))
+        continue;
+      const Vec<2> t = hit(scan, static_cast<size_t>(nb)) - h;
+      const double len = t.norm();
+      if (!(len > 0)) continue;
+      best = std::max(best, std::abs(ux * t.y() - uy * t.x()) / len);
+    }
+    return best < 0 ? 1.0 : best;
+  };
 
   LabelledPoints<2> out;
   out.resize(static_cast<Eigen::Index>(total));
@@ -148,8 +196,30 @@ LabelledPoints<2> scansToPoints(const std::vector<LaserScan>& scans,
         out.scan[k] = static_cast<int>(s);
         ++k;
       }
+      if (noReturn) continue;
+      // Surface band, stratified: one free point per stratum of length w along the beam,
+      // stratum j covering (reach - (j + 1) w, reach - j w], cut at the band's end; a point
+      // drawn uniformly in a whole stratum is kept when it falls inside the band, so a partial
+      // stratum gets a point with the probability of its share. w = surfaceFreeSpacing / sin a,
+      // a the angle between beam and surface: one point per surfaceFreeSpacing of depth
+      // *across* the surface, whatever the incidence.
+      const double sinA = options.surfaceFreeIncidence ? sinIncidence(scan, b, ux, uy) : 1.0;
+      if (!(sinA > 1e-9)) continue;
+      const double band = bandOf(d), w = options.surfaceFreeSpacing / sinA;
+      const auto nBand = static_cast<long>(std::ceil(band / w));
+      for (long j = 0; j < nBand; ++j) {
+        const double depth = (static_cast<double>(j) + rng.uniform()) * w;
+        if (depth > band) continue;
+        const double r = reach - depth;
+        out.points(k, 0) = scan.x + r * ux;
+        out.points(k, 1) = scan.y + r * uy;
+        out.labels[k] = 0;
+        out.scan[k] = static_cast<int>(s);
+        ++k;
+      }
     }
   }
+  out.resize(k);  // the surface bands' partial strata were counted as whole
   return out;
 }
 

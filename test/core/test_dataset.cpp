@@ -33,7 +33,9 @@ TEST(ScansToPoints, OccupiedPointsAtKnownHitPositions) {
 }
 
 TEST(ScansToPoints, FreePointsLieOnTheBeamBeforeTheHitWithTheReferenceCount) {
-  ScanSamplingOptions o;  // reference scheme: max(1, floor(d / 2)) free points per beam
+  // The reference scheme: max(1, floor(d / 2)) free points per beam (test_surface_band.cpp
+  // checks the surface band the defaults add).
+  ScanSamplingOptions o = ScanSamplingOptions::reference();
   o.seed = 3;
   const LaserScan s = knownScan();
   const auto d = scansToPoints({s}, o);
@@ -55,7 +57,7 @@ TEST(ScansToPoints, FreePointsLieOnTheBeamBeforeTheHitWithTheReferenceCount) {
 }
 
 TEST(ScansToPoints, NoReturnBeamsAndRangeLimit) {
-  ScanSamplingOptions o;
+  ScanSamplingOptions o = ScanSamplingOptions::reference();
   o.noReturnCutoff = 6.0;  // free points up to 6 m along the no-return beam: floor(6 / 2) = 3
   o.rangeLimit = 3.5;      // drops the 4 m beam entirely
   const auto d = scansToPoints({knownScan()}, o);

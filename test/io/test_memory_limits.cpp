@@ -164,6 +164,7 @@ TEST(MemoryLimits, ScansToPointsChecksTheFreePointDensity) {
   expectNames(limitMessage([&] { scansToPoints({scan}, o); }),
               {"scansToPoints", "freePerMetre", "memory budget"});
   o.freePerMetre = 2;
+  o.surfaceFreeDepth = 0;  // the reference sampling: exact counts
   EXPECT_EQ(scansToPoints({scan}, o).size(), 2 + 6 + 8);
 }
 

@@ -55,17 +55,63 @@ struct LaserScan {
 ///    freePerMetre = 0.5 this is the reference pipeline's max(1, floor(d / 2));
 ///  - no return (d >= maxRange): free points only, drawn the same way on (0, noReturnCutoff),
 ///    when noReturnCutoff > 0.
+///  - surface free evidence, for a return (when surfaceFreeDepth > 0): more free points over
+///    the last min(surfaceFreeDepth, d - freeMargin) metres of the beam before the return,
+///    stratified, one per surfaceFreeSpacing of depth across the surface: along the beam they
+///    are surfaceFreeSpacing / sin(a) apart, a the angle between the beam and the surface, whose
+///    direction is estimated from the hits of the neighbouring beams (the larger of the two
+///    one-sided estimates; sin a = 1 when neither neighbour is a return; with
+///    surfaceFreeIncidence false, sin a = 1 always).
 /// Free points closer than `freeMargin` to the return are moved off it (r <= d - freeMargin),
 /// so a free label never sits on the wall it saw.
+///
+/// Why the surface band. A return gives one occupied point, and all of a wall's occupied points
+/// lie on its surface, whereas freePerMetre = 0.5 puts only ~0.17 free points per beam within
+/// the support of the default features in front of it. A logistic fit then sets its 0.5 contour
+/// where the smoothed free mass catches up with the occupied mass, in front of the wall:
+/// bench/surface, on the Intel-Lab held-out beams, measured the walls of the reference sampling's
+/// map a median 11 cm in front of the measured ranges (6 % of the beams within 5 cm; MRPT's 5 cm
+/// grid from the same scans: 4 cm, 51 %). An occupancy grid has no such bias because it marks
+/// every cell along the beam free up to the hit. The band does the same at the scale of the
+/// map's kernel k(r) = exp(-gamma r^2): across a surface, one occupied point per beam smoothed by
+/// k weighs k(0) = 1 at the surface; free points at a density of 1 / s per metre of depth in
+/// front of it weigh (1 / s) int_0^inf k(t) dt = sqrt(pi / gamma) / (2 s). They balance, so
+/// that the 0.5 contour sits at the surface, for s = sqrt(pi / gamma) / 2, and the band needs
+/// to reach as deep as the features do, r_c = sqrt(ln(1 / cutoff) / gamma) (SparseFeatures).
+/// The defaults are these for the default features (HilbertMapOptions: gamma 60 / m^2, cutoff
+/// 1e-3): surfaceFreeSpacing = 0.1144 m, surfaceFreeDepth = 0.3393 m (surfaceBandFor). The
+/// spacing counts depth across the surface because a beam at incidence a crosses a depth t in
+/// t / sin(a) of its length: spaced along the beam, grazing beams would put 1 / sin(a) times
+/// the balancing mass in front of the walls they graze and erode them. Measured (bench/surface,
+/// same split): median -3 cm, 64 % within 5 cm, held-out AUC 0.981 (reference sampling 0.982,
+/// the grid 0.954). A map fitted with other features should be trained with surfaceBandFor of
+/// its own gamma and cutoff. surfaceFreeDepth = 0 gives the reference pipeline's sampling
+/// (Ramos & Ott 2015; reference()), the default before the band was added.
 struct ScanSamplingOptions {
   double rangeLimit = 40.0;
   double freePerMetre = 0.5;
   double noReturnCutoff = 0.0;
   double freeMargin = 0.0;
+  double surfaceFreeDepth = 0.3393;
+  double surfaceFreeSpacing = 0.1144;
+  bool surfaceFreeIncidence = true;
   std::uint64_t seed = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
+  /// \brief The reference pipeline's sampling (Ramos & Ott 2015): these defaults without the
+  /// surface band (surfaceFreeDepth = 0). The held-out test sets of the benchmarks use it, so
+  /// that their AUCs stay comparable across sampling choices.
+  static ScanSamplingOptions reference() {
+    ScanSamplingOptions o;
+    o.surfaceFreeDepth = 0;
+    return o;
+  }
+  /// \brief These options with the surface band that balances a kernel exp(-gamma r^2) cut at
+  /// `cutoff` (see the struct comment): surfaceFreeSpacing = sqrt(pi / gamma) / 2,
+  /// surfaceFreeDepth = sqrt(ln(1 / cutoff) / gamma). Throws InvalidArgument naming gamma or
+  /// cutoff when gamma <= 0 or cutoff is not in (0, 1).
+  ScanSamplingOptions surfaceBandFor(double gamma, double cutoff) const;
 };
 
 /// \brief The fields of ScanSamplingOptions.
@@ -85,6 +131,17 @@ struct OptionTable<ScanSamplingOptions> {
     v(field("freeMargin", &O::freeMargin, "m",
             "keep free samples at least this far before the return")
           .nonNegative());
+    v(field("surfaceFreeDepth", &O::surfaceFreeDepth, "m",
+            "extra free points over this length of each beam before its return; 0: none "
+            "(the reference sampling)")
+          .nonNegative());
+    v(field("surfaceFreeSpacing", &O::surfaceFreeSpacing, "m",
+            "one surface free point per this length of that band (the map's feature spacing)")
+          .positive());
+    v(field("surfaceFreeIncidence", &O::surfaceFreeIncidence, "",
+            "space the band's points surfaceFreeSpacing apart across the surface (along the "
+            "beam: divided by the sine of the incidence, from the neighbouring returns); false: "
+            "along the beam"));
     v(field("seed", &O::seed, "", "seed of the free-point sampler"));
   }
 };

@@ -116,4 +116,21 @@ double OccupancyGridBaseline::lookupsPerSecond(const Eigen::Ref<const PointSet<2
   return typical > 0 ? static_cast<double>(n) / typical : 0.0;
 }
 
+double GridOccupancyField::occupancy(const Vec<2>& x) const {
+  const int cx = grid_.x2idx(x.x()), cy = grid_.y2idx(x.y());
+  if (cx < 0 || cy < 0 || cx >= static_cast<int>(grid_.getSizeX()) ||
+      cy >= static_cast<int>(grid_.getSizeY()))
+    return 0.5;
+  return 1.0 - grid_.getCell(cx, cy);
+}
+
+double GridOccupancyField::occupancy(const Vec<2>& x, Vec<2>& gradient) const {
+  gradient.setZero();
+  return occupancy(x);
+}
+
+Box<2> GridOccupancyField::bounds() const {
+  return {Vec<2>(grid_.getXMin(), grid_.getYMin()), Vec<2>(grid_.getXMax(), grid_.getYMax())};
+}
+
 }  // namespace sfgmp::mrpt

@@ -4,6 +4,7 @@
 /// baseline of the map benchmark (issue 2).
 
 #include "sfgmp/dataset.hpp"
+#include "sfgmp/occupancy_field.hpp"
 #include "sfgmp/mrpt/mrpt_namespace.hpp"
 #include "sfgmp/option_table.hpp"
 
@@ -120,6 +121,24 @@ class OccupancyGridBaseline {
   mrpt::maps::COccupancyGridMap2D grid_;
   double insertionSeconds_ = 0;
   long insertedScans_ = 0;
+};
+
+/// \brief MRPT's grid seen as an occupancy field, so that the tools written for a Hilbert map
+/// (ray casting, footprint checks) read the grid the same way: p(x) = 1 - P(free) of the cell
+/// holding x (MRPT's getCell), 0.5 outside the grid, piecewise constant (gradient 0). The grid
+/// is referenced, not copied: it must outlive the field, and a change to it is not seen by the
+/// field's revision().
+class GridOccupancyField final : public OccupancyField<2> {
+ public:
+  explicit GridOccupancyField(const mrpt::maps::COccupancyGridMap2D& grid) : grid_(grid) {}
+  double occupancy(const Vec<2>& x) const override;
+  double occupancy(const Vec<2>& x, Vec<2>& gradient) const override;
+  Box<2> bounds() const override;
+  /// \brief The cell size.
+  double resolution() const override { return grid_.getResolution(); }
+
+ private:
+  const mrpt::maps::COccupancyGridMap2D& grid_;
 };
 
 }  // namespace sfgmp::mrpt
