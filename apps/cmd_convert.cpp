@@ -44,7 +44,8 @@ struct ConvertOptions {
   // Options given on the command line (not just defaulted): each must apply to the input.
   struct {
     bool blockSize = false, rangeLimit = false, freePerMetre = false, noReturnCutoff = false,
-         maxPoints = false, lenient = false, seed = false, surfaceBand = false;
+         maxPoints = false, lenient = false, seed = false;
+    const char* surfaceBand = nullptr;  // the first --surface-free-* option given, if any
   } given;
 };
 
@@ -85,7 +86,7 @@ void rejectOptionsThatDoNotApply(const ConvertOptions& o, InputKind kind, const 
   reject(o.given.noReturnCutoff && kind != InputKind::CarmenLog && kind != InputKind::MrptLog,
          "--no-return-cutoff", "only laser logs have no-return beams");
   reject(o.given.surfaceBand && kind != InputKind::CarmenLog && kind != InputKind::MrptLog,
-         "--surface-free-*", "the surface band is sampled along 2D laser beams (logs)");
+         o.given.surfaceBand, "the surface band is sampled along 2D laser beams (logs)");
   reject(o.given.maxPoints && kind != InputKind::OctomapTree, "--max-points",
          "it caps the points taken from an OctoMap tree (.bt, .ot)");
   reject(o.given.lenient && kind != InputKind::CarmenLog, "--lenient",
@@ -182,13 +183,17 @@ void writeSplit(const ConvertOptions& o, const LabelledPoints<D>& all, bool bySc
     if (!o.testOutput.empty()) io::saveDataset(test, o.testOutput);
     report["n_train"] = train.size();
     report["n_test"] = test.size();
+    // What was written (the held-out part may come from testSource).
+    report["n_points"] = train.size() + test.size();
+    report["n_occupied"] =
+        (train.labels.array() == 1).count() + (test.labels.array() == 1).count();
   } else {
     io::saveDataset(all, o.output);
     report["n_train"] = all.size();
     report["n_test"] = 0;
+    report["n_points"] = all.size();
+    report["n_occupied"] = (all.labels.array() == 1).count();
   }
-  report["n_points"] = all.size();
-  report["n_occupied"] = (all.labels.array() == 1).count();
   report["dimension"] = D;
 }
 
@@ -391,7 +396,10 @@ const Register reg("convert", [](CLI::App& app) {
     o->given = {blockSize->count() > 0, rangeLimit->count() > 0, freePerMetre->count() > 0,
                 noReturnCutoff->count() > 0, maxPoints->count() > 0, lenient->count() > 0,
                 seed->count() > 0,
-                surfaceDepth->count() + surfaceSpacing->count() + surfaceIncidence->count() > 0};
+                surfaceDepth->count()       ? "--surface-free-depth"
+                : surfaceSpacing->count()   ? "--surface-free-spacing"
+                : surfaceIncidence->count() ? "--surface-free-incidence"
+                                            : nullptr};
     o->rawlogFormatGiven = rawlogFormat->count() > 0;
     run(*o);
   });

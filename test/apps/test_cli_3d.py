@@ -62,6 +62,9 @@ def test_export_convert_fit_eval_plan_compare(run, room3d, tmp_path):
     r = run("convert", tmp_path / "room.bt", "-o", tmp_path / "bad.csv", "--graph.free-margin",
             "0.1")
     assert r.code == 2 and "--graph.free-margin" in r.err and "does not apply" in r.err, r.err
+    r = run("convert", tmp_path / "room.bt", "-o", tmp_path / "bad.csv", "--surface-free-depth",
+            "0.2")
+    assert r.code == 2 and "--surface-free-depth" in r.err and "does not apply" in r.err, r.err
     r = run("fit", tmp_path / "tree.hds", "-o", tmp_path / "tree.hmap", "--spacing", "0.2",
             "--gamma", "15", "--json", "-q")
     assert r.code == 0, r.err
