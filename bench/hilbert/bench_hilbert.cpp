@@ -6,7 +6,8 @@
 ///
 /// Test points are sampled the reference's way: each return plus max(1, floor(d / 2)) free points
 /// per beam, ranges <= 40 m (ScanSamplingOptions::reference()); scan i is held out when
-/// floor(i / 10) mod 10 = 9. Training points take the default sampling (with the surface band).
+/// floor(i / 10) mod 10 = 9. The sparse map trains on the default sampling (with the surface band),
+/// the Fourier and Nystrom maps on the reference sampling (the band is sized for gamma 60).
 
 #include "bench_common.hpp"
 
@@ -70,11 +71,11 @@ void benchmark(const Args& args) {
   ScanSamplingOptions sampling;  // the default sampling, with the surface band
   sampling.seed = 1;
   const LabelledPoints<2> all = scansToPoints(carmen.scans, sampling);
-  LabelledPoints<2> train, test, unused;
+  LabelledPoints<2> train, test, unused, referenceTrain;
   splitByScanBlocks(all, 10, 10, train, unused);
   ScanSamplingOptions testSampling = ScanSamplingOptions::reference();  // the reference scheme
   testSampling.seed = 1;
-  splitByScanBlocks(scansToPoints(carmen.scans, testSampling), 10, 10, unused, test);
+  splitByScanBlocks(scansToPoints(carmen.scans, testSampling), 10, 10, referenceTrain, test);
   std::vector<LaserScan> trainScans;
   for (size_t i = 0; i < carmen.scans.size(); ++i)
     if (!isHeldOut(static_cast<int>(i), 10, 10)) trainScans.push_back(carmen.scans[i]);
@@ -101,7 +102,11 @@ void benchmark(const Args& args) {
     for (int r = 0; r < reps; ++r) {
       const auto t0 = Clock::now();
       const std::clock_t c0 = std::clock();  // CPU time of all threads: steadier under load
-      map = std::make_unique<HilbertMap<2>>(HilbertMap<2>::fit(train, o));
+      // The surface band is sized for the sparse features' kernel (gamma 60); the global
+      // approximations (gamma 2) train on the reference sampling (README, "How laser scans
+      // become training data").
+      map = std::make_unique<HilbertMap<2>>(
+          HilbertMap<2>::fit(kind == FeatureKind::Sparse ? train : referenceTrain, o));
       cpuTimes.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
       times.push_back(seconds(t0));
     }

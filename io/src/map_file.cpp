@@ -73,7 +73,8 @@ HilbertMapOptions readOptions(ByteReader& r) {
   o.cutoff = r.finite("options.cutoff");
   o.components = r.i32("options.components");
   const std::int32_t centres = r.i32("options.centres");
-  if (centres < 0 || centres > 1)
+  if (centres < static_cast<int>(NystromCentres::KMeans) ||
+      centres > static_cast<int>(NystromCentres::Random))
     r.fail("unknown Nystrom centre method " + std::to_string(centres));
   o.centres = static_cast<NystromCentres>(centres);
   o.margin = r.finite("options.margin");

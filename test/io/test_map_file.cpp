@@ -176,6 +176,30 @@ TEST_P(MapFileRoundTrip, TruncatedAndBitFlippedFilesAreRejected) {
   }
 }
 
+// Every centre method is stored and read back: `sfgmp fit --features fourier | nystrom` picks
+// NystromCentres::Random by default, which the reader once refused ("unknown Nystrom centre
+// method 2").
+TEST(MapFile, EveryNystromCentreMethodRoundTrips) {
+  test::TempDir dir;
+  for (const NystromCentres c :
+       {NystromCentres::KMeans, NystromCentres::Grid, NystromCentres::Random}) {
+    for (const FeatureKind kind : {FeatureKind::Fourier, FeatureKind::Nystrom}) {
+      HilbertMapOptions o;
+      o.features = kind;
+      o.gamma = 4.0;
+      o.components = 24;
+      o.epochs = 1;
+      o.centres = c;
+      const HilbertMap<2> map = HilbertMap<2>::fit(ballWorld<2>(200, 5), o);
+      const std::string path = dir.file("centres.hmap");
+      saveMap(map, path);
+      const HilbertMap<2> back = loadMapAs<2>(path);
+      EXPECT_EQ(back.options().centres, c);
+      expectSameMap(map, back);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllFeatures, MapFileRoundTrip,
                          ::testing::Values(FeatureKind::Sparse, FeatureKind::Fourier,
                                            FeatureKind::Nystrom),

@@ -84,8 +84,9 @@ struct LaserScan {
 /// t / sin(a) of its length: spaced along the beam, grazing beams would put 1 / sin(a) times
 /// the balancing mass in front of the walls they graze and erode them. Measured (bench/surface,
 /// same split): median -3 cm, 64 % within 5 cm, held-out AUC 0.981 (reference sampling 0.982,
-/// the grid 0.954). A map fitted with other features should be trained with surfaceBandFor of
-/// its own gamma and cutoff. surfaceFreeDepth = 0 gives the reference pipeline's sampling
+/// the grid 0.954). The global approximations (Fourier, Nystrom; gamma 2) lose held-out AUC
+/// with this band (Intel: Fourier 0.934 -> 0.921, Nystrom 0.806 -> 0.693; with
+/// surfaceBandFor(2, 1e-3) 0.928 and 0.789): train them on reference(). surfaceFreeDepth = 0 gives the reference pipeline's sampling
 /// (Ramos & Ott 2015; reference()), the default before the band was added.
 struct ScanSamplingOptions {
   double rangeLimit = 40.0;
