@@ -97,6 +97,13 @@ def run_shell(command, cwd, timeout=1200):
                           capture_output=True, timeout=timeout, stdin=subprocess.DEVNULL)
 
 
+def has_benchmarks(build):
+    """Whether the build holds the benchmark programs: the sanitizer builds leave them out (the
+    unit stage runs their documented commands)."""
+    cache = ROOT / build / "CMakeCache.txt"
+    return not cache.exists() or "SFGMP_BUILD_BENCH:BOOL=OFF" not in cache.read_text()
+
+
 def data_dir():
     return Path(os.environ.get("SFGMP_DATA", ROOT.parent / "shared" / "datasets"))
 
@@ -123,6 +130,8 @@ def test_shell_commands_run(doc, tmp_path):
         elif command.startswith(("bash scripts/", "python3 bench/", "build/")):
             cwd = ROOT
         build = os.environ.get("BUILD_DIR", "build")
+        if command.startswith("build/bench/") and not has_benchmarks(build):
+            continue
         if command.startswith("build/") and build != "build":
             command = build + command[len("build"):]
         if action == "help":

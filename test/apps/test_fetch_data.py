@@ -42,7 +42,9 @@ def origin(tmp_path, files=FILES):
 
 
 def fetch(*args, readme_path, base=NO_NETWORK, env=None):
-    e = {k: v for k, v in os.environ.items() if k != "SFGMP_DATA"}
+    # The script runs no sfgmp code: a sanitizer runtime preloaded for the Python suite (the asan
+    # stage of scripts/test.sh) stays out of the tools it runs (one aborted under it).
+    e = {k: v for k, v in os.environ.items() if k not in ("SFGMP_DATA", "LD_PRELOAD")}
     e.update({"SFGMP_DATASETS_README": str(readme_path), "SFGMP_FETCH_URL_BASE": base})
     e.update(env or {})
     return subprocess.run(["bash", str(SCRIPT), *map(str, args)], capture_output=True, text=True,
