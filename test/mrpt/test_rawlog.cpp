@@ -7,6 +7,7 @@
 #include "fixtures/worlds.hpp"
 #include "sfgmp/io/carmen.hpp"
 #include "sfgmp/mrpt/rawlog.hpp"
+#include "sfgmp/mrpt/scan_conversion.hpp"
 
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileGZOutputStream.h>
@@ -23,6 +24,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -408,4 +410,30 @@ TEST_F(RawlogTest, ScansMrptCannotRepresentAreRefusedBeforeWriting) {
   EXPECT_THROW(sfgmp::mrpt::writeRawlogScans(scans, path("nan.rawlog")), sfgmp::InvalidArgument);
   EXPECT_THROW(sfgmp::mrpt::writeRawlogScans(intelLikeScans(1), path("no/such/dir/x.rawlog")),
                std::runtime_error);
+}
+
+// MRPT's deserialisation copies the file's byte into a scan's rightToLeft bool; a corrupt rawlog
+// (fuzz/regressions/rawlog/scan_direction_flag_neither_0_nor_1.rawlog) left 254 there, and
+// reading that bool was undefined behaviour (UBSan: "load of value 254"). The scan is rejected,
+// naming the byte; 0 and 1 keep their meaning.
+TEST(ScanConversion, ADirectionFlagHoldingNeitherZeroNorOneIsRejected) {
+  mrpt::obs::CObservation2DRangeScan scan;
+  scan.aperture = 1.0;
+  scan.maxRange = 10;
+  scan.resizeScanAndAssign(3, 2.0f, true);
+  sfgmp::LaserScan out;
+  for (const unsigned char byte : {0, 1}) {
+    std::memcpy(&scan.rightToLeft, &byte, 1);
+    ASSERT_TRUE(sfgmp::mrpt::fromMrptScan(scan, mrpt::poses::CPose3D(), out));
+    EXPECT_NEAR(out.angles[0], byte == 1 ? -0.5 : 0.5, 1e-12);
+  }
+  const unsigned char corrupt = 254;
+  std::memcpy(&scan.rightToLeft, &corrupt, 1);
+  try {
+    sfgmp::mrpt::fromMrptScan(scan, mrpt::poses::CPose3D(), out);
+    FAIL() << "a rightToLeft byte of 254 was accepted";
+  } catch (const sfgmp::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("rightToLeft flag holds byte 254"), std::string::npos)
+        << e.what();
+  }
 }

@@ -45,7 +45,9 @@ std::uint64_t scanKey(const ::mrpt::obs::CObservation2DRangeScan& scan, double t
     if (i < n) mixDouble(r[i]);
   }
   mixDouble(scan.aperture);
-  mix(scan.rightToLeft ? 1u : 0u);
+  unsigned char rightToLeft = 0;  // its byte: a corrupt archive can leave neither 0 nor 1 there
+  std::memcpy(&rightToLeft, &scan.rightToLeft, 1);
+  mix(rightToLeft);
   mixDouble(scan.maxRange);
   for (int k = 0; k < 6; ++k) mixDouble(scan.sensorPose[k]);
   mixDouble(::mrpt::Clock::toDouble(scan.timestamp));

@@ -8,6 +8,7 @@
 #include <mrpt/math/wrap2pi.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace sfgmp::mrpt {
@@ -20,16 +21,26 @@ bool finitePose(const mrpt::poses::CPose3D& p) {
 
 // MRPT's CObservation2DRangeScan::getScanAngle, computed in double (MRPT uses float) and
 // defined for a single beam (MRPT divides by N - 1 = 0 there).
-double beamAngle(const mrpt::obs::CObservation2DRangeScan& scan, size_t i) {
+double beamAngle(const mrpt::obs::CObservation2DRangeScan& scan, bool rightToLeft, size_t i) {
   const size_t n = scan.getScanSize();
   if (n <= 1) return 0.0;
   const double aperture = scan.aperture;
   const double step = aperture / static_cast<double>(n - 1);
-  return scan.rightToLeft ? -0.5 * aperture + step * static_cast<double>(i)
-                          : 0.5 * aperture - step * static_cast<double>(i);
+  return rightToLeft ? -0.5 * aperture + step * static_cast<double>(i)
+                     : 0.5 * aperture - step * static_cast<double>(i);
 }
 
 }  // namespace
+
+bool scanRightToLeft(const mrpt::obs::CObservation2DRangeScan& scan) {
+  static_assert(sizeof(bool) == 1, "a bool is one byte");
+  unsigned char byte = 0;
+  std::memcpy(&byte, &scan.rightToLeft, 1);
+  if (byte > 1)
+    throw InvalidArgument("MRPT scan: its rightToLeft flag holds byte " + std::to_string(byte) +
+                          ", neither 0 nor 1 (a corrupt archive)");
+  return byte == 1;
+}
 
 bool fromMrptScan(const mrpt::obs::CObservation2DRangeScan& scan,
                   const mrpt::poses::CPose3D& robotPose, LaserScan& out,
@@ -43,6 +54,7 @@ bool fromMrptScan(const mrpt::obs::CObservation2DRangeScan& scan,
   const bool upright = zz >= cosTol;
   if (!upright && zz > -cosTol) return false;  // tilted: not a planar scan of the floor plan
 
+  const bool rightToLeft = scanRightToLeft(scan);
   const size_t n = scan.getScanSize();
   LaserScan s;
   s.x = sensor.x();
@@ -53,7 +65,7 @@ bool fromMrptScan(const mrpt::obs::CObservation2DRangeScan& scan,
   s.angles.resize(n);
   s.ranges.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const double a = beamAngle(scan, i);
+    const double a = beamAngle(scan, rightToLeft, i);
     if (upright) {
       s.angles[i] = a;
     } else {

@@ -53,10 +53,17 @@ inline void ScanImportOptions::validate() const { validateFields(*this); }
 /// mounted upside down mirrors the angles). A range flagged invalid by getScanRangeValidity(i)
 /// (no echo) becomes maxRange, i.e. a no-return beam for scansToPoints. The timestamp is
 /// mrpt::Clock::toDouble (s). Returns false (leaving `out` untouched) when the sensor is not
-/// horizontal within the tolerance; throws InvalidArgument on a non-finite pose.
+/// horizontal within the tolerance; throws InvalidArgument on a non-finite pose, or a
+/// rightToLeft flag holding neither 0 nor 1 (scanRightToLeft).
 bool fromMrptScan(const mrpt::obs::CObservation2DRangeScan& scan,
                   const mrpt::poses::CPose3D& robotPose, LaserScan& out,
                   const ScanImportOptions& options = {});
+
+/// \brief `scan.rightToLeft`, read as the byte that is stored there. MRPT's deserialisation copies
+/// the file's byte into the bool, so a corrupt archive leaves e.g. 254 in it, and loading a bool
+/// that holds neither 0 nor 1 is undefined behaviour. Throws InvalidArgument (naming the byte)
+/// for such a byte.
+bool scanRightToLeft(const mrpt::obs::CObservation2DRangeScan& scan);
 
 /// \brief An MRPT scan equivalent to `scan`, and the robot pose to insert it at.
 ///
