@@ -30,6 +30,10 @@ if [ ${#targets[@]} -eq 0 ]; then
 fi
 out="$BUILD_DIR/fuzz"
 mkdir -p "$out"
+# The ASan build links the shared sanitizer runtime (scripts/build.sh), and a libFuzzer target
+# lists libFuzzer's C++ library before it, so the runtime is preloaded to come first (the
+# fork-mode children inherit it). Only the fuzzers get it: not the tools of this script.
+PRELOAD=$(ldd "$BUILD_DIR/fuzz/fuzz_${targets[0]}" | awk '/libclang_rt\.asan/ { print $3 }')
 # Leaks are findings too; libFuzzer's own limits bound each input: 25 s, 2 GiB of RSS, and no
 # single allocation above it (the targets set a memory budget of 256 MiB, see fuzz_support.hpp).
 # Inputs are at most 16 KiB: enough for every format's structure, and it keeps legitimate work
@@ -52,7 +56,7 @@ run_one() {
     while read -r flag; do extra+=("$flag"); done < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' fuzz/"$name".options)
   fi
   local rc=0
-  "$BUILD_DIR/fuzz/fuzz_$name" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=2048 \
+  LD_PRELOAD="$PRELOAD" "$BUILD_DIR/fuzz/fuzz_$name" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=2048 \
     -max_len=16384 -print_final_stats=1 "${extra[@]}" -artifact_prefix="$art" "$work" \
     >"$out/$name.log" 2>&1 || rc=$?
   echo "$rc" >"$out/$name.rc"
@@ -77,7 +81,7 @@ known_oom() {
   local name="$1" input="$2" frame
   # fast_unwind_on_malloc=0: the frame-pointer unwinder stops in the uninstrumented library that
   # allocated (e.g. after a std::deque frame of MRPT's), short of the frame that names the cause.
-  frame=$(ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
+  frame=$(ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" LD_PRELOAD="$PRELOAD" \
     "$BUILD_DIR/fuzz/fuzz_$name" -malloc_limit_mb=256 -rss_limit_mb=2048 "$input" 2>&1 |
     sed -n 's/^ *#[0-9]* 0x[0-9a-f]* in //p' |
     grep -v -E '^(__sanitizer|__asan|__lsan|__interceptor|fuzzer::|operator new|malloc|calloc|realloc|aligned_alloc|posix_memalign|memalign|std::|void std::|__gnu_cxx::)' |
