@@ -32,10 +32,9 @@ LabelledPoints<D> ballWorld(int n, unsigned seed) {
 }
 
 template <int D>
-HilbertMap<D> fitted(FeatureKind kind, NystromCentres centres = NystromCentres::KMeans) {
+HilbertMap<D> fitted(FeatureKind kind) {
   HilbertMapOptions o;
   o.features = kind;
-  o.centres = centres;
   o.spacing = 0.5;
   o.gamma = 4.0;
   o.components = 48;
@@ -128,19 +127,6 @@ TEST_P(MapFileRoundTrip, Exact2D) {
   expectSameMap(map, loadMapAs<2>(path));
 }
 
-// The options keep every centre method (the defaults' random and greedy included).
-TEST(MapFile, NystromMapsRoundTripWithEveryCentreMethod) {
-  test::TempDir dir;
-  for (NystromCentres c : {NystromCentres::KMeans, NystromCentres::Grid, NystromCentres::Random,
-                           NystromCentres::Greedy}) {
-    SCOPED_TRACE(enumName(c));
-    const HilbertMap<2> map = fitted<2>(FeatureKind::Nystrom, c);
-    const std::string path = dir.file("nystrom-" + enumName(c) + ".hmap");
-    saveMap(map, path);
-    expectSameMap(map, loadMapAs<2>(path));
-  }
-}
-
 TEST_P(MapFileRoundTrip, Exact3D) {
   test::TempDir dir;
   const HilbertMap<3> map = fitted<3>(GetParam());
@@ -186,6 +172,31 @@ TEST_P(MapFileRoundTrip, TruncatedAndBitFlippedFilesAreRejected) {
       FAIL() << "a bit flip at byte " << at << " was accepted";
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Every centre method is stored and read back: `sfgmp fit --features fourier | nystrom` picks
+// NystromCentres::Random by default, which the reader once refused ("unknown Nystrom centre
+// method 2").
+TEST(MapFile, EveryNystromCentreMethodRoundTrips) {
+  test::TempDir dir;
+  for (const NystromCentres c :
+       {NystromCentres::KMeans, NystromCentres::Grid, NystromCentres::Random,
+        NystromCentres::Greedy}) {
+    for (const FeatureKind kind : {FeatureKind::Fourier, FeatureKind::Nystrom}) {
+      HilbertMapOptions o;
+      o.features = kind;
+      o.gamma = 4.0;
+      o.components = 24;
+      o.epochs = 1;
+      o.centres = c;
+      const HilbertMap<2> map = HilbertMap<2>::fit(ballWorld<2>(200, 5), o);
+      const std::string path = dir.file("centres.hmap");
+      saveMap(map, path);
+      const HilbertMap<2> back = loadMapAs<2>(path);
+      EXPECT_EQ(back.options().centres, c);
+      expectSameMap(map, back);
     }
   }
 }
