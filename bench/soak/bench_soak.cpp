@@ -2,8 +2,10 @@
 /// \brief Soak: N planning calls on one map, cycling SFGMP, RKHS and the OMPL baselines (RRT*,
 /// PRM*, RRT-Connect), each call with its own seed and start-goal pair; prints the resident
 /// memory (RSS) after every block of calls beside its baseline, the RSS after the warm-up
-/// blocks, and the growth per 100 calls after warm-up (least squares). A leak or an unbounded
-/// cache shows as a positive slope; flat memory as a slope near 0.
+/// blocks, and the growth per 100 calls after warm-up (least squares). Beside the RSS, the bytes
+/// the C heap has handed out and not taken back (glibc's mallinfo2: in-use chunks and mmapped
+/// blocks): a leak or an unbounded cache grows both, while an RSS that grows over a flat heap is
+/// the allocator's free-but-kept pages (fragmentation), not memory the program holds.
 ///
 ///   bench_soak [--calls N (1000)] [--block B (50)] [--warmup W blocks (2)] [--json FILE]
 ///
@@ -19,6 +21,7 @@
 #include "sfgmp/ompl/baselines.hpp"
 #endif
 
+#include <malloc.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -41,6 +44,27 @@ double residentBytes() {
   long size = 0, resident = 0;
   statm >> size >> resident;
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+// Bytes of the C heap in use (allocated and not freed), glibc's mallinfo2.
+double heapBytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
+}
+
+// Least-squares slope (bytes per call) of samples y[k] taken after (k + 1) * block calls,
+// over k >= first; n receives the number of samples used.
+double slopePerCall(const std::vector<double>& y, int block, int first, int& n) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  n = 0;
+  for (std::size_t k = static_cast<std::size_t>(first); k < y.size(); ++k, ++n) {
+    const double x = static_cast<double>((k + 1) * static_cast<std::size_t>(block));
+    sx += x;
+    sy += y[k];
+    sxx += x * x;
+    sxy += x * y[k];
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
 double mib(double bytes) { return bytes / (1024.0 * 1024.0); }
@@ -77,9 +101,9 @@ void soak(int calls, int block, int warmup, const std::string& jsonPath) {
 #if SFGMP_BENCH_WITH_OMPL
   names.insert(names.end(), {"rrtstar", "prmstar", "rrtconnect"});
 #endif
-  std::vector<double> rss;  // after each block
+  std::vector<double> rss, heap;  // after each block
   std::vector<int> successes(names.size(), 0), runs(names.size(), 0);
-  const double before = residentBytes();
+  const double before = residentBytes(), heapBefore = heapBytes();
   const auto t0 = std::chrono::steady_clock::now();
   for (int c = 0; c < calls; ++c) {
     const std::size_t which = static_cast<std::size_t>(c) % names.size();
@@ -109,23 +133,20 @@ void soak(int calls, int block, int warmup, const std::string& jsonPath) {
 #endif
     ++runs[which];
     if (status == PlannerStatus::ExactSolution) ++successes[which];
-    if ((c + 1) % block == 0) rss.push_back(residentBytes());
+    if ((c + 1) % block == 0) {
+      rss.push_back(residentBytes());
+      heap.push_back(heapBytes());
+    }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // Growth after warm-up: least-squares slope of RSS against calls over the later blocks.
+  // Growth after warm-up: least-squares slopes against calls over the later blocks.
   const double baseline = rss[static_cast<std::size_t>(warmup)];
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double heapBaseline = heap[static_cast<std::size_t>(warmup)];
   int n = 0;
-  for (std::size_t k = static_cast<std::size_t>(warmup); k < rss.size(); ++k, ++n) {
-    const double x = static_cast<double>((k + 1) * static_cast<std::size_t>(block));
-    sx += x;
-    sy += rss[k];
-    sxx += x * x;
-    sxy += x * rss[k];
-  }
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);  // bytes per call
+  const double slope = slopePerCall(rss, block, warmup, n);  // bytes per call
+  const double heapSlope = slopePerCall(heap, block, warmup, n);
 
   std::printf("soak: %d planning calls on one map (%s), %.1f s\n", calls,
               [&] {
@@ -134,15 +155,22 @@ void soak(int calls, int block, int warmup, const std::string& jsonPath) {
                 return s;
               }().c_str(),
               seconds);
-  std::printf("%8s %12s %22s %14s\n", "calls", "RSS (MiB)", "after warm-up (MiB)", "difference");
+  std::printf("%8s %10s %14s %11s %12s %14s %11s\n", "calls", "RSS (MiB)", "after warm-up",
+              "difference", "heap (MiB)", "after warm-up", "difference");
   for (std::size_t k = 0; k < rss.size(); ++k)
-    std::printf("%8zu %12.2f %22.2f %+14.2f\n", (k + 1) * static_cast<std::size_t>(block),
-                mib(rss[k]), mib(baseline), mib(rss[k] - baseline));
+    std::printf("%8zu %10.2f %14.2f %+11.2f %12.2f %14.2f %+11.2f\n",
+                (k + 1) * static_cast<std::size_t>(block), mib(rss[k]), mib(baseline),
+                mib(rss[k] - baseline), mib(heap[k]), mib(heapBaseline),
+                mib(heap[k] - heapBaseline));
   std::printf("RSS before the first call %.2f MiB, after warm-up (%d calls) %.2f MiB, at the end "
               "%.2f MiB\n",
               mib(before), (warmup + 1) * block, mib(baseline), mib(rss.back()));
-  std::printf("growth after warm-up: %+.1f KiB per 100 calls (least squares over %d blocks)\n",
-              slope * 100 / 1024.0, n);
+  std::printf("heap in use before the first call %.2f MiB, after warm-up %.2f MiB, at the end "
+              "%.2f MiB\n",
+              mib(heapBefore), mib(heapBaseline), mib(heap.back()));
+  std::printf("growth after warm-up (least squares over %d blocks): RSS %+.1f KiB, heap in use "
+              "%+.1f KiB per 100 calls\n",
+              n, slope * 100 / 1024.0, heapSlope * 100 / 1024.0);
   for (std::size_t i = 0; i < names.size(); ++i)
     std::printf("  %-10s %4d calls, %4d exact solutions\n", names[i].c_str(), runs[i],
                 successes[i]);
@@ -157,6 +185,11 @@ void soak(int calls, int block, int warmup, const std::string& jsonPath) {
   j["rss_end_bytes"] = rss.back();
   j["growth_bytes_per_100_calls"] = slope * 100;
   j["rss_per_block_bytes"] = rss;
+  j["heap_before_bytes"] = heapBefore;
+  j["heap_after_warmup_bytes"] = heapBaseline;
+  j["heap_end_bytes"] = heap.back();
+  j["heap_growth_bytes_per_100_calls"] = heapSlope * 100;
+  j["heap_per_block_bytes"] = heap;
   for (std::size_t i = 0; i < names.size(); ++i)
     j["exact_solutions"][names[i]] = {successes[i], runs[i]};
   bench::writeJson(jsonPath, j);
@@ -168,8 +201,8 @@ void soak(int calls, int block, int warmup, const std::string& jsonPath) {
 int main(int argc, char** argv) {
   CLI::App app{
       "N planning calls on one Hilbert map, cycling SFGMP, RKHS and the OMPL baselines; prints "
-      "the RSS per block beside the RSS after warm-up, and the growth per 100 calls after "
-      "warm-up.",
+      "the RSS and the heap in use per block beside their values after warm-up, and their growth "
+      "per 100 calls after warm-up.",
       "bench_soak"};
   int calls = 1000, block = 50, warmup = 2;
   std::string jsonPath;
