@@ -313,8 +313,8 @@ const Register reg("convert", [](CLI::App& app) {
       "Turn a laser log (CARMEN .log/.clf, MRPT .rawlog / .simplemap), an OctoMap (.bt/.ot,\n"
       "ScanGraph .graph) or a point file (.hds, .csv) into a training dataset (.hds native binary,\n"
       "or .csv): an occupied point at each return, max(1, floor(d * free-per-metre)) free points\n"
-      "uniformly along each beam of length d, and for a 2D laser log a surface band of free points\n"
-      "just before each return (see --surface-free-*; ScanSamplingOptions); a tree gives its\n"
+      "uniformly along each beam of length d, and for a 2D laser log with --surface-free-depth a\n"
+      "surface band of free points just before each return (ScanSamplingOptions); a tree gives its\n"
       "leaves' centres. Inputs made of\n"
       "scans hold out blocks of scans, the others single points in a seeded random order. An\n"
       "option that does not apply to the input is an error.\n"
@@ -359,8 +359,9 @@ const Register reg("convert", [](CLI::App& app) {
       ->default_val(0.0)->check(CLI::NonNegativeNumber);
   auto* surfaceDepth = cmd->add_option("--surface-free-depth", o->sampling.surfaceFreeDepth,
                                        "Surface band: extra free points over this length of each "
-                                       "beam before its return (m; logs); 0: the reference "
-                                       "sampling. Default: the support of the default features")
+                                       "beam before its return (m; logs); 0 (default): the "
+                                       "reference sampling, no band. The band that balances the "
+                                       "default features: 0.3393, their support")
       ->default_val(o->sampling.surfaceFreeDepth)->check(CLI::NonNegativeNumber);
   auto* surfaceSpacing = cmd->add_option("--surface-free-spacing",
                                          o->sampling.surfaceFreeSpacing,

@@ -10,7 +10,7 @@
 /// every map on one fixed test set (the reference sampling of the held-out scans, seed 1, as in
 /// bench_hilbert). Two Hilbert maps are fitted on the same training scans: with the reference
 /// pipeline's sampling (ScanSamplingOptions::surfaceFreeDepth = 0) and with the sampling given
-/// on the command line (default: ScanSamplingOptions' defaults, i.e. the surface band).
+/// on the command line (default: the surface band of the default features, surfaceBandFor).
 
 #include "bench_common.hpp"
 
@@ -38,7 +38,8 @@ namespace {
 
 struct Args {
   std::string dataDir, jsonPath;
-  ScanSamplingOptions sampling;
+  ScanSamplingOptions sampling =
+      ScanSamplingOptions{}.surfaceBandFor(HilbertMapOptions{}.gamma, HilbertMapOptions{}.cutoff);
   double beyond = 1.0;
   double tolerance = 0.05;
   int reps = 3;

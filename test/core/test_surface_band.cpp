@@ -1,5 +1,5 @@
 // The surface band of ScanSamplingOptions: where its free points go (against the density it
-// promises), that its defaults balance the default kernel, and the oracle it exists for: a
+// promises), that surfaceBandFor balances the default kernel, and the oracle it exists for: a
 // straight wall scanned from a few poses comes out of the fit with its 0.5 contour on the wall.
 #include "sfgmp/dataset.hpp"
 #include "sfgmp/hilbert_map.hpp"
@@ -18,6 +18,12 @@ namespace {
 constexpr double kWallY = 3.0;       // the wall: the segment y = 3, |x| <= kWallHalf
 constexpr double kWallHalf = 6.0;
 constexpr double kMaxRange = 30.0;
+
+// The sampling with the band of the default features (the band is off by default).
+ScanSamplingOptions withBand() {
+  const HilbertMapOptions m;
+  return ScanSamplingOptions{}.surfaceBandFor(m.gamma, m.cutoff);
+}
 
 // A scan from (x, y) facing +y, 181 beams over 180 degrees, of the wall (no return elsewhere).
 LaserScan wallScan(double x, double y) {
@@ -42,7 +48,7 @@ LaserScan wallScan(double x, double y) {
 // Free points per beam within the last `depth` metres before the hit of beam `beam` of a scan
 // from the origin, averaged over `count` copies of the scan (each draws its own points).
 double freePointsNearTheHit(const ScanSamplingOptions& o, int beam, int count,
-                            double depth = ScanSamplingOptions{}.surfaceFreeDepth) {
+                            double depth = withBand().surfaceFreeDepth) {
   const LaserScan s = wallScan(0, 0);
   const std::vector<LaserScan> scans(static_cast<size_t>(count), s);
   const LabelledPoints<2> d = scansToPoints(scans, o);
@@ -61,7 +67,7 @@ double freePointsNearTheHit(const ScanSamplingOptions& o, int beam, int count,
 }
 
 TEST(SurfaceBand, OneFreePointPerSpacingOfDepthAcrossTheSurface) {
-  ScanSamplingOptions o;
+  ScanSamplingOptions o = withBand();
   o.freePerMetre = 0;  // one uniform free point per beam, on (0, d)
   const double depth = o.surfaceFreeDepth, spacing = o.surfaceFreeSpacing;
   // Beam 90 meets the wall head on (sin a = 1, range 3 m); beam 30 at 30 degrees to it
@@ -79,7 +85,7 @@ TEST(SurfaceBand, OneFreePointPerSpacingOfDepthAcrossTheSurface) {
 }
 
 TEST(SurfaceBand, FreePointsKeepTheFreeMarginAndTheBandStopsAtTheSensor) {
-  ScanSamplingOptions o;
+  ScanSamplingOptions o = withBand();
   o.freeMargin = 0.05;
   o.surfaceFreeDepth = 5.0;  // longer than the 3 m beam: the band is cut at the sensor
   LaserScan s = wallScan(0, 0);
@@ -94,14 +100,15 @@ TEST(SurfaceBand, FreePointsKeepTheFreeMarginAndTheBandStopsAtTheSensor) {
   }
 }
 
-TEST(SurfaceBand, DefaultsBalanceTheDefaultKernel) {
+TEST(SurfaceBand, TheBandForTheDefaultKernelBalancesItAndIsOffByDefault) {
   const HilbertMapOptions m;
   const ScanSamplingOptions o;
   const ScanSamplingOptions b = o.surfaceBandFor(m.gamma, m.cutoff);
   EXPECT_NEAR(b.surfaceFreeSpacing, 0.5 * std::sqrt(M_PI / 60.0), 1e-12);
   EXPECT_NEAR(b.surfaceFreeDepth, std::sqrt(std::log(1000.0) / 60.0), 1e-12);
-  EXPECT_NEAR(o.surfaceFreeSpacing, b.surfaceFreeSpacing, 1e-4);
-  EXPECT_NEAR(o.surfaceFreeDepth, b.surfaceFreeDepth, 1e-4);
+  EXPECT_NEAR(o.surfaceFreeSpacing, b.surfaceFreeSpacing, 1e-4);  // the documented 0.1144 m
+  EXPECT_NEAR(b.surfaceFreeDepth, 0.3393, 1e-4);                    // and 0.3393 m
+  EXPECT_EQ(o.surfaceFreeDepth, 0.0);  // off by default: the reference pipeline's sampling
   EXPECT_EQ(ScanSamplingOptions::reference().surfaceFreeDepth, 0.0);
   try {
     o.surfaceBandFor(-1, 1e-3);
@@ -133,7 +140,7 @@ std::vector<double> contourOffsets(const ScanSamplingOptions& sampling) {
 }
 
 TEST(SurfaceBand, AFittedWallHasItsContourOnTheWall) {
-  const std::vector<double> band = contourOffsets(ScanSamplingOptions{});
+  const std::vector<double> band = contourOffsets(withBand());
   for (double e : band) EXPECT_LE(std::abs(e), 0.04) << "contour off the wall by " << e << " m";
   EXPECT_LE(std::abs(median(band)), 0.02);
   // The reference sampling, same scans: the bias the band removes, the wall in front of itself.

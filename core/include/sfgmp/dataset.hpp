@@ -55,7 +55,8 @@ struct LaserScan {
 ///    freePerMetre = 0.5 this is the reference pipeline's max(1, floor(d / 2));
 ///  - no return (d >= maxRange): free points only, drawn the same way on (0, noReturnCutoff),
 ///    when noReturnCutoff > 0.
-///  - surface free evidence, for a return (when surfaceFreeDepth > 0): more free points over
+///  - surface free evidence, for a return (when surfaceFreeDepth > 0; off by default): more
+///    free points over
 ///    the last min(surfaceFreeDepth, d - freeMargin) metres of the beam before the return,
 ///    stratified, one per surfaceFreeSpacing of depth across the surface: along the beam they
 ///    are surfaceFreeSpacing / sin(a) apart, a the angle between the beam and the surface, whose
@@ -78,31 +79,40 @@ struct LaserScan {
 /// front of it weigh (1 / s) int_0^inf k(t) dt = sqrt(pi / gamma) / (2 s). They balance, so
 /// that the 0.5 contour sits at the surface, for s = sqrt(pi / gamma) / 2, and the band needs
 /// to reach as deep as the features do, r_c = sqrt(ln(1 / cutoff) / gamma) (SparseFeatures).
-/// The defaults are these for the default features (HilbertMapOptions: gamma 60 / m^2, cutoff
-/// 1e-3): surfaceFreeSpacing = 0.1144 m, surfaceFreeDepth = 0.3393 m (surfaceBandFor). The
+/// For the default features (HilbertMapOptions: gamma 60 / m^2, cutoff 1e-3) these are
+/// surfaceFreeSpacing = 0.1144 m, surfaceFreeDepth = 0.3393 m (surfaceBandFor). The
 /// spacing counts depth across the surface because a beam at incidence a crosses a depth t in
 /// t / sin(a) of its length: spaced along the beam, grazing beams would put 1 / sin(a) times
 /// the balancing mass in front of the walls they graze and erode them. Measured (bench/surface,
 /// same split): median -3 cm, 64 % within 5 cm, held-out AUC 0.981 (reference sampling 0.982,
-/// the grid 0.954). The global approximations (Fourier, Nystrom; gamma 2) lose held-out AUC
-/// with this band (Intel: Fourier 0.934 -> 0.921, Nystrom 0.806 -> 0.693; with
-/// surfaceBandFor(2, 1e-3) 0.928 and 0.789): train them on reference(). surfaceFreeDepth = 0 gives the reference pipeline's sampling
-/// (Ramos & Ott 2015; reference()), the default before the band was added.
+/// the grid 0.954). A map fitted with other features should be trained with surfaceBandFor of
+/// its own gamma and cutoff, or without the band: the global approximations (Fourier, Nystrom;
+/// gamma 2) lose held-out AUC with the default features' band (Intel: Fourier 0.934 -> 0.921,
+/// Nystrom 0.806 -> 0.693; with surfaceBandFor(2, 1e-3) 0.928 and 0.789).
+///
+/// Why it is off by default (surfaceFreeDepth = 0, the reference pipeline's sampling, Ramos &
+/// Ott 2015; reference()). Balancing the masses puts p = 0.5 on each face of a wall, so a wall
+/// thinner than the kernel, seen from both sides, keeps only a little above 0.5 between its
+/// faces: on the Intel-Lab map fitted with the band, a wall that the reference sampling's map
+/// holds at p = 0.96 is at p = 0.52, and SFGMP's default planning (bench_compare) routed
+/// through it and failed two of the 24 pairs that it solves on the reference map. Turn the band
+/// on (surfaceBandFor, `--surface-free-depth 0.3393`) where the walls' positions matter more
+/// than thin walls' margins, e.g. for a disc robot's clearance in doors.
 struct ScanSamplingOptions {
   double rangeLimit = 40.0;
   double freePerMetre = 0.5;
   double noReturnCutoff = 0.0;
   double freeMargin = 0.0;
-  double surfaceFreeDepth = 0.3393;
+  double surfaceFreeDepth = 0.0;
   double surfaceFreeSpacing = 0.1144;
   bool surfaceFreeIncidence = true;
   std::uint64_t seed = 0;
 
   /// \brief Throws InvalidArgument naming the first option out of range.
   void validate() const;
-  /// \brief The reference pipeline's sampling (Ramos & Ott 2015): these defaults without the
-  /// surface band (surfaceFreeDepth = 0). The held-out test sets of the benchmarks use it, so
-  /// that their AUCs stay comparable across sampling choices.
+  /// \brief The reference pipeline's sampling (Ramos & Ott 2015): these defaults, explicitly
+  /// without the surface band (surfaceFreeDepth = 0). The held-out test sets of the benchmarks
+  /// use it, so that their AUCs stay comparable across sampling choices.
   static ScanSamplingOptions reference() {
     ScanSamplingOptions o;
     o.surfaceFreeDepth = 0;
