@@ -129,19 +129,19 @@ def test_intel_log_converts_to_the_documented_split(run, data_dir, tmp_path):
     log = data_dir / "intel" / "intel.gfs.log"
     if not log.exists():
         pytest.skip("Intel-Lab log not available")
-    # The reference sampling (no surface band) samples every scan alike.
+    # The default, the reference sampling (no surface band), samples every scan alike.
     r = run("convert", log, "-o", tmp_path / "r.hds", "--holdout-every", 10,
-            "--test-out", tmp_path / "rh.hds", "--surface-free-depth", 0, "--json", "-q")
+            "--test-out", tmp_path / "rh.hds", "--json", "-q")
     assert r.code == 0, r.err
     j = r.json()
     assert j["n_scans"] == 910
     # 910 scans in blocks of 10: blocks 9, 19, ..., 89 are held out -> 9 blocks of 10 scans.
     assert 0.08 < j["n_test"] / j["n_points"] < 0.12
     assert j["n_points"] == j["n_train"] + j["n_test"]
-    # The defaults add the surface band to the training points only: the held-out file is the
-    # reference sampling's, byte for byte.
+    # The surface band goes into the training points only: the held-out file is the reference
+    # sampling's, byte for byte.
     r = run("convert", log, "-o", tmp_path / "t.hds", "--holdout-every", 10,
-            "--test-out", tmp_path / "h.hds", "--json", "-q")
+            "--test-out", tmp_path / "h.hds", "--surface-free-depth", 0.3393, "--json", "-q")
     assert r.code == 0, r.err
     d = r.json()
     assert d["n_test"] == j["n_test"] and d["n_train"] > 1.5 * j["n_train"]
