@@ -3,6 +3,7 @@
 /// poses and ranges (read back by MRPT itself as well as by us), and malformed files rejected
 /// with a message naming them.
 
+#include "../io/test_support.hpp"
 #include "fixtures/paths.hpp"
 #include "fixtures/worlds.hpp"
 #include "sfgmp/io/carmen.hpp"
@@ -39,18 +40,10 @@ namespace {
 
 class RawlogTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sfgmp_test_rawlog_" + std::string(::testing::UnitTest::GetInstance()
-                                                   ->current_test_info()
-                                                   ->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  // A folder of this run's own: another test run on the machine writes the same names.
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
-  fs::path dir_;
+  const sfgmp::test::TempDir dir_;
 };
 
 // Intel-like scans: 180 beams 1 degree apart from -90 degrees (asymmetric about the heading),
@@ -117,7 +110,7 @@ TEST_F(RawlogTest, WriteThenReadReproducesPosesAndRanges) {
   expectSameScans(scans, back);
   // Nothing but the file itself was left in the folder (the temporary was renamed).
   int entries = 0;
-  for (const auto& e : fs::directory_iterator(dir_)) (void)e, ++entries;
+  for (const auto& e : fs::directory_iterator(dir_.path())) (void)e, ++entries;
   EXPECT_EQ(entries, 1);
   // Uncompressed (level 0) reads the same.
   sfgmp::mrpt::RawlogWriteOptions plain;
@@ -404,7 +397,7 @@ TEST_F(RawlogTest, ScansMrptCannotRepresentAreRefusedBeforeWriting) {
     EXPECT_NE(std::string(e.what()).find("scan 2"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(path("bad.rawlog")));
-  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(fs::is_empty(dir_.path()));
   scans = intelLikeScans(1);
   scans[0].ranges[3] = std::nan("");
   EXPECT_THROW(sfgmp::mrpt::writeRawlogScans(scans, path("nan.rawlog")), sfgmp::InvalidArgument);
