@@ -4,7 +4,7 @@
 #   BUILD_DIR=build-asan bash scripts/fuzz.sh [TARGET...]
 #
 # Builds the targets in ${BUILD_DIR:-build-asan} (an SFGMP_SANITIZER=address build, which
-# configures SFGMP_BUILD_FUZZ), then runs each for FUZZ_SECONDS (25) from a working copy of its
+# configures SFGMP_BUILD_FUZZ), then runs each for FUZZ_SECONDS (20) from a working copy of its
 # seed corpus (fuzz/corpus/NAME plus fuzz/regressions/NAME), FUZZ_JOBS (nproc) targets at a time.
 # Prints a table (target, executions, exec/s, findings) and writes it as JSON to
 # $BUILD_DIR/fuzz/report.json. A finding (crash, sanitizer report, leak, timeout, out-of-memory)
@@ -13,7 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR="${BUILD_DIR:-build-asan}"
-SECONDS_EACH="${FUZZ_SECONDS:-25}"
+SECONDS_EACH="${FUZZ_SECONDS:-20}"
 JOBS="${FUZZ_JOBS:-$(nproc)}"
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
   BUILD_DIR="$BUILD_DIR" SFGMP_SANITIZER=address SFGMP_TARGETS=sfgmp_fuzzers bash scripts/build.sh

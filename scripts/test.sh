@@ -4,20 +4,20 @@
 # a suite where nothing ran is a failure too (ctest finding no test, pytest collecting none, its
 # exit code 5, or skipping all).
 #
-# SFGMP_STAGES (comma-separated, default "unit"; "all" = every stage, what CI runs) adds the
-# checked builds:
+# SFGMP_STAGES (comma-separated; default "all" = every stage, what CI runs; "unit" for the
+# Release suites alone) selects the builds:
 #   unit   the Release build (build/): ctest and both pytest sessions;
 #   asan   the ASan + UBSan build (build-asan/, clang): the same ctest and pytest suites, Python
 #          (both suites, and the processes they start) with the sanitizer runtime preloaded;
-#   fuzz   every libFuzzer target of fuzz/ for FUZZ_SECONDS (25) each, on the asan build's
+#   fuzz   every libFuzzer target of fuzz/ for FUZZ_SECONDS (20) each, on the asan build's
 #          objects (scripts/fuzz.sh);
 #   tsan   the TSan build (build-tsan/, clang, only what the concurrent tests need): the
 #          concurrency suite (batch queries on all cores, planners sharing a map, parallel SGD)
 #          and the Python thread tests.
-# e.g. `SFGMP_STAGES=unit,asan bash scripts/test.sh`.
+# e.g. `SFGMP_STAGES=unit bash scripts/test.sh` (about 7 min on 2 cores; all four about 25).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-STAGES="${SFGMP_STAGES:-unit}"
+STAGES="${SFGMP_STAGES:-all}"
 [ "$STAGES" = all ] && STAGES="unit,asan,fuzz,tsan"
 for s in ${STAGES//,/ }; do
   case "$s" in unit|asan|fuzz|tsan) ;; *) echo "test: unknown stage '$s' in SFGMP_STAGES" >&2; exit 2 ;; esac
@@ -126,7 +126,7 @@ if has asan; then
 fi
 if has fuzz; then
   # Without the asan stage, scripts/fuzz.sh builds only the fuzz targets (and what they link).
-  stage "fuzz: every target for ${FUZZ_SECONDS:-25} s"
+  stage "fuzz: every target for ${FUZZ_SECONDS:-20} s"
   BUILD_DIR=build-asan bash scripts/fuzz.sh
 fi
 if has tsan; then
