@@ -59,6 +59,7 @@ double queriesPerSecond(const HilbertMap<2>& map, const PointSet<2>& x, int thre
 struct Args {
   std::string dataDir, out, jsonPath;
   int reps = 3;
+  int seeds = 3;
   std::vector<std::string> features = {"sparse", "fourier", "nystrom"};
 };
 
@@ -120,6 +121,21 @@ void benchmark(const Args& args) {
                                   {"gamma", o.gamma}, {"epochs", o.epochs}};
     std::fprintf(stderr, "sfgmp %-8s fit %.3f s  AUC %.4f\n", toString(kind).c_str(),
                  median(times), r.auc);
+    // The global approximations draw their features with the seed: their AUC over seeds
+    // 0 .. seeds-1 (seed 0 is the timed fit above), compared with scikit-learn's over the same
+    // random_state values.
+    if (kind != FeatureKind::Sparse) {
+      std::vector<double> aucs = {r.auc};
+      for (int s = 1; s < args.seeds; ++s) {
+        HilbertMapOptions os = o;
+        os.seed = static_cast<std::uint64_t>(s);
+        const HilbertMap<2> m = HilbertMap<2>::fit(referenceTrain, os);
+        m.occupancyBatch(test.points, p);
+        aucs.push_back(classificationReport(p, test.labels).auc);
+        std::fprintf(stderr, "sfgmp %-8s seed %d AUC %.4f\n", toString(kind).c_str(), s, aucs.back());
+      }
+      j["sfgmp"][toString(kind)]["auc_by_seed"] = aucs;
+    }
     if (kind == FeatureKind::Sparse) sparseMap = std::move(map);
   }
 
@@ -205,6 +221,9 @@ int main(int argc, char** argv) {
                "bench_hilbert"};
   bench::addDataDir(app, args.dataDir);
   app.add_option("--out", args.out, "Also write the split as train.csv / test.csv here");
+  app.add_option("--seeds", args.seeds,
+                 "Fourier / Nystrom: AUC over seeds 0 .. N-1 (the fit is timed at seed 0)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--features", args.features,
                  "Feature kinds to fit (sparse, fourier, nystrom); queries and MRPT's grid run "
                  "with sparse")

@@ -7,9 +7,12 @@ throughput), then builds the same model the way a Python user would -- scikit-le
 very same train/test points, and prints one table with every figure beside its baseline.
 
 The dense feature maps (Fourier, Nystrom) are printed beside their scikit-learn counterparts at
-the same kernel and feature count, with the time and AUC ratios from this run.
+the same kernel and feature count, with the time and AUC ratios from this run. Both draw their
+features at random, and one draw's AUC moves by about 0.01-0.02 with the seed, so the AUC is
+compared as the mean over seeds 0 .. N-1 on each side (`--seeds`, random_state for scikit-learn);
+the fits are timed at seed 0.
 
-Usage: run_bench.py [--build build] [--data-dir DIR] [--out DIR] [--reps 3]
+Usage: run_bench.py [--build build] [--data-dir DIR] [--out DIR] [--reps 3] [--seeds 3]
                     [--features sparse,fourier,nystrom]
 """
 import argparse
@@ -31,7 +34,7 @@ SKLEARN_NAMES = {"fourier": "RBFSampler(1000) + SGDClassifier",
                  "nystrom": "Nystroem(300) + SGDClassifier"}
 
 
-def sklearn_rows(train_csv, test_csv, kinds, seed=0):
+def sklearn_rows(train_csv, test_csv, kinds, seeds=1):
     from sklearn.kernel_approximation import Nystroem, RBFSampler
     from sklearn.linear_model import SGDClassifier
     from sklearn.metrics import roc_auc_score
@@ -41,29 +44,34 @@ def sklearn_rows(train_csv, test_csv, kinds, seed=0):
     rows = {}
     # Same kernels and sizes as sfgmp's defaults for the global approximations (gamma 2 / m^2).
     makers = {
-        "fourier": lambda: RBFSampler(gamma=2.0, n_components=1000, random_state=seed),
-        "nystrom": lambda: Nystroem(gamma=2.0, n_components=300, random_state=seed),
+        "fourier": lambda seed: RBFSampler(gamma=2.0, n_components=1000, random_state=seed),
+        "nystrom": lambda seed: Nystroem(gamma=2.0, n_components=300, random_state=seed),
     }
     for kind in kinds:
-        name, make = SKLEARN_NAMES[kind], makers[kind]
-        t0, c0 = time.perf_counter(), time.process_time()
-        features = make().fit(xtr)
-        ftr = features.transform(xtr)
-        clf = SGDClassifier(loss="log_loss", penalty="elasticnet", alpha=1e-6, l1_ratio=0.15,
-                            max_iter=5, tol=None, random_state=seed)
-        clf.fit(ftr, ytr)
-        fit_seconds = time.perf_counter() - t0
-        fit_cpu_seconds = time.process_time() - c0  # all threads (BLAS included)
-        p = clf.predict_proba(features.transform(xte))[:, 1]
-        rows[name] = {
-            "kind": kind,
-            "fit_seconds": fit_seconds,
-            "fit_cpu_seconds": fit_cpu_seconds,
-            "auc": float(roc_auc_score(yte, p)),
-            "accuracy": float(np.mean((p > 0.5) == (yte == 1))),
-        }
-        print(f"sklearn {name}: fit {fit_seconds:.2f} s AUC {rows[name]['auc']:.4f}",
-              file=sys.stderr)
+        name = SKLEARN_NAMES[kind]
+        for seed in range(seeds):  # seed 0 is the timed fit; the others give the AUC's spread
+            t0, c0 = time.perf_counter(), time.process_time()
+            features = makers[kind](seed).fit(xtr)
+            ftr = features.transform(xtr)
+            clf = SGDClassifier(loss="log_loss", penalty="elasticnet", alpha=1e-6, l1_ratio=0.15,
+                                max_iter=5, tol=None, random_state=seed)
+            clf.fit(ftr, ytr)
+            fit_seconds = time.perf_counter() - t0
+            fit_cpu_seconds = time.process_time() - c0  # all threads (BLAS included)
+            p = clf.predict_proba(features.transform(xte))[:, 1]
+            auc = float(roc_auc_score(yte, p))
+            if seed == 0:
+                rows[name] = {
+                    "kind": kind,
+                    "fit_seconds": fit_seconds,
+                    "fit_cpu_seconds": fit_cpu_seconds,
+                    "auc": auc,
+                    "accuracy": float(np.mean((p > 0.5) == (yte == 1))),
+                    "auc_by_seed": [],
+                }
+            rows[name]["auc_by_seed"].append(auc)
+            print(f"sklearn {name} seed {seed}: fit {fit_seconds:.2f} s AUC {auc:.4f}",
+                  file=sys.stderr)
     return rows
 
 
@@ -90,6 +98,9 @@ def main():
                                                                       "datasets")))
     ap.add_argument("--out", default=os.path.join(root, "results", "bench_hilbert"))
     ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--seeds", type=int, default=3,
+                    help="Fourier / Nystrom: AUC over seeds (random_state) 0 .. N-1 on both sides; "
+                         "the fits are timed at seed 0")
     ap.add_argument("--features", default="sparse,fourier,nystrom",
                     help="feature kinds to fit (comma-separated); queries and MRPT's grid come "
                          "with sparse, scikit-learn's rows with fourier / nystrom")
@@ -99,12 +110,13 @@ def main():
     exe = os.path.join(args.build, "bench", "hilbert", "bench_hilbert")
     json_path = os.path.join(args.out, "cpp.json")
     subprocess.run([exe, "--data-dir", args.data_dir, "--out", args.out, "--reps",
-                    str(args.reps), "--features", ",".join(kinds), "--json", json_path],
+                    str(args.reps), "--seeds", str(args.seeds), "--features", ",".join(kinds),
+                    "--json", json_path],
                    check=True, stdout=sys.stderr)
     with open(json_path) as f:
         cpp = json.load(f)
     sk = sklearn_rows(os.path.join(args.out, "train.csv"), os.path.join(args.out, "test.csv"),
-                      [k for k in kinds if k in SKLEARN_NAMES])
+                      [k for k in kinds if k in SKLEARN_NAMES], args.seeds)
     load = os.getloadavg()[0]
 
     lines, checks = [], []
@@ -127,8 +139,16 @@ def main():
                          f"{v['fit_cpu_seconds']:.3f} | {w['fit_cpu_seconds']:.3f} | "
                          f"{v['fit_cpu_seconds'] / w['fit_cpu_seconds']:.3f}x | {v['auc']:.4f} | "
                          f"{w['auc']:.4f} | {v['auc'] - w['auc']:+.4f} |")
-            checks.append((f"{kind}: AUC >= scikit-learn's", v["auc"] >= w["auc"],
-                           f"{v['auc']:.4f} vs {w['auc']:.4f}"))
+            ours_s, theirs_s = v["auc_by_seed"], w["auc_by_seed"]
+            lines.append(f"|   AUC by seed 0..{len(ours_s) - 1} | | | | | | | "
+                         f"{' / '.join(f'{a:.4f}' for a in ours_s)} | "
+                         f"{' / '.join(f'{a:.4f}' for a in theirs_s)} | |")
+            mean_o, mean_t = float(np.mean(ours_s)), float(np.mean(theirs_s))
+            lines.append(f"|   AUC mean (min) over seeds | | | | | | | {mean_o:.4f} "
+                         f"({min(ours_s):.4f}) | {mean_t:.4f} ({min(theirs_s):.4f}) | "
+                         f"{mean_o - mean_t:+.4f} |")
+            checks.append((f"{kind}: mean AUC over {len(ours_s)} seeds >= scikit-learn's",
+                           mean_o >= mean_t, f"{mean_o:.4f} vs {mean_t:.4f}"))
             checks.append((f"{kind}: fit faster than scikit-learn's",
                            v["fit_seconds"] < w["fit_seconds"],
                            f"{v['fit_seconds']:.3f} s vs {w['fit_seconds']:.3f} s"))

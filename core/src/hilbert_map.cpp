@@ -61,7 +61,7 @@ HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind, double dataRe
     o.learningRate = 5.0;
     o.decaySteps = 3.0e4;
     o.epochs = 5;
-    o.centres = NystromCentres::Random;
+    o.centres = NystromCentres::Supervised;
   } else if (dataResolution > o.spacing) {
     o.spacing = dataResolution;
     o.gamma = defaultGammaFor(o.spacing);
@@ -156,7 +156,8 @@ void HilbertMap<D>::checkMemoryFor(const HilbertMapOptions& options, const Box<D
 
 template <int D>
 std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& points,
-                                                           const HilbertMapOptions& options) {
+                                                           const HilbertMapOptions& options,
+                                                           const Eigen::VectorXi& labels) {
   options.validate();
   const Box<D> extent = boundsFor(points, options);  // throws for no points
   const Vec<D> origin = extent.lo;
@@ -175,7 +176,7 @@ std::unique_ptr<FeatureMap<D>> HilbertMap<D>::makeFeatures(const PointSet<D>& po
                                                         options.seed);
     case FeatureKind::Nystrom:
       return std::make_unique<NystromFeatures<D>>(
-          NystromFeatures<D>::chooseCentres(points, options.components, options.centres,
+          NystromFeatures<D>::chooseCentres(points, labels, options.components, options.centres,
                                             options.seed, 0, options.gamma),
           options.gamma);
   }
@@ -187,7 +188,7 @@ HilbertMap<D> HilbertMap<D>::fit(const LabelledPoints<D>& data, const HilbertMap
                                  const ProgressCallback& progress) {
   data.validate("training data");
   if (data.size() == 0) throw InvalidArgument("HilbertMap::fit: no training points");
-  HilbertMap map = untrainedFor(data.points, options);
+  HilbertMap map = untrainedFor(data.points, options, data.labels);
   map.train(data, options.epochs, progress);
   return map;
 }
@@ -203,8 +204,9 @@ Box<D> HilbertMap<D>::boundsFor(const PointSet<D>& points, const HilbertMapOptio
 
 template <int D>
 HilbertMap<D> HilbertMap<D>::untrainedFor(const PointSet<D>& points,
-                                          const HilbertMapOptions& options) {
-  std::unique_ptr<FeatureMap<D>> features = makeFeatures(points, options);
+                                          const HilbertMapOptions& options,
+                                          const Eigen::VectorXi& labels) {
+  std::unique_ptr<FeatureMap<D>> features = makeFeatures(points, options, labels);
   return HilbertMap(std::move(features), options, boundsFor(points, options));
 }
 

@@ -1,6 +1,6 @@
 /// \file nystrom_features.cpp
 /// \brief Nystrom features phi(x) = K_mm^{-1/2} k_m(x); inducing points by k-means, on a grid, as
-/// a uniform sample, or by greedy reduction of the Nystrom error.
+/// a uniform sample, by greedy reduction of the Nystrom error, or by a supervised forward fit.
 
 #include "sfgmp/nystrom_features.hpp"
 
@@ -95,6 +95,203 @@ std::vector<Eigen::Index> greedyCentres(const PointSet<D>& sample, int component
   return picked;
 }
 
+// log(1 + e^z) - y z, the logistic loss of logit z for label y, without overflow.
+double logisticLoss(double z, int y) {
+  return (z > 0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z))) - y * z;
+}
+
+// The minimiser over b of a convex loss(b), by Newton steps from b = 0 halved until the
+// loss does not rise (at most 20 steps; stops when a step is below 1e-6 of max(1, |b|)).
+// `loss(b, gradient, curvature)` returns the loss and, when the pointers are not null, its first
+// and second derivatives; `ridge` keeps a flat curvature's step finite.
+template <class Loss>
+double lineSearch(const Loss& loss, double ridge) {
+  double b = 0;
+  for (int it = 0; it < 20; ++it) {
+    double gradient = 0, curvature = 0;
+    const double at = loss(b, &gradient, &curvature);
+    double step = -gradient / (curvature + ridge);
+    while (std::abs(step) > 1e-12 && !(loss(b + step, nullptr, nullptr) <= at)) step *= 0.5;
+    if (!(std::abs(step) > 1e-12)) break;
+    b += step;
+    if (std::abs(step) < 1e-6 * std::max(1.0, std::abs(b))) break;
+  }
+  return b;
+}
+
+// Supervised selection (see chooseCentres): indices into the first `candidates` points of `sample`
+// of the M centres picked, in order. A forward stagewise fit of the logistic loss over the sample
+// with one RBF k(., c) per step (Zhu & Hastie's import vector selection, with a line search along
+// the new kernel in place of a full refit, as in Friedman's gradient boosting): with the sample's
+// logits f, residuals r = y - sigmoid(f) and Newton weights w = sigmoid(f) (1 - sigmoid(f)),
+// candidate c's gradient is g_c = sum_d r_d k_cd and its curvature h_c = sum_d w_d k_cd^2. Adding
+// beta k(., c) lowers the loss by about g_c^2 / (2 h_c) (at beta = g_c / h_c): the best c is
+// taken, f moves by the beta that minimises the loss along k(., c), and only the candidates that
+// share a sample point with c are scored again. Kernel values below `neglect`
+// count as 0 (the sums run over the points within reach, found through a grid of cells of that
+// reach; neglect = 0 keeps every pair).
+template <int D>
+std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eigen::VectorXi& labels,
+                                            Eigen::Index candidates, int components, double gamma,
+                                            double neglect) {
+  const Eigen::Index n = sample.rows();
+  const double reach2 = neglect > 0 ? std::log(1.0 / neglect) / gamma
+                                    : std::numeric_limits<double>::infinity();
+  // The sample sorted by grid cell (cells of side `reach`; a single cell when every pair counts).
+  const Vec<D> lo = sample.colwise().minCoeff().transpose();
+  const double side = std::isfinite(reach2) ? std::sqrt(reach2) : 0.0;
+  auto cellOf = [&](Eigen::Index i) {
+    Eigen::Matrix<std::int64_t, D, 1> c = Eigen::Matrix<std::int64_t, D, 1>::Zero();
+    if (side > 0)
+      for (int a = 0; a < D; ++a)
+        c[a] = static_cast<std::int64_t>(std::floor((sample(i, a) - lo[a]) / side));
+    return c;
+  };
+  auto key = [](const Eigen::Matrix<std::int64_t, D, 1>& c) {
+    std::uint64_t k = 0;
+    for (int a = 0; a < D; ++a) k = (k << 21) | (static_cast<std::uint64_t>(c[a] + 1) & 0x1fffff);
+    return k;
+  };
+  std::vector<std::pair<std::uint64_t, Eigen::Index>> byCell(static_cast<size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) byCell[static_cast<size_t>(i)] = {key(cellOf(i)), i};
+  std::sort(byCell.begin(), byCell.end());
+  // Sample points within reach of candidate c, in increasing index order.
+  auto within = [&](Eigen::Index c, std::vector<Eigen::Index>& out) {
+    out.clear();
+    const Eigen::Matrix<std::int64_t, D, 1> home = cellOf(c);
+    const int cells = side > 0 ? static_cast<int>(std::pow(3, D)) : 1;
+    for (int j = 0; j < cells; ++j) {
+      Eigen::Matrix<std::int64_t, D, 1> q = home;
+      for (int a = 0, r = j; a < D && side > 0; ++a, r /= 3) q[a] += r % 3 - 1;
+      if ((q.array() < 0).any()) continue;
+      const std::uint64_t k = key(q);
+      auto it = std::lower_bound(byCell.begin(), byCell.end(), std::make_pair(k, Eigen::Index{0}));
+      for (; it != byCell.end() && it->first == k; ++it)
+        if ((sample.row(it->second) - sample.row(c)).squaredNorm() < reach2) out.push_back(it->second);
+    }
+    std::sort(out.begin(), out.end());
+  };
+  // Candidate -> sample points (CSR with kernel values), counted first to check the budget.
+  std::vector<std::size_t> start(static_cast<size_t>(candidates) + 1, 0);
+#pragma omp parallel
+  {
+    std::vector<Eigen::Index> near;
+#pragma omp for schedule(dynamic, 16)
+    for (Eigen::Index c = 0; c < candidates; ++c) {
+      within(c, near);
+      start[static_cast<size_t>(c) + 1] = near.size();
+    }
+  }
+  for (Eigen::Index c = 0; c < candidates; ++c)
+    start[static_cast<size_t>(c) + 1] += start[static_cast<size_t>(c)];
+  const std::size_t pairs = start.back();
+  checkMemory(static_cast<double>(pairs), 2 * sizeof(Eigen::Index) + 2 * sizeof(double),
+              "nystrom features: supervised centres, " + std::to_string(candidates) +
+                  " candidates x their neighbours among " + std::to_string(n) +
+                  " samples (option maxSamples)");
+  std::vector<Eigen::Index> point(pairs);
+  std::vector<double> kern(pairs);
+#pragma omp parallel
+  {
+    std::vector<Eigen::Index> near;
+#pragma omp for schedule(dynamic, 16)
+    for (Eigen::Index c = 0; c < candidates; ++c) {
+      within(c, near);
+      std::size_t e = start[static_cast<size_t>(c)];
+      for (Eigen::Index d : near) {
+        point[e] = d;
+        kern[e++] = std::exp(-gamma * (sample.row(d) - sample.row(c)).squaredNorm());
+      }
+    }
+  }
+  // Sample point -> candidates that reach it (the transpose, in increasing candidate order).
+  std::vector<std::size_t> tstart(static_cast<size_t>(n) + 1, 0);
+  for (std::size_t e = 0; e < pairs; ++e) ++tstart[static_cast<size_t>(point[e]) + 1];
+  for (Eigen::Index d = 0; d < n; ++d) tstart[static_cast<size_t>(d) + 1] += tstart[static_cast<size_t>(d)];
+  std::vector<Eigen::Index> tcand(pairs);
+  {
+    std::vector<std::size_t> fill(tstart.begin(), tstart.end() - 1);
+    for (Eigen::Index c = 0; c < candidates; ++c)
+      for (std::size_t e = start[static_cast<size_t>(c)]; e < start[static_cast<size_t>(c) + 1]; ++e)
+        tcand[fill[static_cast<size_t>(point[e])]++] = c;
+  }
+  // The fit starts from the sample's base rate (kept off 0 and 1).
+  const double rate = std::clamp(labels.cast<double>().mean(), 1e-3, 1.0 - 1e-3);
+  Eigen::VectorXd f = Eigen::VectorXd::Constant(n, std::log(rate / (1.0 - rate)));
+  Eigen::VectorXd r(n), w(n);
+  auto refresh = [&](Eigen::Index d) {
+    const double p = 1.0 / (1.0 + std::exp(-f[d]));
+    r[d] = labels[d] - p;
+    w[d] = p * (1.0 - p);
+  };
+  for (Eigen::Index d = 0; d < n; ++d) refresh(d);
+  Eigen::VectorXd g(candidates), h(candidates);
+  auto score = [&](Eigen::Index c) {
+    double gc = 0, hc = 0;
+    for (std::size_t e = start[static_cast<size_t>(c)]; e < start[static_cast<size_t>(c) + 1]; ++e) {
+      gc += r[point[e]] * kern[e];
+      hc += w[point[e]] * kern[e] * kern[e];
+    }
+    g[c] = gc;
+    h[c] = hc + NystromFeatures<D>::kSupervisedRidge;
+  };
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index c = 0; c < candidates; ++c) score(c);
+  std::vector<char> chosen(static_cast<size_t>(candidates), 0);
+  std::vector<Eigen::Index> stamp(static_cast<size_t>(candidates), -1), touched;
+  std::vector<Eigen::Index> picked;
+  picked.reserve(static_cast<size_t>(components));
+  while (static_cast<int>(picked.size()) < components) {
+    Eigen::Index p = -1;
+    double best = -1;
+    for (Eigen::Index c = 0; c < candidates; ++c) {
+      if (chosen[static_cast<size_t>(c)]) continue;
+      const double v = g[c] * g[c] / h[c];
+      if (v > best) {
+        best = v;
+        p = c;
+      }
+    }
+    if (p < 0) break;
+    chosen[static_cast<size_t>(p)] = 1;
+    picked.push_back(p);
+    const std::size_t e0 = start[static_cast<size_t>(p)], e1 = start[static_cast<size_t>(p) + 1];
+    const double beta = lineSearch(
+        [&](double b, double* gradient, double* curvature) {
+          double loss = 0, gr = 0, cu = 0;
+          for (std::size_t e = e0; e < e1; ++e) {
+            const double z = f[point[e]] + b * kern[e];
+            loss += logisticLoss(z, labels[point[e]]);
+            if (gradient) {
+              const double q = 1.0 / (1.0 + std::exp(-z));
+              gr += (q - labels[point[e]]) * kern[e];
+              cu += q * (1.0 - q) * kern[e] * kern[e];
+            }
+          }
+          if (gradient) *gradient = gr;
+          if (curvature) *curvature = cu;
+          return loss;
+        },
+        NystromFeatures<D>::kSupervisedRidge);
+    const auto step = static_cast<Eigen::Index>(picked.size());
+    touched.clear();
+    for (std::size_t e = e0; e < e1; ++e) {
+      const Eigen::Index d = point[e];
+      f[d] += beta * kern[e];
+      refresh(d);
+      for (std::size_t t = tstart[static_cast<size_t>(d)]; t < tstart[static_cast<size_t>(d) + 1]; ++t)
+        if (stamp[static_cast<size_t>(tcand[t])] != step) {
+          stamp[static_cast<size_t>(tcand[t])] = step;
+          touched.push_back(tcand[t]);
+        }
+    }
+    const auto nt = static_cast<std::ptrdiff_t>(touched.size());
+#pragma omp parallel for schedule(static) if (nt > 256)
+    for (std::ptrdiff_t i = 0; i < nt; ++i) score(touched[static_cast<size_t>(i)]);
+  }
+  return picked;
+}
+
 }  // namespace
 
 template <int D>
@@ -125,6 +322,14 @@ template <int D>
 PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int components,
                                               NystromCentres method, std::uint64_t seed,
                                               int maxSamples, double gamma) {
+  return chooseCentres(points, Eigen::VectorXi(), components, method, seed, maxSamples, gamma);
+}
+
+template <int D>
+PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points,
+                                              const Eigen::VectorXi& labels, int components,
+                                              NystromCentres method, std::uint64_t seed,
+                                              int maxSamples, double gamma) {
   if (components <= 0)
     throw InvalidArgument("nystrom features: components must be > 0, got " +
                           std::to_string(components));
@@ -133,7 +338,19 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int com
     throw InvalidArgument("nystrom features: maxSamples must be >= 0 (0: the method's default), got " +
                           std::to_string(maxSamples));
   if (method == NystromCentres::Greedy) detail::requirePositive(gamma, "nystrom features: gamma (greedy centres)");
-  if (maxSamples == 0) maxSamples = method == NystromCentres::Greedy ? kGreedySamples : kKMeansSamples;
+  if (method == NystromCentres::Supervised) {
+    detail::requirePositive(gamma, "nystrom features: gamma (supervised centres)");
+    if (labels.size() != points.rows())
+      throw InvalidArgument("nystrom features: supervised centres need a label for every point, got " +
+                            std::to_string(labels.size()) + " labels for " +
+                            std::to_string(points.rows()) + " points");
+    if ((labels.array() != 0 && labels.array() != 1).any())
+      throw InvalidArgument("nystrom features: supervised centres need labels 0 (free) or 1 (occupied)");
+  }
+  if (maxSamples == 0)
+    maxSamples = method == NystromCentres::Greedy       ? kGreedySamples
+                 : method == NystromCentres::Supervised ? kSupervisedSamples
+                                                        : kKMeansSamples;
   if (method == NystromCentres::Grid) {
     const Vec<D> lo = points.colwise().minCoeff().transpose();
     const Vec<D> hi = points.colwise().maxCoeff().transpose();
@@ -167,8 +384,10 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int com
                               ? static_cast<Eigen::Index>(components)
                               : std::min<Eigen::Index>(n, std::max(maxSamples, components));
   PointSet<D> sample(ns, D);
+  Eigen::VectorXi sampleLabels;
   if (ns == n) {
     sample = points;
+    sampleLabels = labels;
   } else {
     std::vector<Eigen::Index> idx(static_cast<size_t>(n));
     for (Eigen::Index i = 0; i < n; ++i) idx[static_cast<size_t>(i)] = i;
@@ -177,12 +396,25 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points, int com
       std::swap(idx[static_cast<size_t>(i)], idx[static_cast<size_t>(j)]);
       sample.row(i) = points.row(idx[static_cast<size_t>(i)]);
     }
+    if (labels.size() == n) {
+      sampleLabels.resize(ns);
+      for (Eigen::Index i = 0; i < ns; ++i) sampleLabels[i] = labels[idx[static_cast<size_t>(i)]];
+    }
   }
   if (method == NystromCentres::Random) return sample;
   if (ns < components)
     throw InvalidArgument("nystrom features: " + std::to_string(components) + " " +
                           enumName(method) + " centres requested from only " +
                           std::to_string(ns) + " points");
+  if (method == NystromCentres::Supervised) {
+    const Eigen::Index candidates =
+        std::min<Eigen::Index>(ns, std::max<Eigen::Index>(4 * Eigen::Index{components}, ns / 15));
+    const std::vector<Eigen::Index> picked = supervisedCentres<D>(
+        sample, sampleLabels, candidates, components, gamma, kSupervisedNeglect);
+    PointSet<D> c(static_cast<Eigen::Index>(picked.size()), D);
+    for (Eigen::Index k = 0; k < c.rows(); ++k) c.row(k) = sample.row(picked[static_cast<size_t>(k)]);
+    return c;
+  }
   if (method == NystromCentres::Greedy) {
     checkMemory(static_cast<double>(ns) * static_cast<double>(ns), 8.0,
                 "nystrom features: greedy centres from " + std::to_string(ns) +

@@ -74,7 +74,7 @@ HilbertMapOptions readOptions(ByteReader& r) {
   o.components = r.i32("options.components");
   const std::int32_t centres = r.i32("options.centres");
   if (centres < static_cast<int>(NystromCentres::KMeans) ||
-      centres > static_cast<int>(NystromCentres::Greedy))
+      centres > static_cast<int>(NystromCentres::Supervised))
     r.fail("unknown Nystrom centre method " + std::to_string(centres));
   o.centres = static_cast<NystromCentres>(centres);
   o.margin = r.finite("options.margin");

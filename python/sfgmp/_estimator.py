@@ -144,7 +144,8 @@ def _install(cls):
         always free and occupied).
         """
         if not self.fitted:
-            self._start(options_from_params(self), _points(X))
+            dataset = isinstance(X, (_core.Dataset2D, _core.Dataset3D))
+            self._start(options_from_params(self), X if dataset else _points(X), y)
             _learned(self, X, y)
         self._partial_fit(X, y, scan)
         return self

@@ -298,19 +298,22 @@ gamma : float
       .def_static(
           "choose_centres",
           [](ArrayLike points, int components, EnumName methodName, std::uint64_t seed,
-             int maxSamples, double gamma) {
+             int maxSamples, double gamma, ArrayLike labels) {
             const NystromCentres method = toEnum<NystromCentres>(methodName, &nystromCentresFromString);
             PointsIn<D> in(points, "points", false, /*allowEmpty=*/false);
             PointSet<D> copy = in.copy();
+            Eigen::VectorXi y;
+            if (!labels.is_none()) y = toLabels(labels, "labels", copy.rows());
             PointSet<D> out;
             {
               py::gil_scoped_release release;
-              out = Nystrom::chooseCentres(copy, components, method, seed, maxSamples, gamma);
+              out = Nystrom::chooseCentres(copy, y, components, method, seed, maxSamples, gamma);
             }
             return toNumpy<D>(out);
           },
           py::arg("points"), py::arg("components"), py::arg("method") = NystromCentres::KMeans,
           py::arg("seed") = 0, py::arg("max_samples") = 0, py::arg("gamma") = 0.0,
+          py::arg("labels") = py::none(),
           R"doc(Picks M inducing points from data.
 
 Parameters
@@ -321,14 +324,19 @@ components : int
 method : NystromCentres or str, default "kmeans"
     k-means (Lloyd, k-means++ seeding, on at most `max_samples` points drawn with `seed`), a
     regular grid over the data's bounding box ("grid"), M data points drawn uniformly
-    ("random"), or "greedy": on at most `max_samples` points drawn with `seed`, the points that
+    ("random"), "greedy": on at most `max_samples` points drawn with `seed`, the points that
     one by one most reduce the Nystrom approximation error of the kernel matrix over them
-    (Smola & Schoelkopf 2000; needs `gamma`).
+    (Smola & Schoelkopf 2000; needs `gamma`), or "supervised": on at most `max_samples`
+    labelled points drawn with `seed`, the points whose kernel, added one at a time to a
+    logistic fit of the labels, lowers its loss the most (import vector selection, Zhu &
+    Hastie 2005; needs `gamma` and `labels`). The Nystrom maps' default.
 seed : int, default 0
 max_samples : int, default 0
-    0: the method's default (20000 for k-means, 2000 for greedy).
+    0: the method's default (20000 for k-means, 2000 for greedy, 60000 for supervised).
 gamma : float, default 0
-    The kernel's RBF parameter (1/m^2); required by "greedy".
+    The kernel's RBF parameter (1/m^2); required by "greedy" and "supervised".
+labels : array_like, shape (N,), optional
+    1 occupied, 0 (or -1) free; required by "supervised", ignored by the others.
 
 Returns
 -------
@@ -355,7 +363,10 @@ void bindFeatures(py::module_& m) {
       .value("grid", NystromCentres::Grid, "a regular grid over the data's bounding box")
       .value("random", NystromCentres::Random, "a uniform sample of the data points")
       .value("greedy", NystromCentres::Greedy,
-             "data points that most reduce the Nystrom error, one by one (Smola & Schoelkopf)");
+             "data points that most reduce the Nystrom error, one by one (Smola & Schoelkopf)")
+      .value("supervised", NystromCentres::Supervised,
+             "data points whose kernel most lowers a logistic fit's loss, one by one (import "
+             "vectors, Zhu & Hastie); needs the labels");
   enumFromString(centres, &nystromCentresFromString);
 
   bindFeatureMaps<2>(m);

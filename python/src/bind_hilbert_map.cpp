@@ -12,6 +12,20 @@ namespace sfgmp::python {
 
 namespace {
 
+// The points of an (N, D) array or a dataset, with their labels when given (a dataset carries
+// its own): the input of the calls that build a map's features before training.
+template <int D>
+std::pair<PointSet<D>, Eigen::VectorXi> pointsWithLabels(py::handle points, py::handle labels,
+                                                          const char* name) {
+  if (labels.is_none() && !py::isinstance<LabelledPoints<D>>(points)) {
+    PointsIn<D> in(points, name, false, /*allowEmpty=*/false);
+    return {in.copy(), Eigen::VectorXi()};
+  }
+  LabelledPoints<D> data = toDataset<D>(points, labels, py::none());
+  if (data.size() == 0) throw py::value_error(std::string(name) + ": no points");
+  return {std::move(data.points), std::move(data.labels)};
+}
+
 template <int D>
 py::object logits(const GuardedHilbertMap<D>& map, ArrayLike points) {
   PointsIn<D> in(points, "points", /*allowSingle=*/true);
@@ -139,32 +153,32 @@ ValueError
       "fit() in place with these options (the estimator's fit builds them from its params).");
   cls.def(
       "_start",
-      [](Map& map, const HilbertMapOptions& options, ArrayLike points) {
-        PointsIn<D> in(points, "X", false, /*allowEmpty=*/false);
-        PointSet<D> copy = in.copy();
+      [](Map& map, const HilbertMapOptions& options, ArrayLike points, ArrayLike labels) {
+        auto [copy, y] = pointsWithLabels<D>(points, labels, "X");
         py::gil_scoped_release release;
-        Base fresh = Base::untrainedFor(copy, options);
+        Base fresh = Base::untrainedFor(copy, options, y);
         const WriteLock lock(map);
         map.replace(std::move(fresh));
       },
-      py::arg("options"), py::arg("points"),
+      py::arg("options"), py::arg("points"), py::arg("labels") = py::none(),
       "Becomes an untrained map whose features and bounds suit data spread like `points` "
-      "(the first partial_fit of an unfitted estimator).");
+      "(the first partial_fit of an unfitted estimator; supervised Nystrom centres also need "
+      "the batch's `labels`).");
   cls.def_property_readonly(
       "fitted", [](const Map& map) { return map.fitted(); },
       "False for an estimator made by HilbertMapND(**params) until fit / partial_fit.");
   cls.def_static(
       "make_features",
-      [](ArrayLike points, const std::optional<HilbertMapOptions>& options) {
-        PointsIn<D> in(points, "points", false, /*allowEmpty=*/false);
-        PointSet<D> copy = in.copy();
+      [](ArrayLike points, const std::optional<HilbertMapOptions>& options, ArrayLike labels) {
+        auto [copy, y] = pointsWithLabels<D>(points, labels, "points");
         const HilbertMapOptions o = options.value_or(HilbertMapOptions{});
         py::gil_scoped_release release;
-        return Base::makeFeatures(copy, o);
+        return Base::makeFeatures(copy, o, y);
       },
-      py::arg("points"), py::arg("options") = py::none(),
+      py::arg("points"), py::arg("options") = py::none(), py::arg("labels") = py::none(),
       "The features `options` describe for data spread like `points` (the sparse grid covers "
-      "their bounding box plus options.margin; Nystrom centres come from them).");
+      "their bounding box plus options.margin; Nystrom centres come from them, and supervised "
+      "centres from their `labels` too).");
   cls.def(
       "train",
       [](Map& map, ArrayLike points, ArrayLike labels, int epochs, ArrayLike scan) {

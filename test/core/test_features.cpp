@@ -1,6 +1,9 @@
 // Every feature map's values against the kernel it approximates, and every Jacobian against
 // central finite differences, in 2D and 3D.
+#include "sfgmp/classification_metrics.hpp"
+#include "sfgmp/dataset.hpp"
 #include "sfgmp/features.hpp"
+#include "sfgmp/hilbert_map.hpp"
 #include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
@@ -249,6 +252,187 @@ TEST(Features, NystromGreedyCentresOnDuplicatesAndBadArguments) {
   EXPECT_EQ(message(0, 2.0), "");
   EXPECT_THROW(NystromFeatures<2>::chooseCentres(pts, 21, NystromCentres::Greedy, 0, 0, 2.0),
                InvalidArgument);
+}
+
+// Supervised centres worked out from scratch: every step scores every candidate over the whole
+// sample (g_c = sum_s (y_s - p_s) k_cs, h_c = sum_s p_s (1 - p_s) k_cs^2 + ridge, kernel values at
+// or below the neglect threshold left out) and moves the fit by beta k(., c), beta the loss's
+// minimiser along k(., c) by damped Newton steps. Returns the picked candidates and the logistic
+// loss over the sample after each step.
+template <int D>
+std::vector<Eigen::Index> bruteForceSupervised(const PointSet<D>& x, const Eigen::VectorXi& y,
+                                               Eigen::Index candidates, int m, double gamma,
+                                               std::vector<double>& losses) {
+  using N = NystromFeatures<D>;
+  const Eigen::Index n = x.rows();
+  auto k = [&](Eigen::Index a, Eigen::Index b) {
+    const double v = std::exp(-gamma * (x.row(a) - x.row(b)).squaredNorm());
+    return v > N::kSupervisedNeglect ? v : 0.0;
+  };
+  const double rate = std::clamp(y.cast<double>().mean(), 1e-3, 1.0 - 1e-3);
+  Eigen::VectorXd f = Eigen::VectorXd::Constant(n, std::log(rate / (1 - rate)));
+  auto loss = [&] {
+    double l = 0;
+    for (Eigen::Index s = 0; s < n; ++s) l += std::log1p(std::exp(f[s])) - y[s] * f[s];
+    return l;
+  };
+  losses = {loss()};
+  std::vector<Eigen::Index> picked;
+  for (int step = 0; step < m; ++step) {
+    Eigen::Index best = -1;
+    double bestScore = -1;
+    for (Eigen::Index c = 0; c < candidates; ++c) {
+      if (std::find(picked.begin(), picked.end(), c) != picked.end()) continue;
+      double g = 0, h = 0;
+      for (Eigen::Index s = 0; s < n; ++s) {
+        const double p = 1 / (1 + std::exp(-f[s])), kc = k(c, s);
+        g += (y[s] - p) * kc;
+        h += p * (1 - p) * kc * kc;
+      }
+      h += N::kSupervisedRidge;
+      if (g * g / h > bestScore) {
+        bestScore = g * g / h;
+        best = c;
+      }
+    }
+    picked.push_back(best);
+    auto along = [&](double b) {  // the loss along k(., best), over the points it reaches
+      double l = 0;
+      for (Eigen::Index s = 0; s < n; ++s)
+        if (k(best, s) > 0) {
+          const double z = f[s] + b * k(best, s);
+          l += (z > 0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z))) - y[s] * z;
+        }
+      return l;
+    };
+    double beta = 0;
+    for (int it = 0; it < 20; ++it) {
+      double g = 0, h = 0;
+      for (Eigen::Index s = 0; s < n; ++s)
+        if (k(best, s) > 0) {
+          const double q = 1 / (1 + std::exp(-(f[s] + beta * k(best, s))));
+          g += (q - y[s]) * k(best, s);
+          h += q * (1 - q) * k(best, s) * k(best, s);
+        }
+      const double at = along(beta);
+      double d = -g / (h + N::kSupervisedRidge);
+      while (std::abs(d) > 1e-12 && !(along(beta + d) <= at)) d *= 0.5;
+      if (!(std::abs(d) > 1e-12)) break;
+      beta += d;
+      if (std::abs(d) < 1e-6 * std::max(1.0, std::abs(beta))) break;
+    }
+    for (Eigen::Index s = 0; s < n; ++s) f[s] += beta * k(best, s);
+    losses.push_back(loss());
+  }
+  return picked;
+}
+
+// A wall: occupied within 0.25 m of the line x = 1, free elsewhere, over [-3, 3] x [-2, 2].
+template <int D>
+LabelledPoints<D> wallScene(Eigen::Index n, std::uint64_t seed) {
+  Rng rng(seed);
+  LabelledPoints<D> data;
+  data.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a) data.points(i, a) = a == 0 ? rng.uniform(-3, 3) : rng.uniform(-2, 2);
+    data.labels[i] = std::abs(data.points(i, 0) - 1.0) < 0.25 ? 1 : 0;
+    data.scan[i] = -1;
+  }
+  return data;
+}
+
+template <int D>
+void expectSupervisedEqualsBruteForce(Eigen::Index n, int m) {
+  const LabelledPoints<D> data = wallScene<D>(n, 31 + D);
+  const double gamma = 2.0;
+  // max_samples >= N: the sample is the data itself, the candidates its first max(4 M, N / 15).
+  const PointSet<D> c = NystromFeatures<D>::chooseCentres(data.points, data.labels, m,
+                                                          NystromCentres::Supervised, 4, 1000, gamma);
+  ASSERT_EQ(c.rows(), m);
+  std::vector<double> losses;
+  const Eigen::Index candidates = std::min<Eigen::Index>(n, std::max<Eigen::Index>(4 * m, n / 15));
+  const std::vector<Eigen::Index> expected =
+      bruteForceSupervised<D>(data.points, data.labels, candidates, m, gamma, losses);
+  for (int k = 0; k < m; ++k) EXPECT_EQ(c.row(k), data.points.row(expected[static_cast<size_t>(k)])) << "step " << k;
+  // Each step lowers the loss over the sample.
+  for (int k = 0; k < m; ++k) EXPECT_LT(losses[static_cast<size_t>(k) + 1], losses[static_cast<size_t>(k)]) << "step " << k;
+}
+
+TEST(Features, NystromSupervisedCentresEqualAForwardFitWorkedOutFromScratch) {
+  expectSupervisedEqualsBruteForce<2>(240, 12);
+  expectSupervisedEqualsBruteForce<3>(180, 8);
+}
+
+// Where the labels change is where the centres go, and a map on them scores better on held-out
+// points than maps on uniformly drawn centres of the same number.
+TEST(Features, NystromSupervisedCentresGoToTheWallAndScoreBetterThanUniform) {
+  const LabelledPoints<2> train = wallScene<2>(4000, 1), test = wallScene<2>(2000, 2);
+  const int m = 16;
+  const PointSet<2> c = NystromFeatures<2>::chooseCentres(train.points, train.labels, m,
+                                                          NystromCentres::Supervised, 0, 0, 2.0);
+  // Centres on the wall and on the free space beside it (whose logit the wall's kernels raise):
+  // uniform draws put a sixth of theirs within 0.5 m of the wall's axis and half within 1.5 m.
+  ASSERT_EQ(c.rows(), m);
+  int onWall = 0, beside = 0;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    onWall += std::abs(c(k, 0) - 1.0) < 0.5;
+    beside += std::abs(c(k, 0) - 1.0) < 1.5;
+  }
+  EXPECT_GE(onWall, m / 3);
+  EXPECT_GE(beside, 3 * m / 4);
+  EXPECT_LT(std::abs(c(0, 0) - 1.0), 0.25);  // the first centre is on the wall
+  auto auc = [&](NystromCentres method, std::uint64_t seed) {
+    HilbertMapOptions o = HilbertMapOptions::defaultsFor(FeatureKind::Nystrom);
+    o.components = m;
+    o.centres = method;
+    o.seed = seed;
+    const HilbertMap<2> map = HilbertMap<2>::fit(train, o);
+    Eigen::VectorXd p(test.size());
+    map.occupancyBatch(test.points, p);
+    return classificationReport(p, test.labels).auc;
+  };
+  const double supervised = auc(NystromCentres::Supervised, 0);
+  EXPECT_GT(supervised, 0.95);
+  for (std::uint64_t seed = 0; seed < 5; ++seed)
+    EXPECT_GT(supervised, auc(NystromCentres::Random, seed)) << "seed " << seed;
+}
+
+TEST(Features, NystromSupervisedCentresNeedLabelsAndAreSeeded) {
+  const LabelledPoints<2> data = wallScene<2>(300, 3);
+  auto message = [&](const Eigen::VectorXi& labels, double gamma) {
+    try {
+      NystromFeatures<2>::chooseCentres(data.points, labels, 8, NystromCentres::Supervised, 0, 0, gamma);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(Eigen::VectorXi(), 2.0).find("label"), std::string::npos);
+  EXPECT_NE(message(data.labels.head(10), 2.0).find("10 labels for 300 points"), std::string::npos);
+  EXPECT_NE(message(Eigen::VectorXi::Constant(300, 2), 2.0).find("labels 0"), std::string::npos);
+  EXPECT_NE(message(data.labels, 0.0).find("gamma"), std::string::npos);
+  EXPECT_EQ(message(data.labels, 2.0), "");
+  // The points-only overload and makeFeatures without labels refuse supervised centres.
+  EXPECT_THROW(NystromFeatures<2>::chooseCentres(data.points, 8, NystromCentres::Supervised, 0, 0, 2.0),
+               InvalidArgument);
+  HilbertMapOptions o = HilbertMapOptions::defaultsFor(FeatureKind::Nystrom);
+  o.components = 8;
+  EXPECT_EQ(o.centres, NystromCentres::Supervised);
+  EXPECT_THROW(HilbertMap<2>::makeFeatures(data.points, o), InvalidArgument);
+  EXPECT_EQ(HilbertMap<2>::makeFeatures(data.points, o, data.labels)->size(), 8);
+  // Seeded: the same seed gives the same centres; on a sample smaller than the data another
+  // seed gives others.
+  auto pick = [&](std::uint64_t seed) {
+    return NystromFeatures<2>::chooseCentres(data.points, data.labels, 8, NystromCentres::Supervised,
+                                             seed, 100, 2.0);
+  };
+  EXPECT_EQ(pick(7), pick(7));
+  EXPECT_NE(pick(7), pick(8));
+  // One class only: nothing to explain, still M finite centres.
+  const PointSet<2> flat = NystromFeatures<2>::chooseCentres(
+      data.points, Eigen::VectorXi::Zero(300), 8, NystromCentres::Supervised, 0, 0, 2.0);
+  ASSERT_EQ(flat.rows(), 8);
+  EXPECT_TRUE(flat.allFinite());
 }
 
 TEST(Features, SparseMatchesTruncatedKernelAndTouchesFewFeatures) {

@@ -183,7 +183,7 @@ TEST(MapFile, EveryNystromCentreMethodRoundTrips) {
   test::TempDir dir;
   for (const NystromCentres c :
        {NystromCentres::KMeans, NystromCentres::Grid, NystromCentres::Random,
-        NystromCentres::Greedy}) {
+        NystromCentres::Greedy, NystromCentres::Supervised}) {
     for (const FeatureKind kind : {FeatureKind::Fourier, FeatureKind::Nystrom}) {
       HilbertMapOptions o;
       o.features = kind;

@@ -108,6 +108,47 @@ def test_fourier_features_approximate_the_kernel():
     np.testing.assert_array_equal(copy.copy(f).dense(x), phi)
 
 
+def _wall(n, seed):
+    rng = np.random.default_rng(seed)
+    x = np.column_stack([rng.uniform(-3, 3, n), rng.uniform(-2, 2, n)])
+    return x, (np.abs(x[:, 0] - 1.0) < 0.25).astype(int)
+
+
+def test_supervised_centres_take_labels_and_sit_on_the_wall():
+    x, y = _wall(3000, 1)
+    c = sfgmp.NystromFeatures2D.choose_centres(x, 12, method="supervised", gamma=2.0, labels=y)
+    assert c.shape == (12, 2)
+    # Every centre is a data point; the first is on the wall (|x - 1| < 0.25).
+    assert all(np.any(np.all(x == row, axis=1)) for row in c)
+    assert abs(c[0, 0] - 1.0) < 0.25
+    again = sfgmp.NystromFeatures2D.choose_centres(x, 12, "supervised", 0, 0, 2.0, y)
+    np.testing.assert_array_equal(c, again)
+    with pytest.raises(ValueError, match="label"):
+        sfgmp.NystromFeatures2D.choose_centres(x, 12, method="supervised", gamma=2.0)
+    with pytest.raises(ValueError, match="labels"):
+        sfgmp.NystromFeatures2D.choose_centres(x, 12, method="supervised", gamma=2.0,
+                                               labels=y[:10])
+
+
+def test_nystrom_maps_pick_supervised_centres_in_fit_and_partial_fit():
+    x, y = _wall(3000, 2)
+    xt, yt = _wall(1000, 3)
+    params = dict(features="nystrom", components=16, gamma=2.0, learning_rate=5.0,
+                  decay_steps=3.0e4, epochs=5)
+    fitted = sfgmp.HilbertMap2D(centres="supervised", **params).fit(x, y)
+    uniform = sfgmp.HilbertMap2D(centres="random", **params).fit(x, y)
+    assert sfgmp.roc_auc(fitted.occupancy(xt), yt) > sfgmp.roc_auc(uniform.occupancy(xt), yt)
+    # partial_fit's first batch chooses the centres from its labels too.
+    streamed = sfgmp.HilbertMap2D(centres="supervised", **params).partial_fit(x, y)
+    np.testing.assert_array_equal(streamed.features.centres, fitted.features.centres)
+    ds = sfgmp.Dataset2D(x, y)
+    from_dataset = sfgmp.HilbertMap2D(centres="supervised", **params).partial_fit(ds)
+    np.testing.assert_array_equal(from_dataset.features.centres, fitted.features.centres)
+    with pytest.raises(ValueError, match="label"):
+        sfgmp.HilbertMap2D.make_features(x, sfgmp.HilbertMapOptions(
+            features="nystrom", components=16, gamma=2.0, centres="supervised"))
+
+
 def test_nystrom_features_reproduce_the_kernel_on_centres():
     centres = sfgmp.NystromFeatures2D.choose_centres(
         np.random.default_rng(0).uniform(0, 1, (300, 2)), 25, method="grid")

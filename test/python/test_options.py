@@ -171,11 +171,11 @@ def test_repr_kwargs_copy_pickle(cls):
 def test_enum_fields_accept_strings():
     assert sfgmp.PathKernel(type="matern52").type == sfgmp.KernelType.matern52
     assert sfgmp.HilbertMapOptions(centres="grid").centres == sfgmp.NystromCentres.grid
-    # Every centre method has a Python value (the Nystrom defaults use "random").
-    for name in ("kmeans", "grid", "random", "greedy"):
+    # Every centre method has a Python value (the Nystrom defaults use "supervised").
+    for name in ("kmeans", "grid", "random", "greedy", "supervised"):
         assert sfgmp.HilbertMapOptions(centres=name).centres.name == name
     nystrom = sfgmp.HilbertMapOptions.defaults_for("nystrom")
-    assert nystrom.centres == sfgmp.NystromCentres.random
+    assert nystrom.centres == sfgmp.NystromCentres.supervised
     assert sfgmp.PlannerStatus("timeout") == sfgmp.PlannerStatus.timeout
     with pytest.raises(ValueError):
         sfgmp.PathKernel(type="cubic")

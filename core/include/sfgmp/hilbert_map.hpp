@@ -82,7 +82,7 @@ struct OptionTable<HilbertMapOptions> {
           .inOpenRange(0, 1));
     v(field("components", &O::components, "", "Fourier / Nystrom: number of features M")
           .atLeast(1));
-    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid, random, greedy)"));
+    v(field("centres", &O::centres, "", "Nystrom: how inducing points are picked (kmeans, grid, random, greedy, supervised)"));
     v(field("margin", &O::margin, "m", "sparse: the grid extends this far beyond the data")
           .nonNegative());
     v(field("l2", &O::l2, "", "L2 weight per observation").nonNegative());
@@ -142,21 +142,24 @@ class HilbertMap : public OccupancyField<D> {
   /// \brief The features `options` describe for data spread like `points`: sparse features on
   /// the lattice with a node at the points' lower corner minus the margin, with the blocks the
   /// points reach allocated (a ResourceLimit naming option spacing when they would exceed the
-  /// memory budget); Nystrom centres come from the points.
+  /// memory budget); Nystrom centres come from the points (and, for supervised centres, from
+  /// their `labels`, which the other kinds ignore).
   static std::unique_ptr<FeatureMap<D>> makeFeatures(const PointSet<D>& points,
-                                                     const HilbertMapOptions& options);
+                                                     const HilbertMapOptions& options,
+                                                     const Eigen::VectorXi& labels = {});
 
   /// \brief The bounds of a map of data spread like `points` (non-empty): their bounding box
   /// grown by options.margin on every side (m).
   static Box<D> boundsFor(const PointSet<D>& points, const HilbertMapOptions& options);
 
   /// \brief The untrained map (w = 0) that fit() trains for data spread like `points`:
-  /// makeFeatures(points, options) over boundsFor(points, options). Also the first batch's
-  /// map of a streaming fit (the first partialFit of an empty estimator). Throws
+  /// makeFeatures(points, options, labels) over boundsFor(points, options). Also the first
+  /// batch's map of a streaming fit (the first partialFit of an empty estimator). Throws
   /// InvalidArgument for no points or options out of range.
-  static HilbertMap untrainedFor(const PointSet<D>& points, const HilbertMapOptions& options);
+  static HilbertMap untrainedFor(const PointSet<D>& points, const HilbertMapOptions& options,
+                                 const Eigen::VectorXi& labels = {});
 
-  /// \brief untrainedFor(data.points) trained for options.epochs epochs.
+  /// \brief untrainedFor(data.points, options, data.labels) trained for options.epochs epochs.
   static HilbertMap fit(const LabelledPoints<D>& data, const HilbertMapOptions& options,
                         const ProgressCallback& progress = {});
 

@@ -10,18 +10,20 @@ namespace sfgmp {
 
 /// \brief How Nystrom inducing points are chosen: k-means centres of the data, a regular grid
 /// over its bounding box, a seeded uniform sample of the data points themselves (the classic
-/// Nystrom choice, as scikit-learn's Nystroem), or data points picked greedily to minimise the
-/// Nystrom approximation error over a sample of the data (Smola & Schoelkopf 2000).
-enum class NystromCentres : int { KMeans = 0, Grid = 1, Random = 2, Greedy = 3 };
+/// Nystrom choice, as scikit-learn's Nystroem), data points picked greedily to minimise the
+/// Nystrom approximation error over a sample of the data (Smola & Schoelkopf 2000), or data
+/// points picked one by one to fit the labels (supervised; Zhu & Hastie's import vectors).
+enum class NystromCentres : int { KMeans = 0, Grid = 1, Random = 2, Greedy = 3, Supervised = 4 };
 
 /// \brief Names of NystromCentres values.
 template <>
 struct EnumNames<NystromCentres> {
-  static constexpr std::array<std::pair<NystromCentres, const char*>, 5> values{
+  static constexpr std::array<std::pair<NystromCentres, const char*>, 6> values{
       {{NystromCentres::KMeans, "kmeans"},
        {NystromCentres::Grid, "grid"},
        {NystromCentres::Random, "random"},
        {NystromCentres::Greedy, "greedy"},
+       {NystromCentres::Supervised, "supervised"},
        {NystromCentres::KMeans, "k-means"}}};
 };
 
@@ -45,9 +47,27 @@ class NystromFeatures final : public FeatureMap<D> {
   /// residual (duplicates), the rest are taken in sample order (the pseudo-inverse in the
   /// constructor ignores them).
   ///
-  /// maxSamples = 0 takes the method's default: kKMeansSamples or kGreedySamples.
+  /// Supervised selection needs the labels (the overload below): on a sample S of at most
+  /// `maxSamples` labelled points drawn with `seed`, it fits the logistic loss over S forward,
+  /// one RBF k(., c) at a time, c among the first max(4 M, |S| / 15) points of S (the
+  /// candidates). Each step takes the candidate whose Newton step lowers the loss the most,
+  /// g_c^2 / h_c with g_c = sum_s (y_s - p_s) k(s, c) and h_c = sum_s p_s (1 - p_s) k(s, c)^2
+  /// (p_s the current fit, starting from the base rate), and moves the fit along k(., c) to the
+  /// loss's minimum (Newton steps from g_c / h_c, halved while the loss rises): import vector
+  /// selection for kernel logistic regression (Zhu & Hastie 2005) with a boosting line search
+  /// (Friedman 2001) in place of a refit. Centres go where the labels are not yet explained
+  /// (walls and their free space), not where the data are merely dense. Kernel values below
+  /// kSupervisedNeglect are treated as 0, so each step touches only the candidates near the pick.
+  ///
+  /// maxSamples = 0 takes the method's default: kKMeansSamples, kGreedySamples or
+  /// kSupervisedSamples.
   static PointSet<D> chooseCentres(const PointSet<D>& points, int components,
                                    NystromCentres method, std::uint64_t seed,
+                                   int maxSamples = 0, double gamma = 0.0);
+  /// \brief chooseCentres() with the points' labels (1 occupied, 0 free), which supervised
+  /// selection needs (the other methods ignore them; an empty vector means no labels).
+  static PointSet<D> chooseCentres(const PointSet<D>& points, const Eigen::VectorXi& labels,
+                                   int components, NystromCentres method, std::uint64_t seed,
                                    int maxSamples = 0, double gamma = 0.0);
 
   /// \brief Default sample size for k-means.
@@ -56,6 +76,13 @@ class NystromFeatures final : public FeatureMap<D> {
   static constexpr int kGreedySamples = 2000;
   /// \brief Residual entries below this are neglected by greedy selection.
   static constexpr double kGreedyNeglect = 1e-10;
+  /// \brief Default sample size for supervised selection.
+  static constexpr int kSupervisedSamples = 60000;
+  /// \brief Kernel values below this are neglected by supervised selection.
+  static constexpr double kSupervisedNeglect = 1e-4;
+  /// \brief Added to each candidate's curvature h_c (and to the line search's): keeps the step
+  /// finite where the fit is saturated (p_s near 0 or 1 at every point the candidate reaches).
+  static constexpr double kSupervisedRidge = 1e-9;
 
   FeatureKind kind() const override { return FeatureKind::Nystrom; }
   int size() const override { return static_cast<int>(centres_.rows()); }
