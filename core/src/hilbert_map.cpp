@@ -21,6 +21,8 @@ namespace {
 
 // Points whose dense features (Fourier, Nystrom) are computed at once in trainDenseEpoch.
 constexpr Eigen::Index kDenseChunk = 1024;
+constexpr double kNystromRowNeglect = 1e-9;
+constexpr Eigen::Index kPrefetchRows = 4;
 
 double sigmoid(double z) {
   if (z >= 0) return 1.0 / (1.0 + std::exp(-z));
@@ -349,9 +351,9 @@ void HilbertMap<D>::trainSparseEpoch(const LabelledPoints<D>& data, SgdSchedule<
 
 namespace {
 
-// Computes phi(x_i) for the rows of `x` into `phi` (rows(x) x M, single precision) with matrix
-// products: Nystrom's phi = N k(x) would cost O(M^2) per point as M matrix-vector products
-// otherwise. Single precision halves SGD's memory traffic over the rows and doubles the SIMD
+// Computes phi(x_i) for the rows of `x` into `phi` (rows(x) x M, single precision): Fourier
+// features by a matrix product, Nystrom's phi = N k(x) as the sum of N's columns over the centres
+// whose kernel at x is not negligible (a full product would cost O(M^2) per point). Single precision halves SGD's memory traffic over the rows and doubles the SIMD
 // width of the cosine / exponential (its rounding, ~1e-7 relative, is far below SGD's own
 // noise); the weights stay double, and queries use the exact double features.
 // `normalisation` is Nystrom's N in float (empty for Fourier features).
@@ -373,8 +375,16 @@ void denseRows(const FeatureMap<D>& features, const Eigen::Ref<const PointSet<D>
     Eigen::ArrayXXd d2 = (-2.0 * (x * c.transpose())).array();
     d2.colwise() += x.rowwise().squaredNorm().array();
     d2.rowwise() += c.rowwise().squaredNorm().transpose().array();
-    const Eigen::MatrixXf k = (-ny->gamma() * d2.max(0.0)).exp().template cast<float>().matrix();
-    phi.noalias() = k * normalisation.transpose();
+    const Eigen::ArrayXXd k = (-ny->gamma() * d2.max(0.0)).exp();
+    // phi_i = sum_j k_ij N_j over the centres near x_i: a point's kernel is below
+    // kNystromRowNeglect at all but the few tens of centres within a few length scales, and the
+    // terms left out change phi by less than the rows' single-precision rounding.
+    phi.setZero();
+    const Eigen::Index m = c.rows();
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+      for (Eigen::Index j = 0; j < m; ++j)
+        if (k(i, j) > kNystromRowNeglect)
+          phi.row(i).noalias() += static_cast<float>(k(i, j)) * normalisation.col(j).transpose();
   } else {
     throw InvalidArgument("HilbertMap: unsupported dense feature map");
   }
@@ -415,6 +425,14 @@ void HilbertMap<D>::trainDenseEpoch(const LabelledPoints<D>& data,
     }
     for (Eigen::Index i = 0; i < c; ++i) {
       const std::uint32_t k = order[static_cast<size_t>(s + i)];
+      if (cache && s + i + kPrefetchRows < n) {
+        // The rows are visited in a random order: fetch one a few steps ahead, as the hardware
+        // prefetcher cannot guess it.
+        const char* next = reinterpret_cast<const char*>(
+            cache->row(order[static_cast<size_t>(s + i + kPrefetchRows)]).data());
+        for (Eigen::Index b = 0; b < m * static_cast<Eigen::Index>(sizeof(float)); b += 64)
+          __builtin_prefetch(next + b);
+      }
       if (cache)
         row = cache->row(k).transpose().cast<double>();
       else

@@ -95,25 +95,36 @@ std::vector<Eigen::Index> greedyCentres(const PointSet<D>& sample, int component
   return picked;
 }
 
-// log(1 + e^z) - y z, the logistic loss of logit z for label y, without overflow.
-double logisticLoss(double z, int y) {
-  return (z > 0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z))) - y * z;
+// A loss with its first two derivatives at one point.
+struct LossAt {
+  double loss = 0, gradient = 0, curvature = 0;
+};
+
+// Adds the logistic loss log(1 + e^z) - y z of logit z for label y to `at`, with its derivatives
+// (sigmoid(z) - y) dz and sigmoid(z) (1 - sigmoid(z)) dz^2 along a direction with dz/db = dz:
+// one exponential, no overflow.
+inline void addLogistic(double z, int y, double dz, LossAt& at) {
+  const double e = std::exp(-std::abs(z));
+  const double q = z >= 0 ? 1.0 / (1.0 + e) : e / (1.0 + e);
+  at.loss += std::max(z, 0.0) + std::log1p(e) - y * z;
+  at.gradient += (q - y) * dz;
+  at.curvature += q * (1.0 - q) * dz * dz;
 }
 
-// The minimiser over b of a convex loss(b), by Newton steps from b = 0 halved until the
+// The minimiser over b of a convex loss(b), by Newton steps from b = 0, each halved until the
 // loss does not rise (at most 20 steps; stops when a step is below 1e-6 of max(1, |b|)).
-// `loss(b, gradient, curvature)` returns the loss and, when the pointers are not null, its first
-// and second derivatives; `ridge` keeps a flat curvature's step finite.
+// `loss(b)` returns a LossAt; `ridge` keeps a flat curvature's step finite.
 template <class Loss>
 double lineSearch(const Loss& loss, double ridge) {
   double b = 0;
+  LossAt at = loss(0.0);
   for (int it = 0; it < 20; ++it) {
-    double gradient = 0, curvature = 0;
-    const double at = loss(b, &gradient, &curvature);
-    double step = -gradient / (curvature + ridge);
-    while (std::abs(step) > 1e-12 && !(loss(b + step, nullptr, nullptr) <= at)) step *= 0.5;
+    double step = -at.gradient / (at.curvature + ridge);
+    LossAt next;
+    while (std::abs(step) > 1e-12 && !((next = loss(b + step)).loss <= at.loss)) step *= 0.5;
     if (!(std::abs(step) > 1e-12)) break;
     b += step;
+    at = next;
     if (std::abs(step) < 1e-6 * std::max(1.0, std::abs(b))) break;
   }
   return b;
@@ -126,8 +137,8 @@ double lineSearch(const Loss& loss, double ridge) {
 // logits f, residuals r = y - sigmoid(f) and Newton weights w = sigmoid(f) (1 - sigmoid(f)),
 // candidate c's gradient is g_c = sum_d r_d k_cd and its curvature h_c = sum_d w_d k_cd^2. Adding
 // beta k(., c) lowers the loss by about g_c^2 / (2 h_c) (at beta = g_c / h_c): the best c is
-// taken, f moves by the beta that minimises the loss along k(., c), and only the candidates that
-// share a sample point with c are scored again. Kernel values below `neglect`
+// taken, f moves by the beta that minimises the loss along k(., c), and the candidates that
+// share a sample point with c have their sums moved by the changes there. Kernel values below `neglect`
 // count as 0 (the sums run over the points within reach, found through a grid of cells of that
 // reach; neglect = 0 keeps every pair).
 template <int D>
@@ -155,7 +166,7 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
   std::vector<std::pair<std::uint64_t, Eigen::Index>> byCell(static_cast<size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) byCell[static_cast<size_t>(i)] = {key(cellOf(i)), i};
   std::sort(byCell.begin(), byCell.end());
-  // Sample points within reach of candidate c, in increasing index order.
+  // Sample points within reach of candidate c, cell by cell (a fixed order).
   auto within = [&](Eigen::Index c, std::vector<Eigen::Index>& out) {
     out.clear();
     const Eigen::Matrix<std::int64_t, D, 1> home = cellOf(c);
@@ -169,7 +180,6 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
       for (; it != byCell.end() && it->first == k; ++it)
         if ((sample.row(it->second) - sample.row(c)).squaredNorm() < reach2) out.push_back(it->second);
     }
-    std::sort(out.begin(), out.end());
   };
   // Candidate -> sample points (CSR with kernel values), counted first to check the budget.
   std::vector<std::size_t> start(static_cast<size_t>(candidates) + 1, 0);
@@ -185,7 +195,7 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
   for (Eigen::Index c = 0; c < candidates; ++c)
     start[static_cast<size_t>(c) + 1] += start[static_cast<size_t>(c)];
   const std::size_t pairs = start.back();
-  checkMemory(static_cast<double>(pairs), 2 * sizeof(Eigen::Index) + 2 * sizeof(double),
+  checkMemory(static_cast<double>(pairs), sizeof(std::int32_t) + sizeof(Eigen::Index) + 2 * sizeof(double),
               "nystrom features: supervised centres, " + std::to_string(candidates) +
                   " candidates x their neighbours among " + std::to_string(n) +
                   " samples (option maxSamples)");
@@ -204,16 +214,21 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
       }
     }
   }
-  // Sample point -> candidates that reach it (the transpose, in increasing candidate order).
+  // Sample point -> candidates that reach it, with the kernel values (the transpose, in
+  // increasing candidate order).
   std::vector<std::size_t> tstart(static_cast<size_t>(n) + 1, 0);
   for (std::size_t e = 0; e < pairs; ++e) ++tstart[static_cast<size_t>(point[e]) + 1];
   for (Eigen::Index d = 0; d < n; ++d) tstart[static_cast<size_t>(d) + 1] += tstart[static_cast<size_t>(d)];
-  std::vector<Eigen::Index> tcand(pairs);
+  std::vector<std::int32_t> tcand(pairs);
+  std::vector<double> tkern(pairs);
   {
     std::vector<std::size_t> fill(tstart.begin(), tstart.end() - 1);
     for (Eigen::Index c = 0; c < candidates; ++c)
-      for (std::size_t e = start[static_cast<size_t>(c)]; e < start[static_cast<size_t>(c) + 1]; ++e)
-        tcand[fill[static_cast<size_t>(point[e])]++] = c;
+      for (std::size_t e = start[static_cast<size_t>(c)]; e < start[static_cast<size_t>(c) + 1]; ++e) {
+        const std::size_t t = fill[static_cast<size_t>(point[e])]++;
+        tcand[t] = static_cast<std::int32_t>(c);
+        tkern[t] = kern[e];
+      }
   }
   // The fit starts from the sample's base rate (kept off 0 and 1).
   const double rate = std::clamp(labels.cast<double>().mean(), 1e-3, 1.0 - 1e-3);
@@ -225,8 +240,11 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
     w[d] = p * (1.0 - p);
   };
   for (Eigen::Index d = 0; d < n; ++d) refresh(d);
+  // Each candidate's gradient and curvature over the sample; a step then moves them by the
+  // changes of r and w at the points it moved, through the transpose.
   Eigen::VectorXd g(candidates), h(candidates);
-  auto score = [&](Eigen::Index c) {
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index c = 0; c < candidates; ++c) {
     double gc = 0, hc = 0;
     for (std::size_t e = start[static_cast<size_t>(c)]; e < start[static_cast<size_t>(c) + 1]; ++e) {
       gc += r[point[e]] * kern[e];
@@ -234,11 +252,8 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
     }
     g[c] = gc;
     h[c] = hc + NystromFeatures<D>::kSupervisedRidge;
-  };
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index c = 0; c < candidates; ++c) score(c);
+  }
   std::vector<char> chosen(static_cast<size_t>(candidates), 0);
-  std::vector<Eigen::Index> stamp(static_cast<size_t>(candidates), -1), touched;
   std::vector<Eigen::Index> picked;
   picked.reserve(static_cast<size_t>(components));
   while (static_cast<int>(picked.size()) < components) {
@@ -257,37 +272,24 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
     picked.push_back(p);
     const std::size_t e0 = start[static_cast<size_t>(p)], e1 = start[static_cast<size_t>(p) + 1];
     const double beta = lineSearch(
-        [&](double b, double* gradient, double* curvature) {
-          double loss = 0, gr = 0, cu = 0;
-          for (std::size_t e = e0; e < e1; ++e) {
-            const double z = f[point[e]] + b * kern[e];
-            loss += logisticLoss(z, labels[point[e]]);
-            if (gradient) {
-              const double q = 1.0 / (1.0 + std::exp(-z));
-              gr += (q - labels[point[e]]) * kern[e];
-              cu += q * (1.0 - q) * kern[e] * kern[e];
-            }
-          }
-          if (gradient) *gradient = gr;
-          if (curvature) *curvature = cu;
-          return loss;
+        [&](double b) {
+          LossAt at;
+          for (std::size_t e = e0; e < e1; ++e)
+            addLogistic(f[point[e]] + b * kern[e], labels[point[e]], kern[e], at);
+          return at;
         },
         NystromFeatures<D>::kSupervisedRidge);
-    const auto step = static_cast<Eigen::Index>(picked.size());
-    touched.clear();
     for (std::size_t e = e0; e < e1; ++e) {
       const Eigen::Index d = point[e];
+      const double r0 = r[d], w0 = w[d];
       f[d] += beta * kern[e];
       refresh(d);
-      for (std::size_t t = tstart[static_cast<size_t>(d)]; t < tstart[static_cast<size_t>(d) + 1]; ++t)
-        if (stamp[static_cast<size_t>(tcand[t])] != step) {
-          stamp[static_cast<size_t>(tcand[t])] = step;
-          touched.push_back(tcand[t]);
-        }
+      const double dr = r[d] - r0, dw = w[d] - w0;
+      for (std::size_t t = tstart[static_cast<size_t>(d)]; t < tstart[static_cast<size_t>(d) + 1]; ++t) {
+        g[tcand[t]] += dr * tkern[t];
+        h[tcand[t]] += dw * tkern[t] * tkern[t];
+      }
     }
-    const auto nt = static_cast<std::ptrdiff_t>(touched.size());
-#pragma omp parallel for schedule(static) if (nt > 256)
-    for (std::ptrdiff_t i = 0; i < nt; ++i) score(touched[static_cast<size_t>(i)]);
   }
   return picked;
 }

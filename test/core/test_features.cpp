@@ -296,29 +296,29 @@ std::vector<Eigen::Index> bruteForceSupervised(const PointSet<D>& x, const Eigen
       }
     }
     picked.push_back(best);
-    auto along = [&](double b) {  // the loss along k(., best), over the points it reaches
+    // The loss along k(., best) over the points it reaches, with its first two derivatives.
+    auto along = [&](double b, double& g, double& h) {
       double l = 0;
+      g = h = 0;
       for (Eigen::Index s = 0; s < n; ++s)
         if (k(best, s) > 0) {
-          const double z = f[s] + b * k(best, s);
-          l += (z > 0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z))) - y[s] * z;
-        }
-      return l;
-    };
-    double beta = 0;
-    for (int it = 0; it < 20; ++it) {
-      double g = 0, h = 0;
-      for (Eigen::Index s = 0; s < n; ++s)
-        if (k(best, s) > 0) {
-          const double q = 1 / (1 + std::exp(-(f[s] + beta * k(best, s))));
+          const double z = f[s] + b * k(best, s), q = 1 / (1 + std::exp(-z));
+          l += std::log1p(std::exp(-std::abs(z))) + std::max(z, 0.0) - y[s] * z;
           g += (q - y[s]) * k(best, s);
           h += q * (1 - q) * k(best, s) * k(best, s);
         }
-      const double at = along(beta);
-      double d = -g / (h + N::kSupervisedRidge);
-      while (std::abs(d) > 1e-12 && !(along(beta + d) <= at)) d *= 0.5;
+      return l;
+    };
+    double beta = 0, g = 0, h = 0, gn = 0, hn = 0;
+    double at = along(0, g, h);
+    for (int it = 0; it < 20; ++it) {
+      double d = -g / (h + N::kSupervisedRidge), next = 0;
+      while (std::abs(d) > 1e-12 && !((next = along(beta + d, gn, hn)) <= at)) d *= 0.5;
       if (!(std::abs(d) > 1e-12)) break;
       beta += d;
+      at = next;
+      g = gn;
+      h = hn;
       if (std::abs(d) < 1e-6 * std::max(1.0, std::abs(beta))) break;
     }
     for (Eigen::Index s = 0; s < n; ++s) f[s] += beta * k(best, s);

@@ -60,8 +60,9 @@ struct HilbertMapOptions {
   /// approximations (Fourier, Nystrom) need a wider kernel (gamma = 2 / m^2) and use 1000
   /// (Fourier) or 300 (Nystrom) components; their features are dense with ||phi(x)|| <= ~1 (a
   /// step changes the logit by at most eta / 4), so they take larger steps for longer
-  /// (learningRate 5, decaySteps 3e4, 5 epochs), and Nystrom's inducing points are a uniform
-  /// sample of the data (NystromCentres::Random, scikit-learn's Nystroem choice).
+  /// (learningRate 5, decaySteps 3e4, 5 epochs), and Nystrom's inducing points are chosen with
+  /// the labels (NystromCentres::Supervised; scikit-learn's Nystroem takes a uniform sample,
+  /// NystromCentres::Random).
   static HilbertMapOptions defaultsFor(FeatureKind kind, double dataResolution = 0);
   /// \brief The RBF parameter the defaults pair with a sparse lattice spacing: 0.6 / spacing^2.
   static double defaultGammaFor(double spacing);
