@@ -95,6 +95,11 @@ std::vector<Eigen::Index> greedyCentres(const PointSet<D>& sample, int component
   return picked;
 }
 
+// Supervised selection's candidates: the first max(4 M, n / 15) of a sample of n points.
+Eigen::Index supervisedCandidates(Eigen::Index n, int components) {
+  return std::min<Eigen::Index>(n, std::max<Eigen::Index>(4 * Eigen::Index{components}, n / 15));
+}
+
 // A loss with its first two derivatives at one point.
 struct LossAt {
   double loss = 0, gradient = 0, curvature = 0;
@@ -140,12 +145,15 @@ double lineSearch(const Loss& loss, double ridge) {
 // taken, f moves by the beta that minimises the loss along k(., c), and the candidates that
 // share a sample point with c have their sums moved by the changes there. Kernel values below `neglect`
 // count as 0 (the sums run over the points within reach, found through a grid of cells of that
-// reach; neglect = 0 keeps every pair).
+// reach; neglect = 0 keeps every pair). The candidates are the first
+// supervisedCandidates(n, M) points of the sample's first n, n the whole sample unless the
+// candidates would reach more than `maxPairs` sample points in all (dense data): then n shrinks
+// until they do not (the sample is in random order, so its head is a smaller sample).
 template <int D>
 std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eigen::VectorXi& labels,
-                                            Eigen::Index candidates, int components, double gamma,
-                                            double neglect) {
-  const Eigen::Index n = sample.rows();
+                                            int components, double gamma, double neglect,
+                                            double maxPairs) {
+  Eigen::Index n = sample.rows(), candidates = 0;
   const double reach2 = neglect > 0 ? std::log(1.0 / neglect) / gamma
                                     : std::numeric_limits<double>::infinity();
   // The sample sorted by grid cell (cells of side `reach`; a single cell when every pair counts).
@@ -163,9 +171,7 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
     for (int a = 0; a < D; ++a) k = (k << 21) | (static_cast<std::uint64_t>(c[a] + 1) & 0x1fffff);
     return k;
   };
-  std::vector<std::pair<std::uint64_t, Eigen::Index>> byCell(static_cast<size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) byCell[static_cast<size_t>(i)] = {key(cellOf(i)), i};
-  std::sort(byCell.begin(), byCell.end());
+  std::vector<std::pair<std::uint64_t, Eigen::Index>> byCell;
   // Sample points within reach of candidate c, cell by cell (a fixed order).
   auto within = [&](Eigen::Index c, std::vector<Eigen::Index>& out) {
     out.clear();
@@ -181,19 +187,31 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
         if ((sample.row(it->second) - sample.row(c)).squaredNorm() < reach2) out.push_back(it->second);
     }
   };
-  // Candidate -> sample points (CSR with kernel values), counted first to check the budget.
-  std::vector<std::size_t> start(static_cast<size_t>(candidates) + 1, 0);
+  // Candidate -> sample points (CSR with kernel values), counted first to bound the pairs and
+  // to check the budget.
+  std::vector<std::size_t> start;
+  for (;;) {
+    candidates = supervisedCandidates(n, components);
+    byCell.resize(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) byCell[static_cast<size_t>(i)] = {key(cellOf(i)), i};
+    std::sort(byCell.begin(), byCell.end());
+    start.assign(static_cast<size_t>(candidates) + 1, 0);
 #pragma omp parallel
-  {
-    std::vector<Eigen::Index> near;
+    {
+      std::vector<Eigen::Index> near;
 #pragma omp for schedule(dynamic, 16)
-    for (Eigen::Index c = 0; c < candidates; ++c) {
-      within(c, near);
-      start[static_cast<size_t>(c) + 1] = near.size();
+      for (Eigen::Index c = 0; c < candidates; ++c) {
+        within(c, near);
+        start[static_cast<size_t>(c) + 1] = near.size();
+      }
     }
+    for (Eigen::Index c = 0; c < candidates; ++c)
+      start[static_cast<size_t>(c) + 1] += start[static_cast<size_t>(c)];
+    const auto found = static_cast<double>(start.back());
+    if (found <= maxPairs || n <= components) break;
+    // Pairs grow as n^2 (candidates and their neighbours both scale with n).
+    n = std::max<Eigen::Index>(components, static_cast<Eigen::Index>(0.95 * n * std::sqrt(maxPairs / found)));
   }
-  for (Eigen::Index c = 0; c < candidates; ++c)
-    start[static_cast<size_t>(c) + 1] += start[static_cast<size_t>(c)];
   const std::size_t pairs = start.back();
   checkMemory(static_cast<double>(pairs), sizeof(std::int32_t) + sizeof(Eigen::Index) + 2 * sizeof(double),
               "nystrom features: supervised centres, " + std::to_string(candidates) +
@@ -409,10 +427,8 @@ PointSet<D> NystromFeatures<D>::chooseCentres(const PointSet<D>& points,
                           enumName(method) + " centres requested from only " +
                           std::to_string(ns) + " points");
   if (method == NystromCentres::Supervised) {
-    const Eigen::Index candidates =
-        std::min<Eigen::Index>(ns, std::max<Eigen::Index>(4 * Eigen::Index{components}, ns / 15));
     const std::vector<Eigen::Index> picked = supervisedCentres<D>(
-        sample, sampleLabels, candidates, components, gamma, kSupervisedNeglect);
+        sample, sampleLabels, components, gamma, kSupervisedNeglect, kSupervisedMaxPairs);
     PointSet<D> c(static_cast<Eigen::Index>(picked.size()), D);
     for (Eigen::Index k = 0; k < c.rows(); ++k) c.row(k) = sample.row(picked[static_cast<size_t>(k)]);
     return c;

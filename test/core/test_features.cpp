@@ -397,6 +397,25 @@ TEST(Features, NystromSupervisedCentresGoToTheWallAndScoreBetterThanUniform) {
     EXPECT_GT(supervised, auc(NystromCentres::Random, seed)) << "seed " << seed;
 }
 
+// 60,000 points in a 1 m square: every candidate reaches every point (2.4e8 pairs, 6.7 GB). The
+// sample shrinks until the pairs are at most kSupervisedMaxPairs, so the selection fits 1 GiB.
+TEST(Features, NystromSupervisedCentresOnDenseDataStayWithinTheirPairBound) {
+  Rng rng(40);
+  LabelledPoints<2> data;
+  data.resize(60000);
+  for (Eigen::Index i = 0; i < data.size(); ++i) {
+    data.points.row(i) << rng.uniform(0, 1), rng.uniform(0, 1);
+    data.labels[i] = data.points(i, 0) > 0.5;
+    data.scan[i] = -1;
+  }
+  const ScopedMemoryBudget budget(std::uint64_t{1} << 30);
+  const PointSet<2> c = NystromFeatures<2>::chooseCentres(data.points, data.labels, 8,
+                                                          NystromCentres::Supervised, 0, 0, 2.0);
+  ASSERT_EQ(c.rows(), 8);
+  EXPECT_EQ(c, NystromFeatures<2>::chooseCentres(data.points, data.labels, 8,
+                                                 NystromCentres::Supervised, 0, 0, 2.0));
+}
+
 TEST(Features, NystromSupervisedCentresNeedLabelsAndAreSeeded) {
   const LabelledPoints<2> data = wallScene<2>(300, 3);
   auto message = [&](const Eigen::VectorXi& labels, double gamma) {

@@ -478,10 +478,19 @@ TEST(HilbertMap, DenseTrainingIsTheSameWithAndWithoutTheRowCache) {
     o.components = 64;
     o.gamma = 5.0;
     o.epochs = 2;
-    const HilbertMap<2> cached = HilbertMap<2>::fit(data, o);
+    // fit() in two parts: the features under the default budget (choosing supervised Nystrom
+    // centres takes more than the tight one), then the training under either budget.
+    auto untrained = [&] {
+      return HilbertMap<2>(HilbertMap<2>::makeFeatures(data.points, o, data.labels), o,
+                           HilbertMap<2>::boundsFor(data.points, o));
+    };
+    HilbertMap<2> cached = untrained(), chunks = untrained();
+    cached.train(data, o.epochs);
     const double rowBytes = static_cast<double>(data.size()) * o.components * sizeof(float);
-    ScopedMemoryBudget tight(static_cast<std::uint64_t>(2 * rowBytes));  // the cache needs 4x
-    const HilbertMap<2> chunks = HilbertMap<2>::fit(data, o);
+    {
+      ScopedMemoryBudget tight(static_cast<std::uint64_t>(2 * rowBytes));  // the cache needs 4x
+      chunks.train(data, o.epochs);
+    }
     EXPECT_EQ(cached.steps(), chunks.steps());
     EXPECT_LT((cached.weights() - chunks.weights()).norm(), 1e-5 * cached.weights().norm())
         << toString(kind);
@@ -494,7 +503,7 @@ TEST(HilbertMap, DenseTrainingIsTheSameWithAndWithoutTheRowCache) {
 
 TEST(HilbertMap, DenseDefaultsSeparateHeldOutScans) {
   // The dense kinds' defaults (defaultsFor: gamma 2, learning rate 5 over 3e4 steps, 5 epochs,
-  // random Nystrom centres) separate held-out scans of the room.
+  // supervised Nystrom centres) separate held-out scans of the room.
   const auto all = roomData(60, 4);
   LabelledPoints<2> train, test;
   splitByScanBlocks(all, 10, 4, train, test);

@@ -58,6 +58,9 @@ class NystromFeatures final : public FeatureMap<D> {
   /// (Friedman 2001) in place of a refit. Centres go where the labels are not yet explained
   /// (walls and their free space), not where the data are merely dense. Kernel values below
   /// kSupervisedNeglect are treated as 0, so each step touches only the candidates near the pick.
+  /// On data so dense that the candidates would reach more than kSupervisedMaxPairs sample
+  /// points in all, the sample shrinks (to its first points, a smaller random sample) until they
+  /// do not: time and memory stay bounded, and the centres do not depend on the memory budget.
   ///
   /// maxSamples = 0 takes the method's default: kKMeansSamples, kGreedySamples or
   /// kSupervisedSamples.
@@ -80,6 +83,8 @@ class NystromFeatures final : public FeatureMap<D> {
   static constexpr int kSupervisedSamples = 60000;
   /// \brief Kernel values below this are neglected by supervised selection.
   static constexpr double kSupervisedNeglect = 1e-4;
+  /// \brief At most this many (candidate, sample point) pairs within reach (28 bytes each).
+  static constexpr double kSupervisedMaxPairs = 1e7;
   /// \brief Added to each candidate's curvature h_c (and to the line search's): keeps the step
   /// finite where the fit is saturated (p_s near 0 or 1 at every point the candidate reaches).
   static constexpr double kSupervisedRidge = 1e-9;
