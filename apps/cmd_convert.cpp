@@ -37,15 +37,16 @@ struct ConvertOptions {
   std::string rawlogFormat = "observations";
   bool rawlogFormatGiven = false;
   ScanSamplingOptions sampling;
+  // How beams become points: the ScanSamplingOptions fields (but seed, which the flag below
+  // sets for every input) as --range-limit, --free-per-metre, ...
+  OptionArgs beams;
   double maxPoints = 0;
   // OctoMap inputs: the OctomapImportOptions fields as --tree.* (.bt, .ot) and the
   // ScanGraphImportOptions fields as --graph.* (.graph), but those the flags above set.
   OptionArgs imports;
   // Options given on the command line (not just defaulted): each must apply to the input.
   struct {
-    bool blockSize = false, rangeLimit = false, freePerMetre = false, noReturnCutoff = false,
-         maxPoints = false, lenient = false, seed = false;
-    const char* surfaceBand = nullptr;  // the first --surface-free-* option given, if any
+    bool blockSize = false, maxPoints = false, lenient = false, seed = false;
   } given;
 };
 
@@ -81,12 +82,17 @@ void rejectOptionsThatDoNotApply(const ConvertOptions& o, InputKind kind, const 
          "it has no scans, so its points are held out one by one in a seeded random order");
   if (o.given.blockSize && o.holdoutEvery <= 0)
     throw CLI::ValidationError("--block-size", "needs --holdout-every K");
-  reject(o.given.rangeLimit && !beams, "--range-limit", "it has no laser beams");
-  reject(o.given.freePerMetre && !beams, "--free-per-metre", "it has no laser beams");
-  reject(o.given.noReturnCutoff && kind != InputKind::CarmenLog && kind != InputKind::MrptLog,
-         "--no-return-cutoff", "only laser logs have no-return beams");
-  reject(o.given.surfaceBand && kind != InputKind::CarmenLog && kind != InputKind::MrptLog,
-         o.given.surfaceBand, "the surface band is sampled along 2D laser beams (logs)");
+  // Scan graphs take the range limit and the free points per metre; the rest is for 2D logs.
+  const bool log = kind == InputKind::CarmenLog || kind == InputKind::MrptLog;
+  for (const char* path : {"rangeLimit", "freePerMetre"})
+    reject(o.beams.given(path) && !beams, o.beams.flag(path).c_str(), "it has no laser beams");
+  reject(o.beams.given("noReturnCutoff") && !log, "--no-return-cutoff",
+         "only laser logs have no-return beams");
+  reject(o.beams.given("freeMargin") && !log, "--free-margin",
+         "it keeps a 2D log's free points away from the return (scan graphs: --graph.free-margin)");
+  for (const char* path : {"surfaceFreeDepth", "surfaceFreeSpacing", "surfaceFreeIncidence"})
+    reject(o.beams.given(path) && !log, o.beams.flag(path).c_str(),
+           "the surface band is sampled along 2D laser beams (logs)");
   reject(o.given.maxPoints && kind != InputKind::OctomapTree, "--max-points",
          "it caps the points taken from an OctoMap tree (.bt, .ot)");
   reject(o.given.lenient && kind != InputKind::CarmenLog, "--lenient",
@@ -346,34 +352,11 @@ const Register reg("convert", [](CLI::App& app) {
                   "rbpf-slam needs)")
       ->check(CLI::IsMember({"observations", "actions"}))
       ->default_val("observations");
-  auto* rangeLimit = cmd->add_option("--range-limit", o->sampling.rangeLimit,
-                                     "Drop returns farther than this (m; logs, scan graphs)")
-      ->default_val(40.0)->check(CLI::PositiveNumber);
-  auto* freePerMetre = cmd->add_option("--free-per-metre", o->sampling.freePerMetre,
-                                       "Free samples per metre of beam, min one per beam (logs, "
-                                       "scan graphs)")
-      ->default_val(0.5)->check(CLI::NonNegativeNumber);
-  auto* noReturnCutoff = cmd->add_option("--no-return-cutoff", o->sampling.noReturnCutoff,
-                                         "Free points along no-return beams up to this range (m; "
-                                         "logs); 0: none")
-      ->default_val(0.0)->check(CLI::NonNegativeNumber);
-  auto* surfaceDepth = cmd->add_option("--surface-free-depth", o->sampling.surfaceFreeDepth,
-                                       "Surface band: extra free points over this length of each "
-                                       "beam before its return (m; logs); 0 (default): the "
-                                       "reference sampling, no band. The band that balances the "
-                                       "default features: 0.3393, their support")
-      ->default_val(o->sampling.surfaceFreeDepth)->check(CLI::NonNegativeNumber);
-  auto* surfaceSpacing = cmd->add_option("--surface-free-spacing",
-                                         o->sampling.surfaceFreeSpacing,
-                                         "Surface band: one free point per this depth across the "
-                                         "surface (m; logs). Default: sqrt(pi / gamma) / 2 of the "
-                                         "default features")
-      ->default_val(o->sampling.surfaceFreeSpacing)->check(CLI::PositiveNumber);
-  auto* surfaceIncidence = cmd->add_option("--surface-free-incidence",
-                                           o->sampling.surfaceFreeIncidence,
-                                           "Surface band: space its points across the surface "
-                                           "(true) or along the beam (false)")
-      ->default_val(o->sampling.surfaceFreeIncidence);
+  o->beams.add<ScanSamplingOptions>(
+      *cmd,
+      "Beam sampling (laser logs; --range-limit and --free-per-metre also scan graphs; "
+      "ScanSamplingOptions)",
+      "", {"seed"});
   auto* maxPoints = cmd->add_option("--max-points", o->maxPoints,
                                     "OctoMap trees: cap on the number of points; 0: all")
       ->default_val(0)->check(CLI::NonNegativeNumber);
@@ -394,13 +377,9 @@ const Register reg("convert", [](CLI::App& app) {
       {"maxRange", "freePerMetre", "seed"});
 #endif
   cmd->callback([=] {
-    o->given = {blockSize->count() > 0, rangeLimit->count() > 0, freePerMetre->count() > 0,
-                noReturnCutoff->count() > 0, maxPoints->count() > 0, lenient->count() > 0,
-                seed->count() > 0,
-                surfaceDepth->count()       ? "--surface-free-depth"
-                : surfaceSpacing->count()   ? "--surface-free-spacing"
-                : surfaceIncidence->count() ? "--surface-free-incidence"
-                                            : nullptr};
+    o->given = {blockSize->count() > 0, maxPoints->count() > 0, lenient->count() > 0,
+                seed->count() > 0};
+    o->beams.apply(o->sampling);
     o->rawlogFormatGiven = rawlogFormat->count() > 0;
     run(*o);
   });

@@ -86,6 +86,11 @@ class OptionArgs {
     return {};
   }
 
+  /// \brief The flag of leaf `path` (with its prefix): "--range-limit" for "rangeLimit".
+  std::string flag(const std::string& path, const std::string& prefix = "") const {
+    return "--" + kebabCase(prefix + path);
+  }
+
   /// \brief True when the user gave the option of leaf `path` (with its prefix).
   bool given(const std::string& path, const std::string& prefix = "") const {
     for (const Entry& e : entries_)

@@ -109,6 +109,37 @@ def test_bad_arguments_are_usage_errors(run, room):
     assert r.code == 1 and "missing.hds" in r.err
 
 
+def test_every_beam_sampling_field_is_an_option_of_convert(run, room, tmp_path):
+    """convert's beam options are ScanSamplingOptions' fields: each is in --help, a bad value
+    names its flag (exit 2), and --free-margin (keep free points this far before the return)
+    moves the free points back from the walls."""
+    log, _ = room
+    r = run("convert", "--help")
+    for flag in ("--range-limit", "--free-per-metre", "--no-return-cutoff", "--free-margin",
+                 "--surface-free-depth", "--surface-free-spacing", "--surface-free-incidence"):
+        assert flag in r.out, flag
+    r = run("convert", log, "-o", tmp_path / "x.hds", "--free-margin", "-0.1")
+    assert r.code == 2 and "--free-margin" in r.err, r.err
+    r = run("convert", log, "-o", tmp_path / "x.hds", "--surface-free-spacing", "0")
+    assert r.code == 2 and "--surface-free-spacing" in r.err, r.err
+
+    import numpy as np
+    sfgmp = pytest.importorskip("sfgmp")
+
+    def free_gap(*extra):
+        """The smallest distance from a free point to the room's walls (6 m x 4 m)."""
+        out = tmp_path / f"margin{len(extra)}.hds"
+        assert run("convert", log, "-o", out, "-q", *extra).code == 0
+        data = sfgmp.load_dataset(str(out))
+        free = data.points[data.labels == 0]
+        return min(free[:, 0].min(), 6 - free[:, 0].max(), free[:, 1].min(), 4 - free[:, 1].max())
+
+    # The margin is along the beam: from a wall hit at incidence a, margin * sin(a) across it
+    # (at least 0.118 m here, where the room's beams hit its walls no flatter than 23 degrees).
+    assert free_gap() < 0.05
+    assert free_gap("--free-margin", "0.3") > 0.1
+
+
 def test_truncated_map_is_rejected_and_existing_output_survives(run, room):
     log, d = room
     run("convert", log, "-o", d / "all.hds", "-q")

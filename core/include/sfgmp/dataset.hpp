@@ -144,7 +144,8 @@ struct OptionTable<ScanSamplingOptions> {
           .nonNegative());
     v(field("surfaceFreeDepth", &O::surfaceFreeDepth, "m",
             "extra free points over this length of each beam before its return; 0: none "
-            "(the reference sampling)")
+            "(the reference sampling); the band that balances a kernel: surfaceBandFor(gamma, "
+            "cutoff), 0.3393 m for the default sparse features")
           .nonNegative());
     v(field("surfaceFreeSpacing", &O::surfaceFreeSpacing, "m",
             "one surface free point per this length of that band (the map's feature spacing)")
