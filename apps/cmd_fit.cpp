@@ -24,17 +24,15 @@ struct FitOptions {
   OptionArgs map;  // every HilbertMapOptions field
 };
 
-// Options: the defaults for the feature kind and the data's resolution
-// (HilbertMapOptions::defaultsFor), then the fields given on the command line; a sparse
-// --spacing given without --gamma takes the gamma the defaults pair with it.
+// Options: the defaults for the feature kind and the data's resolution, then the fields given
+// on the command line (HilbertMapOptions::withGiven).
 HilbertMapOptions optionsFor(const FitOptions& o, double dataResolution) {
-  HilbertMapOptions kind;
-  o.map.apply(kind);
-  HilbertMapOptions options = HilbertMapOptions::defaultsFor(kind.features, dataResolution);
-  o.map.apply(options);
-  if (options.features == FeatureKind::Sparse && o.map.given("spacing") && !o.map.given("gamma"))
-    options.gamma = HilbertMapOptions::defaultGammaFor(options.spacing);
-  return options;
+  HilbertMapOptions values;
+  o.map.apply(values);
+  std::vector<std::string> given;
+  for (const std::string& path : fieldPaths<HilbertMapOptions>())
+    if (o.map.given(path)) given.push_back(path);
+  return HilbertMapOptions::withGiven(values, given, dataResolution);
 }
 
 // What the map costs beside what it covers (mapMemory).

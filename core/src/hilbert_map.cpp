@@ -71,6 +71,25 @@ HilbertMapOptions HilbertMapOptions::defaultsFor(FeatureKind kind, double dataRe
   return o;
 }
 
+HilbertMapOptions HilbertMapOptions::withGiven(const HilbertMapOptions& values,
+                                                const std::vector<std::string>& given,
+                                                double dataResolution) {
+  HilbertMapOptions o = defaultsFor(values.features, dataResolution);
+  const std::vector<std::string> paths = fieldPaths<HilbertMapOptions>();
+  auto isGiven = [&](const std::string& path) {
+    return std::find(given.begin(), given.end(), path) != given.end();
+  };
+  for (const std::string& g : given)
+    if (std::find(paths.begin(), paths.end(), g) == paths.end())
+      throw InvalidArgument("HilbertMapOptions has no field '" + g + "'");
+  forEachLeaf(values, [&](const std::string& path, const FieldInfo&, const auto& value) {
+    if (isGiven(path)) setFieldText(o, path, toText(value), path);
+  });
+  if (o.features == FeatureKind::Sparse && isGiven("spacing") && !isGiven("gamma"))
+    o.gamma = defaultGammaFor(o.spacing);
+  return o;
+}
+
 double HilbertMapOptions::defaultGammaFor(double spacing) {
   const HilbertMapOptions o;
   return o.gamma * (o.spacing * o.spacing) / (spacing * spacing);

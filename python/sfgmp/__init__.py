@@ -73,7 +73,10 @@ def fit_map(points, labels=None, options=None, scan=None, **fields):
 
     ``HilbertMap2D.fit_new`` or ``HilbertMap3D.fit_new``, chosen by ``points.shape[1]`` (or the
     dataset's type). Options may be given as an object, as keywords, or both (keywords win):
-    ``fit_map(X, y, gamma=60)``.
+    ``fit_map(X, y, gamma=60)``. Keywords alone set those fields over the defaults of their
+    feature kind and of the dataset's resolution, as ``sfgmp fit`` does
+    (``HilbertMapOptions.with_given``): ``fit_map(X, y, features="nystrom")`` is a 300-centre
+    Nystrom map with gamma 2.
 
     Parameters
     ----------
@@ -90,7 +93,15 @@ def fit_map(points, labels=None, options=None, scan=None, **fields):
     -------
     HilbertMap2D or HilbertMap3D
     """
-    options = _with_fields("fit_map()", _core.HilbertMapOptions, options, fields)
+    if options is None and fields:
+        # Only some fields given: the defaults of their feature kind and of the data's
+        # resolution for the rest, as `sfgmp fit` does.
+        values = _with_fields("fit_map()", _core.HilbertMapOptions, None, fields)
+        resolution = getattr(points, "resolution", 0.0) if isinstance(
+            points, (_core.Dataset2D, _core.Dataset3D)) else 0.0
+        options = _core.HilbertMapOptions.with_given(values, list(fields), resolution)
+    else:
+        options = _with_fields("fit_map()", _core.HilbertMapOptions, options, fields)
     cls = _core.HilbertMap2D if _dimension(points) == 2 else _core.HilbertMap3D
     return cls.fit_new(points, labels, options, scan)
 

@@ -8,6 +8,8 @@
 
 #include "sfgmp/hilbert_map.hpp"
 
+#include <algorithm>
+
 namespace sfgmp::python {
 
 namespace {
@@ -332,6 +334,29 @@ order, step size eta_t = learning_rate / (1 + t / decay_steps)^decay_power.)doc"
 Sparse features are never finer than the data: spacing = max(0.1, data_resolution) and
 gamma = 0.6 / spacing^2 (60 at 0.1 m). Fourier and Nystrom features use gamma = 2 and 1000 / 300
 components. Raises ValueError for a negative resolution.
+)doc")
+      .def_static(
+          "with_given",
+          [](const HilbertMapOptions& values, const std::vector<std::string>& given,
+             double dataResolution) {
+            // Python names the fields in snake_case, the table in camelCase: either is accepted.
+            const std::vector<std::string> known = fieldPaths<HilbertMapOptions>();
+            std::vector<std::string> paths;
+            for (const std::string& name : given) {
+              auto it = std::find_if(known.begin(), known.end(), [&](const std::string& p) {
+                return p == name || snakeCase(p) == name;
+              });
+              if (it == known.end())
+                throw py::value_error("HilbertMapOptions has no field '" + name + "'");
+              paths.push_back(*it);
+            }
+            return HilbertMapOptions::withGiven(values, paths, dataResolution);
+          },
+          py::arg("values"), py::arg("given"), py::arg("data_resolution") = 0.0,
+          R"doc(The options of a fit that sets only the fields named in `given` to their values in
+`values`: defaults_for(values.features, data_resolution) with those fields copied; a sparse
+spacing given without gamma takes the gamma the defaults pair with it. The rule of `sfgmp fit`
+and of fit_map(points, labels, **fields). Raises ValueError naming an unknown field.
 )doc");
 
   bindMap<2>(m);

@@ -501,6 +501,34 @@ TEST(HilbertMap, DenseTrainingIsTheSameWithAndWithoutTheRowCache) {
   }
 }
 
+// Options from the fields a caller gave: the given ones over the defaults of their feature kind
+// and of the data's resolution (what `sfgmp fit` and sfgmp.fit_map use).
+TEST(HilbertMap, OptionsWithGivenFieldsTakeTheirKindsDefaults) {
+  HilbertMapOptions v;
+  v.features = FeatureKind::Nystrom;
+  v.components = 50;
+  HilbertMapOptions expected = HilbertMapOptions::defaultsFor(FeatureKind::Nystrom);
+  expected.components = 50;
+  EXPECT_EQ(fieldsToText(HilbertMapOptions::withGiven(v, {"features", "components"})),
+            fieldsToText(expected));
+  // A sparse spacing without gamma keeps the kernel's width in lattice units; with gamma, both
+  // are kept.
+  v = HilbertMapOptions();
+  v.spacing = 0.2;
+  EXPECT_DOUBLE_EQ(HilbertMapOptions::withGiven(v, {"spacing"}).gamma, 15.0);
+  v.gamma = 30;
+  EXPECT_EQ(HilbertMapOptions::withGiven(v, {"spacing", "gamma"}).gamma, 30.0);
+  // Data on a 0.2 m grid: the sparse lattice follows it unless spacing is given.
+  v = HilbertMapOptions();
+  v.seed = 3;
+  const HilbertMapOptions coarse = HilbertMapOptions::withGiven(v, {"seed"}, 0.2);
+  EXPECT_EQ(coarse.spacing, 0.2);
+  EXPECT_EQ(coarse.seed, 3u);
+  EXPECT_EQ(fieldsToText(HilbertMapOptions::withGiven(v, {}, 0.2)),
+            fieldsToText(HilbertMapOptions::defaultsFor(FeatureKind::Sparse, 0.2)));
+  EXPECT_THROW(HilbertMapOptions::withGiven(v, {"spacng"}), InvalidArgument);
+}
+
 TEST(HilbertMap, DenseDefaultsSeparateHeldOutScans) {
   // The dense kinds' defaults (defaultsFor: gamma 2, learning rate 5 over 3e4 steps, 5 epochs,
   // supervised Nystrom centres) separate held-out scans of the room.

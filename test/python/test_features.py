@@ -149,6 +149,20 @@ def test_nystrom_maps_pick_supervised_centres_in_fit_and_partial_fit():
             features="nystrom", components=16, gamma=2.0, centres="supervised"))
 
 
+def test_fit_map_keywords_take_their_feature_kinds_defaults():
+    x, y = _wall(2000, 4)
+    m = sfgmp.fit_map(x, y, features="nystrom", components=20)
+    expected = sfgmp.HilbertMapOptions.defaults_for("nystrom")
+    expected.components = 20
+    assert m.options.to_dict() == expected.to_dict()
+    assert m.options.centres == sfgmp.NystromCentres.supervised and m.options.gamma == 2.0
+    # The same rule as `sfgmp fit`: a sparse spacing alone brings its gamma.
+    o = sfgmp.HilbertMapOptions.with_given(sfgmp.HilbertMapOptions(spacing=0.2), ["spacing"])
+    assert o.gamma == pytest.approx(15.0)
+    with pytest.raises(ValueError, match="spacng"):
+        sfgmp.HilbertMapOptions.with_given(sfgmp.HilbertMapOptions(), ["spacng"])
+
+
 def test_nystrom_features_reproduce_the_kernel_on_centres():
     centres = sfgmp.NystromFeatures2D.choose_centres(
         np.random.default_rng(0).uniform(0, 1, (300, 2)), 25, method="grid")

@@ -64,6 +64,15 @@ struct HilbertMapOptions {
   /// the labels (NystromCentres::Supervised; scikit-learn's Nystroem takes a uniform sample,
   /// NystromCentres::Random).
   static HilbertMapOptions defaultsFor(FeatureKind kind, double dataResolution = 0);
+  /// \brief The options of a fit whose caller set only the fields named in `given` (leaf paths
+  /// of the option table, e.g. from command-line flags or keywords) to their values in `values`:
+  /// defaultsFor(values.features, dataResolution) with those fields copied, and a sparse spacing
+  /// given without gamma takes defaultGammaFor(spacing) (the kernel keeps its width in lattice
+  /// units). What `sfgmp fit` and sfgmp.fit_map use. Throws InvalidArgument naming a path that
+  /// is not a field.
+  static HilbertMapOptions withGiven(const HilbertMapOptions& values,
+                                     const std::vector<std::string>& given,
+                                     double dataResolution = 0);
   /// \brief The RBF parameter the defaults pair with a sparse lattice spacing: 0.6 / spacing^2.
   static double defaultGammaFor(double spacing);
 };
