@@ -31,7 +31,11 @@ TEST_P(Plan3D, BallRobotGoesAroundTheBoxInTheRoom) {
   o.sfgmp.seed = 3;
   o.sfgmp.init = Initialisation::Coarse;
   o.coarse.seed = o.ompl.seed = 3;
-  o.ompl.timeBudget = 0.5;
+  // RRT* ends on an iteration cap, not on the clock, so the test sees the same path on any
+  // machine and under the sanitizers (with 0.5 s of wall clock an ASan build got a third of the
+  // samples, and a path 2.4 times the line). The time budget is only a safety cap.
+  o.ompl.maxIterations = 500;
+  o.ompl.timeBudget = 60.0;
   const auto outcome = experiments::plan<3>(experiments::plannerFromName(GetParam()), robot,
                                             room.start, room.goal, o);
   const PlannerResult<3>& r = outcome.result;
