@@ -82,8 +82,8 @@ HilbertMapOptions HilbertMapOptions::withGiven(const HilbertMapOptions& values,
   for (const std::string& g : given)
     if (std::find(paths.begin(), paths.end(), g) == paths.end())
       throw InvalidArgument("HilbertMapOptions has no field '" + g + "'");
-  forEachLeaf(values, [&](const std::string& path, const FieldInfo&, const auto& value) {
-    if (isGiven(path)) setFieldText(o, path, toText(value), path);
+  OptionTable<HilbertMapOptions>::visit([&](const auto& fld) {
+    if (isGiven(fld.info.name)) o.*(fld.member) = values.*(fld.member);
   });
   if (o.features == FeatureKind::Sparse && isGiven("spacing") && !isGiven("gamma"))
     o.gamma = defaultGammaFor(o.spacing);

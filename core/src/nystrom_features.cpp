@@ -5,6 +5,7 @@
 #include "sfgmp/nystrom_features.hpp"
 
 #include "feature_checks.hpp"
+#include "sfgmp/block_index.hpp"
 #include "sfgmp/memory_budget.hpp"
 #include "sfgmp/random.hpp"
 
@@ -159,32 +160,49 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
   // The sample sorted by grid cell (cells of side `reach`; a single cell when every pair counts).
   const Vec<D> lo = sample.colwise().minCoeff().transpose();
   const double side = std::isfinite(reach2) ? std::sqrt(reach2) : 0.0;
+  using Cells = BlockIndex<D>;
   auto cellOf = [&](Eigen::Index i) {
-    Eigen::Matrix<std::int64_t, D, 1> c = Eigen::Matrix<std::int64_t, D, 1>::Zero();
+    typename Cells::Coords c = Cells::Coords::Zero();
     if (side > 0)
       for (int a = 0; a < D; ++a)
-        c[a] = static_cast<std::int64_t>(std::floor((sample(i, a) - lo[a]) / side));
+        c[a] = static_cast<int>(std::floor((sample(i, a) - lo[a]) / side));
+    if (!Cells::inRange(c))
+      throw InvalidArgument("nystrom features: the data span more than 2^20 kernel reaches");
     return c;
   };
-  auto key = [](const Eigen::Matrix<std::int64_t, D, 1>& c) {
-    std::uint64_t k = 0;
-    for (int a = 0; a < D; ++a) k = (k << 21) | (static_cast<std::uint64_t>(c[a] + 1) & 0x1fffff);
-    return k;
+  // The sample's first n points by cell: cell slots from BlockIndex, each slot's points in
+  // increasing index order (cellPoints[cellStart[s] .. cellStart[s + 1])).
+  Cells cells;
+  std::vector<std::size_t> cellStart;
+  std::vector<Eigen::Index> cellPoints;
+  auto indexCells = [&] {
+    cells = Cells();
+    std::vector<int> slotOf(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::uint64_t k = Cells::pack(cellOf(i));
+      int s = cells.find(k);
+      if (s < 0) cells.insert(k, s = static_cast<int>(cells.size()));
+      slotOf[static_cast<size_t>(i)] = s;
+    }
+    cellStart.assign(cells.size() + 1, 0);
+    for (int s : slotOf) ++cellStart[static_cast<size_t>(s) + 1];
+    for (std::size_t s = 0; s < cells.size(); ++s) cellStart[s + 1] += cellStart[s];
+    cellPoints.resize(static_cast<size_t>(n));
+    std::vector<std::size_t> fill(cellStart.begin(), cellStart.end() - 1);
+    for (Eigen::Index i = 0; i < n; ++i) cellPoints[fill[static_cast<size_t>(slotOf[static_cast<size_t>(i)])]++] = i;
   };
-  std::vector<std::pair<std::uint64_t, Eigen::Index>> byCell;
   // Sample points within reach of candidate c, cell by cell (a fixed order).
   auto within = [&](Eigen::Index c, std::vector<Eigen::Index>& out) {
     out.clear();
-    const Eigen::Matrix<std::int64_t, D, 1> home = cellOf(c);
-    const int cells = side > 0 ? static_cast<int>(std::pow(3, D)) : 1;
-    for (int j = 0; j < cells; ++j) {
-      Eigen::Matrix<std::int64_t, D, 1> q = home;
+    const typename Cells::Coords home = cellOf(c);
+    const int around = side > 0 ? static_cast<int>(std::pow(3, D)) : 1;
+    for (int j = 0; j < around; ++j) {
+      typename Cells::Coords q = home;
       for (int a = 0, r = j; a < D && side > 0; ++a, r /= 3) q[a] += r % 3 - 1;
-      if ((q.array() < 0).any()) continue;
-      const std::uint64_t k = key(q);
-      auto it = std::lower_bound(byCell.begin(), byCell.end(), std::make_pair(k, Eigen::Index{0}));
-      for (; it != byCell.end() && it->first == k; ++it)
-        if ((sample.row(it->second) - sample.row(c)).squaredNorm() < reach2) out.push_back(it->second);
+      const int s = cells.find(Cells::pack(q));
+      if (s < 0) continue;
+      for (std::size_t e = cellStart[static_cast<size_t>(s)]; e < cellStart[static_cast<size_t>(s) + 1]; ++e)
+        if ((sample.row(cellPoints[e]) - sample.row(c)).squaredNorm() < reach2) out.push_back(cellPoints[e]);
     }
   };
   // Candidate -> sample points (CSR with kernel values), counted first to bound the pairs and
@@ -192,9 +210,7 @@ std::vector<Eigen::Index> supervisedCentres(const PointSet<D>& sample, const Eig
   std::vector<std::size_t> start;
   for (;;) {
     candidates = supervisedCandidates(n, components);
-    byCell.resize(static_cast<size_t>(n));
-    for (Eigen::Index i = 0; i < n; ++i) byCell[static_cast<size_t>(i)] = {key(cellOf(i)), i};
-    std::sort(byCell.begin(), byCell.end());
+    indexCells();
     start.assign(static_cast<size_t>(candidates) + 1, 0);
 #pragma omp parallel
     {
